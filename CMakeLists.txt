@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(ssaobench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SSAOBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SSAOBENCH_BUILD_PERF "Build the performance programs under bench/perf" ON)
+
+# Warnings on for our own targets only; third-party headers come in as SYSTEM.
+add_library(ssaobench_warnings INTERFACE)
+target_compile_options(ssaobench_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                    -Wnon-virtual-dtor -Wcast-align)
+
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(OpenEXR 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+find_library(STB_LIBRARY stb REQUIRED)
+
+# Version string recorded in every output (git describe when available).
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE SSAOBENCH_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT SSAOBENCH_GIT_DESCRIBE)
+  set(SSAOBENCH_GIT_DESCRIBE "unknown")
+endif()
+
+add_subdirectory(scenes)
+add_subdirectory(reference)
+add_subdirectory(bench)
+
+if(SSAOBENCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

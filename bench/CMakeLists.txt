@@ -1,0 +1,7 @@
+# The ssaobench command (the driver) and its performance programs.
+add_executable(ssaobench main.cpp progress.cpp cmd_scenes.cpp cmd_reference.cpp)
+target_link_libraries(ssaobench PRIVATE ssao_reference ssao_scene CLI11::CLI11 ssaobench_warnings)
+
+if(SSAOBENCH_BUILD_PERF)
+  add_subdirectory(perf)
+endif()

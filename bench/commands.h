@@ -1,0 +1,20 @@
+// The ssaobench subcommands. Each registers its options on a CLI11 app and
+// returns a function that runs it; errors are thrown (see main.cpp for the
+// exit codes).
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace ssao {
+
+struct Subcommand {
+    CLI::App* app;
+    std::function<void()> run;
+};
+
+Subcommand add_scenes_command(CLI::App& app);
+Subcommand add_reference_command(CLI::App& app);
+
+} // namespace ssao

@@ -1,0 +1,349 @@
+#include "ao_reference.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <xxhash.h>
+
+#include "camera.h"
+#include "error.h"
+#include "sampler.h"
+
+namespace ssao {
+
+namespace {
+
+// The bounded, faced primary hit of one pixel.
+struct SurfacePoint {
+    glm::dvec3 position;
+    glm::vec3 geometric_normal;
+    glm::vec3 shading_normal;
+    double depth;
+};
+
+struct PixelAO {
+    double estimate[4] = {1, 1, 1, 1}; // AO, AO_uniform, obscurance, obscurance_uniform
+    double std_error[4] = {0, 0, 0, 0};
+};
+
+constexpr int kDefinitions = 4;
+constexpr const char* kChannel[kDefinitions] = {"AO", "AO_uniform", "obscurance",
+                                                "obscurance_uniform"};
+
+bool primary_hit(const EmbreeScene& es, const Camera& cam, int x, int y, SurfacePoint& out) {
+    const glm::dvec3 dir = cam.pixel_center_direction(x, y); // forward component 1: t = depth
+    const glm::vec3 origin = es.to_local(cam.eye());
+    RTCRayHit rh{};
+    rh.ray.org_x = origin.x;
+    rh.ray.org_y = origin.y;
+    rh.ray.org_z = origin.z;
+    rh.ray.dir_x = static_cast<float>(dir.x);
+    rh.ray.dir_y = static_cast<float>(dir.y);
+    rh.ray.dir_z = static_cast<float>(dir.z);
+    rh.ray.tnear = static_cast<float>(cam.near());
+    rh.ray.tfar = static_cast<float>(cam.far());
+    rh.ray.mask = ~0u;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    rtcIntersect1(es.handle(), &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+        return false;
+    }
+    // Recompute the hit from the double-precision vertices.
+    const Scene& s = es.scene();
+    const glm::uvec3& tri = s.triangles[rh.hit.primID];
+    const double u = rh.hit.u;
+    const double v = rh.hit.v;
+    out.position =
+        (1 - u - v) * s.positions[tri.x] + u * s.positions[tri.y] + v * s.positions[tri.z];
+    out.depth = cam.view_depth(out.position);
+    glm::dvec3 ng = glm::normalize(glm::cross(s.positions[tri.y] - s.positions[tri.x],
+                                              s.positions[tri.z] - s.positions[tri.x]));
+    glm::vec3 ns = glm::normalize(static_cast<float>(1 - u - v) * s.normals[tri.x] +
+                                  static_cast<float>(u) * s.normals[tri.y] +
+                                  static_cast<float>(v) * s.normals[tri.z]);
+    if (glm::dot(ng, dir) > 0) { // seen from behind: face both toward the viewer
+        ng = -ng;
+        ns = -ns;
+    }
+    out.geometric_normal = glm::vec3(ng);
+    out.shading_normal = ns;
+    return true;
+}
+
+// Seeds of the nested scramble for one (pixel, batch, definition set).
+void scramble_seeds(std::uint64_t seed, std::uint64_t pixel, int batch, int set,
+                    std::uint32_t out[2]) {
+    const std::uint64_t key[3] = {pixel, static_cast<std::uint64_t>(batch),
+                                  static_cast<std::uint64_t>(set)};
+    const std::uint64_t h = XXH3_64bits_withSeed(key, sizeof key, seed);
+    out[0] = static_cast<std::uint32_t>(h);
+    out[1] = static_cast<std::uint32_t>(h >> 32);
+}
+
+class HemisphereTracer {
+  public:
+    HemisphereTracer(const EmbreeScene& es, const ReferenceSettings& s)
+        : es_(es), settings_(s), ao_radius_(static_cast<float>(s.ao_radius_world)),
+          rays_(s.obscurance ? 0 : 2 * s.rays), hits_(s.obscurance ? 2 * s.rays : 0),
+          sobol_(s.rays) {
+        for (int i = 0; i < s.rays; ++i) {
+            const auto index = static_cast<std::uint32_t>(i);
+            sobol_[i] = {sampling::sobol_dim0(index), sampling::sobol_dim1(index)};
+        }
+        rtcInitIntersectContext(&ctx_);
+        ctx_.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    }
+
+    PixelAO trace(const SurfacePoint& sp, std::uint64_t pixel) {
+        generate(sp, pixel);
+        if (settings_.obscurance) {
+            rtcIntersect1M(es_.handle(), &ctx_, hits_.data(), static_cast<unsigned>(hits_.size()),
+                           sizeof(RTCRayHit));
+        } else {
+            rtcOccluded1M(es_.handle(), &ctx_, rays_.data(), static_cast<unsigned>(rays_.size()),
+                          sizeof(RTCRay));
+        }
+        return accumulate();
+    }
+
+  private:
+    // Offsets scale with the AO radius and with the float spacing of the
+    // local coordinates, so they hold at any scene scale and position.
+    float ray_offset(const glm::vec3& local) const {
+        const float extent = std::max({std::abs(local.x), std::abs(local.y), std::abs(local.z)});
+        return 1e-4f * ao_radius_ + 32.0f * std::numeric_limits<float>::epsilon() * extent;
+    }
+
+    RTCRay& ray(std::size_t i) { return settings_.obscurance ? hits_[i].ray : rays_[i]; }
+
+    void generate(const SurfacePoint& sp, std::uint64_t pixel) {
+        const glm::vec3 n = sp.geometric_normal;
+        glm::vec3 t;
+        glm::vec3 b;
+        sampling::orthonormal_basis(n, t, b);
+        const glm::vec3 local = es_.to_local(sp.position);
+        // Offset along the normal against self-intersection, and skip hits
+        // closer than the offset, which a surface through the point (at a
+        // crease) would otherwise give at t = 0 for every direction.
+        const float offset = ray_offset(local);
+        const glm::vec3 origin = local + offset * n;
+        std::size_t i = 0;
+        for (int set = 0; set < 2; ++set) { // 0: cosine-distributed, 1: uniform
+            for (int batch = 0; batch < settings_.batches; ++batch) {
+                std::uint32_t seed[2];
+                scramble_seeds(settings_.seed, pixel, batch, set, seed);
+                const int count = batch_size(batch);
+                for (int k = 0; k < count; ++k, ++i) {
+                    const float u0 =
+                        sampling::to_unit_float(sampling::nested_scramble(sobol_[k][0], seed[0]));
+                    const float u1 =
+                        sampling::to_unit_float(sampling::nested_scramble(sobol_[k][1], seed[1]));
+                    const glm::vec3 d = set == 0 ? sampling::cosine_hemisphere(u0, u1)
+                                                 : sampling::uniform_hemisphere(u0, u1);
+                    const glm::vec3 w = d.x * t + d.y * b + d.z * n;
+                    RTCRay& r = ray(i);
+                    r.org_x = origin.x;
+                    r.org_y = origin.y;
+                    r.org_z = origin.z;
+                    r.dir_x = w.x;
+                    r.dir_y = w.y;
+                    r.dir_z = w.z;
+                    r.tnear = offset;
+                    r.tfar = ao_radius_;
+                    r.time = 0.0f;
+                    r.mask = ~0u;
+                    r.id = 0;
+                    r.flags = 0;
+                    if (settings_.obscurance) {
+                        hits_[i].hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                    }
+                }
+            }
+        }
+    }
+
+    int batch_size(int batch) const {
+        const int base = settings_.rays / settings_.batches;
+        return base + (batch < settings_.rays % settings_.batches ? 1 : 0);
+    }
+
+    // Per ray: visibility, and for obscurance the falloff of the closest hit.
+    void ray_values(std::size_t i, double& visible, double& unobscured) const {
+        if (settings_.obscurance) {
+            const RTCRayHit& h = hits_[i];
+            const bool hit = h.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+            const double tr = hit ? h.ray.tfar / settings_.ao_radius_world : 1.0;
+            visible = hit ? 0.0 : 1.0;
+            unobscured = hit ? tr * tr : 1.0; // 1 - W(t) with W = 1 - t^2/R^2
+        } else {
+            visible = rays_[i].tfar >= 0.0f ? 1.0 : 0.0; // occluded rays get tfar = -inf
+            unobscured = visible;
+        }
+    }
+
+    PixelAO accumulate() const {
+        PixelAO out;
+        const int batches = settings_.batches;
+        std::vector<double> mean(static_cast<std::size_t>(batches) * kDefinitions);
+        std::size_t i = 0;
+        for (int set = 0; set < 2; ++set) {
+            for (int batch = 0; batch < batches; ++batch) {
+                const int count = batch_size(batch);
+                double visible_sum = 0;
+                double unobscured_sum = 0;
+                for (int k = 0; k < count; ++k, ++i) {
+                    double visible;
+                    double unobscured;
+                    ray_values(i, visible, unobscured);
+                    visible_sum += visible;
+                    unobscured_sum += unobscured;
+                }
+                mean[static_cast<std::size_t>(batch) * kDefinitions + set] = visible_sum / count;
+                mean[static_cast<std::size_t>(batch) * kDefinitions + 2 + set] =
+                    unobscured_sum / count;
+            }
+        }
+        for (int def = 0; def < kDefinitions; ++def) {
+            combine_batches(mean, def, out.estimate[def], out.std_error[def]);
+        }
+        return out;
+    }
+
+    // Estimate = ray-weighted mean of the batch means; standard error from
+    // their spread (random-group method: B / (B - 1) sum w_b^2 (m_b - m)^2).
+    void combine_batches(const std::vector<double>& mean, int def, double& estimate,
+                         double& std_error) const {
+        const int batches = settings_.batches;
+        const double total = settings_.rays;
+        estimate = 0;
+        for (int b = 0; b < batches; ++b) {
+            estimate +=
+                batch_size(b) / total * mean[static_cast<std::size_t>(b) * kDefinitions + def];
+        }
+        double var = 0;
+        for (int b = 0; b < batches; ++b) {
+            const double w = batch_size(b) / total;
+            const double d = mean[static_cast<std::size_t>(b) * kDefinitions + def] - estimate;
+            var += w * w * d * d;
+        }
+        std_error = std::sqrt(var * batches / (batches - 1));
+    }
+
+    const EmbreeScene& es_;
+    const ReferenceSettings& settings_;
+    float ao_radius_;
+    std::vector<RTCRay> rays_;
+    std::vector<RTCRayHit> hits_;
+    std::vector<std::array<std::uint32_t, 2>> sobol_; // unscrambled Sobol points
+    RTCIntersectContext ctx_;
+};
+
+struct OutputChannels {
+    explicit OutputChannels(ImageChannels& img, bool obscurance) {
+        const int defs = obscurance ? 4 : 2;
+        for (int d = 0; d < defs; ++d) {
+            estimate[d] = img.add_channel(kChannel[d], 1.0f).data();
+            std_error[d] = img.add_channel(std::string(kChannel[d]) + "_se", 0.0f).data();
+        }
+        depth = img.add_channel("depth").data();
+        mask = img.add_channel("mask").data();
+        const char* axes[3] = {"X", "Y", "Z"};
+        for (int a = 0; a < 3; ++a) {
+            ng[a] = img.add_channel(std::string("Ng.") + axes[a]).data();
+            ns[a] = img.add_channel(std::string("Ns.") + axes[a]).data();
+            p[a] = img.add_channel(std::string("P.") + axes[a]).data();
+        }
+        definitions = defs;
+    }
+    void store(std::size_t i, const SurfacePoint& sp, const PixelAO& ao) {
+        for (int d = 0; d < definitions; ++d) {
+            estimate[d][i] = static_cast<float>(ao.estimate[d]);
+            std_error[d][i] = static_cast<float>(ao.std_error[d]);
+        }
+        depth[i] = static_cast<float>(sp.depth);
+        mask[i] = 1.0f;
+        for (int a = 0; a < 3; ++a) {
+            ng[a][i] = sp.geometric_normal[a];
+            ns[a][i] = sp.shading_normal[a];
+            p[a][i] = static_cast<float>(sp.position[a]);
+        }
+    }
+    int definitions;
+    float* estimate[4] = {};
+    float* std_error[4] = {};
+    float* depth;
+    float* mask;
+    float* ng[3];
+    float* ns[3];
+    float* p[3];
+};
+
+} // namespace
+
+void validate(const ReferenceSettings& s) {
+    if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384) {
+        throw InputError("resolution " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                         " is out of range (1..16384 each)");
+    }
+    if (!(s.ao_radius_world > 0) || !std::isfinite(s.ao_radius_world)) {
+        throw InputError("AO radius " + std::to_string(s.ao_radius_world) +
+                         " must be a positive finite number");
+    }
+    if (s.batches < 8) {
+        throw InputError("batches " + std::to_string(s.batches) +
+                         ": at least 8 independently scrambled batches are needed");
+    }
+    if (s.rays < s.batches) {
+        throw InputError("rays " + std::to_string(s.rays) + ": at least one ray per batch (" +
+                         std::to_string(s.batches) + ") is needed");
+    }
+    if (s.rays > (1 << 20)) {
+        throw InputError("rays " + std::to_string(s.rays) + ": at most 1048576 per pixel");
+    }
+}
+
+ImageChannels render_reference(const EmbreeScene& es, const View& view,
+                               const ReferenceSettings& settings, ReferenceStats& stats,
+                               const std::function<void(double)>& progress) {
+    validate(settings);
+    const Camera cam(view, settings.width, settings.height);
+    ImageChannels image(settings.width, settings.height);
+    OutputChannels out(image, settings.obscurance);
+    std::atomic<int> rows_done{0};
+    std::atomic<std::uint64_t> ao_rays{0};
+    const auto start = std::chrono::steady_clock::now();
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, settings.height), [&](const tbb::blocked_range<int>& rows) {
+            HemisphereTracer tracer(es, settings);
+            std::uint64_t traced = 0;
+            for (int y = rows.begin(); y != rows.end(); ++y) {
+                for (int x = 0; x < settings.width; ++x) {
+                    const std::size_t i = static_cast<std::size_t>(y) * settings.width + x;
+                    SurfacePoint sp;
+                    if (primary_hit(es, cam, x, y, sp)) {
+                        out.store(i, sp, tracer.trace(sp, i));
+                        traced += 2u * static_cast<std::uint64_t>(settings.rays);
+                    }
+                }
+                const int done = ++rows_done;
+                if (progress) {
+                    progress(static_cast<double>(done) / settings.height);
+                }
+            }
+            ao_rays += traced;
+        });
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.ao_rays = ao_rays;
+    return image;
+}
+
+} // namespace ssao

@@ -1,0 +1,70 @@
+#include "reference_cache.h"
+
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include <xxhash.h>
+
+namespace ssao {
+
+std::filesystem::path default_cache_dir() {
+    if (const char* env = std::getenv("SSAOBENCH_CACHE"); env && *env) {
+        return env;
+    }
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) {
+        return std::filesystem::path(xdg) / "ssaobench";
+    }
+    if (const char* home = std::getenv("HOME"); home && *home) {
+        return std::filesystem::path(home) / ".cache" / "ssaobench";
+    }
+    return ".ssaobench-cache";
+}
+
+namespace {
+
+// Exact text of a double, so that keys never depend on rounding in printing.
+std::string exact(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%a", v);
+    return buf;
+}
+
+std::string exact(const glm::dvec3& v) {
+    return exact(v.x) + "," + exact(v.y) + "," + exact(v.z);
+}
+
+std::string sanitized(const std::string& name) {
+    std::string out;
+    for (char c : name) {
+        out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+    }
+    return out.empty() ? "view" : out;
+}
+
+} // namespace
+
+std::string reference_cache_key(const Scene& scene, const View& view, const ReferenceSettings& s) {
+    std::ostringstream text;
+    text << "ssaobench-reference v" << kReferenceAlgorithmVersion << ";geometry "
+         << geometry_hash(scene) << ";eye " << exact(view.eye) << ";target " << exact(view.target)
+         << ";up " << exact(view.up) << ";fov " << exact(view.fov_y_deg) << ";near "
+         << exact(view.near) << ";far " << exact(view.far) << ";size " << s.width << "x" << s.height
+         << ";radius " << exact(s.ao_radius_world) << ";rays " << s.rays << ";batches " << s.batches
+         << ";seed " << s.seed << ";obscurance " << s.obscurance;
+    const std::string t = text.str();
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx",
+                  static_cast<unsigned long long>(XXH3_64bits(t.data(), t.size())));
+    return hex;
+}
+
+std::filesystem::path reference_cache_path(const std::filesystem::path& cache_dir,
+                                           const Scene& scene, const View& view,
+                                           const std::string& key) {
+    return cache_dir / "references" /
+           (sanitized(scene.name) + "-" + sanitized(view.name) + "-" + key + ".exr");
+}
+
+} // namespace ssao

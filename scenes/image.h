@@ -1,0 +1,46 @@
+// A multi-channel float image with named channels and string attributes: the
+// exchange format between the reference, the renderers and the metrics.
+// Pixel (x, y) is at index y * width + x, row 0 at the top (see camera.h).
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace ssao {
+
+struct ImageChannels {
+    int width = 0;
+    int height = 0;
+    std::map<std::string, std::vector<float>> channels;
+    std::map<std::string, std::string> attributes;
+
+    ImageChannels() = default;
+    ImageChannels(int w, int h) : width(w), height(h) {}
+
+    std::size_t pixel_count() const { return static_cast<std::size_t>(width) * height; }
+    // Adds (or resets) a channel filled with `fill`.
+    std::vector<float>& add_channel(const std::string& name, float fill = 0.0f);
+    // Throws InputError naming the channel when it is absent.
+    const std::vector<float>& channel(const std::string& name) const;
+};
+
+// Writes all channels as 32-bit float, ZIP-compressed, with the attributes as
+// string metadata. Writes to a temporary name beside `path`, then renames.
+void write_exr(const ImageChannels& image, const std::filesystem::path& path);
+
+// Reads every channel as float and every string attribute. Throws InputError
+// naming the file when it is missing or not a readable EXR.
+ImageChannels read_exr(const std::filesystem::path& path);
+
+} // namespace ssao
+
+namespace ssao {
+
+// Writes a linear grey image in [0, 1] as an 8-bit sRGB-encoded PNG (values
+// are clamped; NaN is written as 0), through a temporary name.
+void write_png_grey(const std::filesystem::path& path, const std::vector<float>& linear, int width,
+                    int height);
+
+} // namespace ssao

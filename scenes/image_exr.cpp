@@ -1,0 +1,83 @@
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <ImfStandardAttributes.h>
+#include <ImfStringAttribute.h>
+
+#include "atomic_file.h"
+#include "error.h"
+#include "image.h"
+
+namespace ssao {
+
+std::vector<float>& ImageChannels::add_channel(const std::string& name, float fill) {
+    std::vector<float>& c = channels[name];
+    c.assign(pixel_count(), fill);
+    return c;
+}
+
+const std::vector<float>& ImageChannels::channel(const std::string& name) const {
+    const auto it = channels.find(name);
+    if (it == channels.end()) {
+        throw InputError("image has no channel '" + name + "'");
+    }
+    return it->second;
+}
+
+void write_exr(const ImageChannels& image, const std::filesystem::path& path) {
+    write_atomically(path, [&](const std::filesystem::path& tmp) {
+        Imf::Header header(image.width, image.height);
+        header.compression() = Imf::ZIP_COMPRESSION;
+        for (const auto& [key, value] : image.attributes) {
+            header.insert(key, Imf::StringAttribute(value));
+        }
+        Imf::FrameBuffer frame;
+        for (const auto& [name, data] : image.channels) {
+            header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+            frame.insert(name, Imf::Slice(Imf::FLOAT,
+                                          reinterpret_cast<char*>(const_cast<float*>(data.data())),
+                                          sizeof(float), sizeof(float) * image.width));
+        }
+        Imf::OutputFile file(tmp.c_str(), header);
+        file.setFrameBuffer(frame);
+        file.writePixels(image.height);
+    });
+}
+
+ImageChannels read_exr(const std::filesystem::path& path) {
+    if (!std::filesystem::exists(path)) {
+        throw InputError(path.string() + ": no such file");
+    }
+    try {
+        Imf::InputFile file(path.c_str());
+        const Imath::Box2i window = file.header().dataWindow();
+        ImageChannels image(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1);
+        Imf::FrameBuffer frame;
+        for (auto it = file.header().channels().begin(); it != file.header().channels().end();
+             ++it) {
+            std::vector<float>& data = image.add_channel(it.name());
+            char* origin =
+                reinterpret_cast<char*>(data.data()) -
+                (static_cast<std::ptrdiff_t>(window.min.y) * image.width + window.min.x) *
+                    static_cast<std::ptrdiff_t>(sizeof(float));
+            frame.insert(it.name(), Imf::Slice(Imf::FLOAT, origin, sizeof(float),
+                                               sizeof(float) * image.width));
+        }
+        file.setFrameBuffer(frame);
+        file.readPixels(window.min.y, window.max.y);
+        for (auto it = file.header().begin(); it != file.header().end(); ++it) {
+            if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) {
+                image.attributes[it.name()] = s->value();
+            }
+        }
+        return image;
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw InputError(path.string() + ": not a readable OpenEXR file (" + e.what() + ")");
+    }
+}
+
+} // namespace ssao

@@ -1,0 +1,38 @@
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+#include <stb_image_write.h>
+
+#include "atomic_file.h"
+#include "image.h"
+
+namespace ssao {
+
+namespace {
+
+std::uint8_t srgb_byte(float linear) {
+    if (!(linear > 0.0f)) {
+        return 0;
+    }
+    const float c = std::min(linear, 1.0f);
+    const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+    return static_cast<std::uint8_t>(std::lround(255.0f * s));
+}
+
+} // namespace
+
+void write_png_grey(const std::filesystem::path& path, const std::vector<float>& linear, int width,
+                    int height) {
+    std::vector<std::uint8_t> bytes(linear.size());
+    for (std::size_t i = 0; i < linear.size(); ++i) {
+        bytes[i] = srgb_byte(linear[i]);
+    }
+    write_atomically(path, [&](const std::filesystem::path& tmp) {
+        if (!stbi_write_png(tmp.c_str(), width, height, 1, bytes.data(), width)) {
+            throw std::runtime_error(path.string() + ": cannot write PNG");
+        }
+    });
+}
+
+} // namespace ssao

@@ -1,0 +1,167 @@
+// Wavefront OBJ + MTL loader on tinyobjloader (polygons fan-triangulated).
+// Materials give Kd as base colour and map_d as alpha mask (its alpha channel
+// where it has one, else its luminance; cutoff 0.5). Other maps are ignored:
+// AO needs none of them.
+#include <unordered_map>
+
+#include <stb_image.h>
+#include <tiny_obj_loader.h>
+
+#include "error.h"
+#include "model_loader.h"
+
+namespace ssao {
+
+namespace {
+
+AlphaMask load_mask_image(const std::filesystem::path& file, const std::string& material) {
+    int w = 0;
+    int h = 0;
+    int comps = 0;
+    if (!stbi_info(file.c_str(), &w, &h, &comps)) {
+        throw InputError(file.string() + ": alpha mask (map_d) of material '" + material +
+                         "' is missing or not a readable image");
+    }
+    const bool has_alpha = comps == 2 || comps == 4;
+    unsigned char* pixels = stbi_load(file.c_str(), &w, &h, &comps, has_alpha ? 4 : 1);
+    if (!pixels) {
+        throw InputError(file.string() + ": cannot decode alpha mask (" + stbi_failure_reason() +
+                         ")");
+    }
+    AlphaMask mask;
+    mask.width = w;
+    mask.height = h;
+    mask.alpha.resize(static_cast<std::size_t>(w) * h);
+    const int stride = has_alpha ? 4 : 1;
+    for (int y = 0; y < h; ++y) {
+        // OBJ's v = 0 is the image's bottom row: flip so that row 0 is v = 0.
+        const unsigned char* row = pixels + static_cast<std::size_t>(h - 1 - y) * w * stride;
+        for (int x = 0; x < w; ++x) {
+            mask.alpha[static_cast<std::size_t>(y) * w + x] = row[x * stride + stride - 1];
+        }
+    }
+    stbi_image_free(pixels);
+    return mask;
+}
+
+std::vector<Material> obj_materials(const std::vector<tinyobj::material_t>& mats,
+                                    const std::filesystem::path& dir) {
+    std::vector<Material> out;
+    for (const tinyobj::material_t& m : mats) {
+        Material mat{m.name, glm::vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]), std::nullopt};
+        if (!m.alpha_texname.empty()) {
+            mat.alpha_mask = load_mask_image(dir / m.alpha_texname, m.name);
+        }
+        out.push_back(std::move(mat));
+    }
+    out.push_back(Material{"default", glm::vec3(0.8f), std::nullopt});
+    return out;
+}
+
+struct IndexKey {
+    int v, n, t;
+    bool operator==(const IndexKey&) const = default;
+};
+struct IndexKeyHash {
+    std::size_t operator()(const IndexKey& k) const {
+        return (static_cast<std::size_t>(k.v) * 73856093u) ^
+               (static_cast<std::size_t>(k.n) * 19349663u) ^
+               (static_cast<std::size_t>(k.t) * 83492791u);
+    }
+};
+
+class ObjBuilder {
+  public:
+    ObjBuilder(const tinyobj::attrib_t& attrib, std::string source, Scene& scene)
+        : attrib_(attrib), source_(std::move(source)), scene_(scene) {}
+
+    std::uint32_t vertex(const tinyobj::index_t& idx, bool want_uv) {
+        const IndexKey key{idx.vertex_index, idx.normal_index, want_uv ? idx.texcoord_index : -1};
+        const auto [it, inserted] =
+            map_.try_emplace(key, static_cast<std::uint32_t>(scene_.positions.size()));
+        if (inserted) {
+            add(key);
+        }
+        return it->second;
+    }
+
+  private:
+    void check(int index, std::size_t available, const char* what) const {
+        if (index < 0 || static_cast<std::size_t>(index) >= available) {
+            throw InputError(source_ + ": a face refers to " + what + " " +
+                             std::to_string(index + 1) + ", but the file has " +
+                             std::to_string(available));
+        }
+    }
+    void add(const IndexKey& key) {
+        check(key.v, attrib_.vertices.size() / 3, "vertex");
+        const auto& v = attrib_.vertices;
+        scene_.positions.emplace_back(v[3 * key.v], v[3 * key.v + 1], v[3 * key.v + 2]);
+        glm::vec3 n(0.0f);
+        if (key.n >= 0) {
+            check(key.n, attrib_.normals.size() / 3, "normal");
+            n = glm::vec3(attrib_.normals[3 * key.n], attrib_.normals[3 * key.n + 1],
+                          attrib_.normals[3 * key.n + 2]);
+        }
+        scene_.normals.push_back(n); // zero normals are computed later
+        glm::vec2 uv(0.0f);
+        if (key.t >= 0) {
+            check(key.t, attrib_.texcoords.size() / 2, "texture coordinate");
+            uv = glm::vec2(attrib_.texcoords[2 * key.t], attrib_.texcoords[2 * key.t + 1]);
+        }
+        scene_.uvs.push_back(uv);
+    }
+
+    const tinyobj::attrib_t& attrib_;
+    std::string source_;
+    Scene& scene_;
+    std::unordered_map<IndexKey, std::uint32_t, IndexKeyHash> map_;
+};
+
+} // namespace
+
+Scene load_obj(const std::filesystem::path& path) {
+    const std::string source = path.string();
+    tinyobj::ObjReaderConfig config;
+    config.triangulate = true;
+    config.vertex_color = false;
+    config.mtl_search_path = path.parent_path().string();
+    tinyobj::ObjReader reader;
+    if (!reader.ParseFromFile(source, config)) {
+        throw InputError(source + ": not a readable OBJ file (" + reader.Error() + ")");
+    }
+    Scene scene;
+    scene.name = path.stem().string();
+    scene.materials = obj_materials(reader.GetMaterials(), path.parent_path());
+    const auto default_material = static_cast<std::uint32_t>(scene.materials.size() - 1);
+    ObjBuilder builder(reader.GetAttrib(), source, scene);
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        const tinyobj::mesh_t& mesh = shape.mesh;
+        std::size_t offset = 0;
+        for (std::size_t f = 0; f < mesh.num_face_vertices.size();
+             offset += mesh.num_face_vertices[f++]) {
+            if (mesh.num_face_vertices[f] != 3) {
+                continue; // triangulation failed for this face: it carries no surface
+            }
+            const int mat_id = f < mesh.material_ids.size() ? mesh.material_ids[f] : -1;
+            const std::uint32_t material =
+                mat_id >= 0 && static_cast<std::uint32_t>(mat_id) < default_material
+                    ? static_cast<std::uint32_t>(mat_id)
+                    : default_material;
+            const bool want_uv = scene.materials[material].alpha_mask.has_value();
+            glm::uvec3 tri;
+            for (int k = 0; k < 3; ++k) {
+                tri[k] = builder.vertex(mesh.indices[offset + k], want_uv);
+            }
+            scene.triangles.push_back(tri);
+            scene.triangle_materials.push_back(material);
+        }
+    }
+    if (!scene.has_alpha_masks()) {
+        scene.uvs.clear();
+    }
+    finalize_geometry(scene, source);
+    return scene;
+}
+
+} // namespace ssao

@@ -1,0 +1,26 @@
+// Turns what the user names with --scene into a Scene: a built-in name, a
+// path to a card, or the name of a card in the project's cards folder.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scene_card.h"
+
+namespace ssao {
+
+// The project's cards folder (scenes/cards), or $SSAOBENCH_CARDS when set.
+std::filesystem::path default_cards_dir();
+
+// Cards found in `cards_dir`, sorted by file name.
+std::vector<std::filesystem::path> list_cards(const std::filesystem::path& cards_dir);
+
+// Throws InputError listing the known names when nothing matches.
+SceneCard resolve_scene_card(const std::string& name_or_path,
+                             const std::filesystem::path& cards_dir);
+
+// Builds or loads the geometry and applies the card.
+Scene load_scene(const SceneCard& card);
+
+} // namespace ssao
