@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <tbb/global_control.h>
 
@@ -24,9 +25,9 @@ struct ReferenceOptions {
     std::string view = "0";
     int rays = 256;
     int batches = 16;
-    double radius = 0; // 0: the card's
-    int width = 0;     // 0: the card's
-    int height = 0;
+    std::optional<double> radius; // default: the card's
+    std::optional<int> width;
+    std::optional<int> height;
     int threads = 0;
     std::uint64_t seed = 0;
     bool obscurance = false;
@@ -126,9 +127,9 @@ void run_reference(const ReferenceOptions& o) {
     }
     const SceneCard card = resolve_scene_card(o.scene, o.cards_dir);
     ReferenceSettings s;
-    s.width = o.width > 0 ? o.width : card.resolution.x;
-    s.height = o.height > 0 ? o.height : card.resolution.y;
-    s.ao_radius_world = o.radius != 0 ? o.radius : card.ao_radius_world;
+    s.width = o.width.value_or(card.resolution.x);
+    s.height = o.height.value_or(card.resolution.y);
+    s.ao_radius_world = o.radius.value_or(card.ao_radius_world);
     s.rays = o.rays;
     s.batches = o.batches;
     s.seed = o.seed;
@@ -141,7 +142,8 @@ void run_reference(const ReferenceOptions& o) {
     if (!o.no_cache && std::filesystem::exists(cached)) {
         const ImageChannels image = read_exr(cached); // a damaged entry is an error, not a hit
         copy_file_atomically(cached, out);
-        write_png_grey(preview_path(out), image.channel("AO"), image.width, image.height);
+        write_png_grey(preview_path(out), image.channel("AO"), image.width, image.height,
+                       &image.channel("mask"));
         std::cout << "reference " << scene.name << " view " << view.name << ": cache hit "
                   << cached.string() << "\nwrote " << out.string() << "\n";
         return;
@@ -165,7 +167,8 @@ void run_reference(const ReferenceOptions& o) {
     } else {
         write_exr(image, out);
     }
-    write_png_grey(preview_path(out), image.channel("AO"), image.width, image.height);
+    write_png_grey(preview_path(out), image.channel("AO"), image.width, image.height,
+                   &image.channel("mask"));
     std::printf("reference %s view %s: %zu triangles, %dx%d, %d rays/pixel/definition, "
                 "%.2f s, %.1f M rays/s, mean AO %.4f, mean AO_uniform %.4f\nwrote %s\n",
                 scene.name.c_str(), view.name.c_str(), scene.triangles.size(), s.width, s.height,

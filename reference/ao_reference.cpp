@@ -25,6 +25,7 @@ struct SurfacePoint {
     glm::dvec3 position;
     glm::vec3 geometric_normal;
     glm::vec3 shading_normal;
+    glm::vec3 to_eye; // unit vector
     double depth;
 };
 
@@ -75,6 +76,7 @@ bool primary_hit(const EmbreeScene& es, const Camera& cam, int x, int y, Surface
         ns = -ns;
     }
     out.geometric_normal = glm::vec3(ng);
+    out.to_eye = glm::vec3(-glm::normalize(dir));
     out.shading_normal = ns;
     return true;
 }
@@ -93,6 +95,7 @@ class HemisphereTracer {
   public:
     HemisphereTracer(const EmbreeScene& es, const ReferenceSettings& s)
         : es_(es), settings_(s), ao_radius_(static_cast<float>(s.ao_radius_world)),
+          offset_floor_(static_cast<float>(1e-3 * es.max_extent())),
           rays_(s.obscurance ? 0 : 2 * s.rays), hits_(s.obscurance ? 2 * s.rays : 0),
           sobol_(s.rays) {
         for (int i = 0; i < s.rays; ++i) {
@@ -116,11 +119,13 @@ class HemisphereTracer {
     }
 
   private:
-    // Offsets scale with the AO radius and with the float spacing of the
-    // local coordinates, so they hold at any scene scale and position.
+    // The offset covers the float rounding of the local coordinates (the
+    // geometry is centred on the scene, so this holds far from the origin),
+    // with a floor at a small fraction of the scene's size.
     float ray_offset(const glm::vec3& local) const {
-        const float extent = std::max({std::abs(local.x), std::abs(local.y), std::abs(local.z)});
-        return 1e-4f * ao_radius_ + 32.0f * std::numeric_limits<float>::epsilon() * extent;
+        const float extent =
+            std::max({std::abs(local.x), std::abs(local.y), std::abs(local.z), offset_floor_});
+        return 32.0f * std::numeric_limits<float>::epsilon() * extent;
     }
 
     RTCRay& ray(std::size_t i) { return settings_.obscurance ? hits_[i].ray : rays_[i]; }
@@ -131,11 +136,12 @@ class HemisphereTracer {
         glm::vec3 b;
         sampling::orthonormal_basis(n, t, b);
         const glm::vec3 local = es_.to_local(sp.position);
-        // Offset along the normal against self-intersection, and skip hits
-        // closer than the offset, which a surface through the point (at a
-        // crease) would otherwise give at t = 0 for every direction.
+        // Offset along the normal against self-intersection, and toward the
+        // eye, which moves a point on a crease off the other surface through
+        // it (that surface would otherwise block every ray at t = 0); the
+        // segment toward the eye is free, since the eye sees the point.
         const float offset = ray_offset(local);
-        const glm::vec3 origin = local + offset * n;
+        const glm::vec3 origin = local + offset * (n + sp.to_eye);
         std::size_t i = 0;
         for (int set = 0; set < 2; ++set) { // 0: cosine-distributed, 1: uniform
             for (int batch = 0; batch < settings_.batches; ++batch) {
@@ -157,7 +163,7 @@ class HemisphereTracer {
                     r.dir_x = w.x;
                     r.dir_y = w.y;
                     r.dir_z = w.z;
-                    r.tnear = offset;
+                    r.tnear = 0.0f;
                     r.tfar = ao_radius_;
                     r.time = 0.0f;
                     r.mask = ~0u;
@@ -241,6 +247,7 @@ class HemisphereTracer {
     const EmbreeScene& es_;
     const ReferenceSettings& settings_;
     float ao_radius_;
+    float offset_floor_;
     std::vector<RTCRay> rays_;
     std::vector<RTCRayHit> hits_;
     std::vector<std::array<std::uint32_t, 2>> sobol_; // unscrambled Sobol points

@@ -44,7 +44,8 @@ void alpha_mask_filter(const RTCFilterFunctionNArguments* args) {
 } // namespace
 
 EmbreeScene::EmbreeScene(const Scene& scene, int threads)
-    : source_(scene), frame_origin_(scene.bounds().center()) {
+    : source_(scene), frame_origin_(scene.bounds().center()),
+      max_extent_(scene.bounds().max_extent()) {
     const std::string config = threads > 0 ? "threads=" + std::to_string(threads) : "";
     device_ = rtcNewDevice(config.c_str());
     if (!device_) {

@@ -24,11 +24,13 @@ class EmbreeScene {
     const Scene& scene() const { return source_; }
     // World position of the local frame's origin.
     const glm::dvec3& frame_origin() const { return frame_origin_; }
+    double max_extent() const { return max_extent_; } // of the scene's bounding box
     glm::vec3 to_local(const glm::dvec3& world) const { return glm::vec3(world - frame_origin_); }
 
   private:
     const Scene& source_;
     glm::dvec3 frame_origin_;
+    double max_extent_;
     RTCDevice device_ = nullptr;
     RTCScene scene_ = nullptr;
     std::string last_error_;

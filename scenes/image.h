@@ -39,8 +39,10 @@ ImageChannels read_exr(const std::filesystem::path& path);
 namespace ssao {
 
 // Writes a linear grey image in [0, 1] as an 8-bit sRGB-encoded PNG (values
-// are clamped; NaN is written as 0), through a temporary name.
+// are clamped; NaN is written as 0), through a temporary name. With a
+// coverage mask, background (mask 0) is transparent, so that it cannot be
+// mistaken for AO = 1.
 void write_png_grey(const std::filesystem::path& path, const std::vector<float>& linear, int width,
-                    int height);
+                    int height, const std::vector<float>* coverage = nullptr);
 
 } // namespace ssao

@@ -23,13 +23,17 @@ std::uint8_t srgb_byte(float linear) {
 } // namespace
 
 void write_png_grey(const std::filesystem::path& path, const std::vector<float>& linear, int width,
-                    int height) {
-    std::vector<std::uint8_t> bytes(linear.size());
+                    int height, const std::vector<float>* coverage) {
+    const int channels = coverage ? 2 : 1;
+    std::vector<std::uint8_t> bytes(linear.size() * channels);
     for (std::size_t i = 0; i < linear.size(); ++i) {
-        bytes[i] = srgb_byte(linear[i]);
+        bytes[i * channels] = srgb_byte(linear[i]);
+        if (coverage) {
+            bytes[i * channels + 1] = (*coverage)[i] > 0 ? 255 : 0;
+        }
     }
     write_atomically(path, [&](const std::filesystem::path& tmp) {
-        if (!stbi_write_png(tmp.c_str(), width, height, 1, bytes.data(), width)) {
+        if (!stbi_write_png(tmp.c_str(), width, height, channels, bytes.data(), width * channels)) {
             throw std::runtime_error(path.string() + ": cannot write PNG");
         }
     });

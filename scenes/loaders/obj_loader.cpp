@@ -2,6 +2,9 @@
 // Materials give Kd as base colour and map_d as alpha mask (its alpha channel
 // where it has one, else its luminance; cutoff 0.5). Other maps are ignored:
 // AO needs none of them.
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <unordered_map>
 
 #include <stb_image.h>
@@ -118,10 +121,33 @@ class ObjBuilder {
     std::unordered_map<IndexKey, std::uint32_t, IndexKeyHash> map_;
 };
 
+// tinyobjloader reads "nan" and "inf" as 0 without a word, so the vertex
+// lines are checked here first: every coordinate must be a finite number.
+void check_vertex_lines(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    std::string line;
+    for (std::size_t number = 1; std::getline(in, line); ++number) {
+        if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) {
+            continue;
+        }
+        const char* p = line.c_str() + 2;
+        for (int axis = 0; axis < 3; ++axis) {
+            char* end = nullptr;
+            const double value = std::strtod(p, &end);
+            if (end == p || !std::isfinite(value)) {
+                throw InputError(path.string() + ":" + std::to_string(number) +
+                                 ": vertex has a missing or non-finite coordinate: '" + line + "'");
+            }
+            p = end;
+        }
+    }
+}
+
 } // namespace
 
 Scene load_obj(const std::filesystem::path& path) {
     const std::string source = path.string();
+    check_vertex_lines(path);
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;

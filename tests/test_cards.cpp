@@ -1,0 +1,114 @@
+#include <gtest/gtest.h>
+
+#include "builtin/builtin_scenes.h"
+#include "error.h"
+#include "scene_library.h"
+#include "test_util.h"
+
+namespace ssao {
+namespace {
+
+using nlohmann::json;
+
+json valid_card() {
+    return json::parse(R"({"name": "sphere-on-plane", "builtin": "sphere-on-plane",
+      "ao_radius": 1.0, "resolution": [64, 32],
+      "views": [{"eye": [0, 2, 5], "target": [0, 0, 0], "up": [0, 1, 0],
+                 "fov_y_deg": 60, "near": 0.05, "far": 100}],
+      "light": {"direction": [-0.3, -1, -0.2], "color": [3, 3, 3]}})");
+}
+
+void expect_field_error(const json& card, const std::string& field) {
+    try {
+        parse_scene_card(card, "card.json", ".");
+        FAIL() << "accepted " << card.dump();
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("card.json"), std::string::npos) << what;
+        EXPECT_NE(what.find("'" + field + "'"), std::string::npos) << what;
+    }
+}
+
+TEST(SceneCard, ParsesTheDocumentedExample) {
+    const SceneCard c = parse_scene_card(valid_card(), "card.json", ".");
+    EXPECT_EQ(c.name, "sphere-on-plane");
+    EXPECT_EQ(c.resolution, glm::ivec2(64, 32));
+    ASSERT_EQ(c.views.size(), 1u);
+    EXPECT_EQ(c.views[0].name, "0");
+    EXPECT_DOUBLE_EQ(c.views[0].eye.z, 5.0);
+    EXPECT_NEAR(glm::length(c.light.direction), 1.0f, 1e-6f);
+}
+
+TEST(SceneCard, ModelIsRelativeToTheCard) {
+    json j = valid_card();
+    j.erase("builtin");
+    j["model"] = "models/x.glb";
+    const SceneCard c = parse_scene_card(j, "card.json", "cards");
+    EXPECT_EQ(c.model->string(), "cards/models/x.glb");
+}
+
+TEST(SceneCard, UnknownFieldsAndWrongTypesNameTheField) {
+    json j = valid_card();
+    j["radius"] = 1;
+    expect_field_error(j, "radius");
+    j = valid_card();
+    j["views"][0]["fov"] = 60;
+    expect_field_error(j, "views[0].fov");
+    j = valid_card();
+    j["ao_radius"] = "big";
+    expect_field_error(j, "ao_radius");
+    j = valid_card();
+    j["ao_radius"] = 0;
+    expect_field_error(j, "ao_radius");
+    j = valid_card();
+    j["ao_radius"] = -1;
+    expect_field_error(j, "ao_radius");
+    j = valid_card();
+    j["resolution"] = {64};
+    expect_field_error(j, "resolution");
+    j = valid_card();
+    j["views"][0]["eye"] = {0, 1};
+    expect_field_error(j, "views[0].eye");
+    j = valid_card();
+    j["views"][0]["far"] = 0.01;
+    expect_field_error(j, "views[0].far");
+    j = valid_card();
+    j["light"]["color"] = {1, -1, 1};
+    expect_field_error(j, "light.color");
+    j = valid_card();
+    j.erase("views");
+    expect_field_error(j, "views");
+    j = valid_card();
+    j["model"] = "x.glb"; // both model and builtin
+    expect_field_error(j, "model");
+}
+
+TEST(SceneCard, FileErrorsNameTheFile) {
+    test::TempDir dir;
+    test::write_text(dir / "bad.json", "{\"name\": ");
+    EXPECT_THROW(read_scene_card(dir / "bad.json"), InputError);
+    EXPECT_THROW(read_scene_card(dir / "absent.json"), InputError);
+    EXPECT_THROW(resolve_scene_card("no-such-scene", dir.path()), InputError);
+}
+
+TEST(SceneCard, EveryBuiltinSceneLoadsThroughItsCard) {
+    for (const BuiltinScene& b : builtin_scenes()) {
+        const Scene s = load_scene(resolve_scene_card(b.name, "."));
+        EXPECT_EQ(s.name, b.name);
+        EXPECT_GT(s.triangles.size(), 0u);
+        EXPECT_EQ(s.stats.dropped_degenerate, 0u) << b.name;
+        EXPECT_FALSE(s.views.empty());
+    }
+}
+
+TEST(SceneCard, TransformScalesAndTranslatesTheModel) {
+    json j = valid_card();
+    j["transform"] = {{"scale", 2.0}, {"translate", {1e5, 0, 0}}};
+    const Scene s = load_scene(parse_scene_card(j, "card.json", "."));
+    const Bounds b = s.bounds();
+    EXPECT_NEAR(b.center().x, 1e5, 1e-6);
+    EXPECT_NEAR(b.max.y, 4.0, 1e-9); // the unit sphere's top, at y = 2, scaled
+}
+
+} // namespace
+} // namespace ssao

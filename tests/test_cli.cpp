@@ -1,0 +1,119 @@
+// The command line: exit codes, clear errors, no output left behind, cache.
+#include <array>
+#include <cstdio>
+#include <sys/wait.h>
+
+#include "test_util.h"
+
+namespace ssao {
+namespace {
+
+using test::TempDir;
+using test::write_text;
+
+struct CommandResult {
+    int exit_code;
+    std::string output; // stdout and stderr
+};
+
+CommandResult ssaobench(const std::string& args) {
+    const std::string cmd = std::string(SSAOBENCH_BINARY) + " " + args + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    CommandResult r{-1, ""};
+    std::array<char, 512> buf{};
+    while (pipe && std::fgets(buf.data(), buf.size(), pipe)) {
+        r.output += buf.data();
+    }
+    const int status = pipe ? pclose(pipe) : -1;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+const char* kSmall = " --width 16 --height 16 --rays 16 --batches 8 --no-cache";
+
+void expect_bad_input(const TempDir& dir, const std::string& args, const std::string& fragment) {
+    const std::filesystem::path out = dir / "out.exr";
+    const CommandResult r = ssaobench("reference " + args + kSmall + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+        EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << entry.path();
+    }
+}
+
+TEST(Cli, HelpOnEveryCommand) {
+    for (const char* cmd : {"--help", "scenes --help", "reference --help"}) {
+        const CommandResult r = ssaobench(cmd);
+        EXPECT_EQ(r.exit_code, 0) << cmd;
+        EXPECT_NE(r.output.find("Usage"), std::string::npos) << cmd;
+    }
+    EXPECT_EQ(ssaobench("no-such-command").exit_code, 2);
+    EXPECT_EQ(ssaobench("reference").exit_code, 2); // --scene and --out are required
+}
+
+TEST(Cli, ScenesListsBuiltinsWithTriangleCounts) {
+    const CommandResult r = ssaobench("scenes");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.output.find("sphere-on-plane"), std::string::npos);
+    EXPECT_NE(r.output.find("20482"), std::string::npos); // 20480 sphere + 2 plane triangles
+}
+
+TEST(Cli, BadInputIsAClearErrorWithExitCodeTwo) {
+    TempDir dir;
+    expect_bad_input(dir, "--scene " + (dir / "absent.json").string(), "absent.json");
+    write_text(dir / "malformed.json", "{\"name\": \"x\", ");
+    expect_bad_input(dir, "--scene " + (dir / "malformed.json").string(), "not valid JSON");
+    write_text(dir / "unknown.json",
+               R"({"name": "u", "builtin": "plane", "ao_radius": 1, "colour": 1,
+        "views": [{"eye": [0, 3, 6], "target": [0, 0, 0], "fov_y_deg": 60, "near": 0.05, "far": 100}]})");
+    expect_bad_input(dir, "--scene " + (dir / "unknown.json").string(), "colour");
+    write_text(dir / "nan.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n");
+    write_text(dir / "nan.json", R"({"name": "n", "model": "nan.obj", "ao_radius": 1,
+        "views": [{"eye": [0, 3, 6], "target": [0, 0, 0], "fov_y_deg": 60, "near": 0.05, "far": 100}]})");
+    expect_bad_input(dir, "--scene " + (dir / "nan.json").string(), "nan.obj");
+    write_text(dir / "missing-model.json", R"({"name": "m", "model": "gone.glb", "ao_radius": 1,
+        "views": [{"eye": [0, 3, 6], "target": [0, 0, 0], "fov_y_deg": 60, "near": 0.05, "far": 100}]})");
+    expect_bad_input(dir, "--scene " + (dir / "missing-model.json").string(), "gone.glb");
+    expect_bad_input(dir, "--scene plane --radius 0", "radius");
+    expect_bad_input(dir, "--scene plane --radius -1", "radius");
+    expect_bad_input(dir, "--scene plane --rays 0", "rays");
+    expect_bad_input(dir, "--scene plane --view 7", "view");
+    expect_bad_input(dir, "--scene no-such-scene", "unknown scene");
+}
+
+TEST(Cli, ReferenceWritesExrAndPreviewAndCacheHitReturnsTheSameFile) {
+    TempDir dir;
+    const std::string common = "reference --scene corner --width 24 --height 16 --rays 16 "
+                               "--batches 8 --cache " +
+                               (dir / "cache").string();
+    const CommandResult first = ssaobench(common + " --out " + (dir / "a.exr").string());
+    ASSERT_EQ(first.exit_code, 0) << first.output;
+    EXPECT_TRUE(std::filesystem::exists(dir / "a.png"));
+    const CommandResult second = ssaobench(common + " --out " + (dir / "b.exr").string());
+    ASSERT_EQ(second.exit_code, 0) << second.output;
+    EXPECT_NE(second.output.find("cache hit"), std::string::npos) << second.output;
+    std::ifstream a(dir / "a.exr", std::ios::binary);
+    std::ifstream b(dir / "b.exr", std::ios::binary);
+    const std::string bytes_a((std::istreambuf_iterator<char>(a)), {});
+    const std::string bytes_b((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_FALSE(bytes_a.empty());
+    EXPECT_EQ(bytes_a, bytes_b);
+    const ImageChannels img = read_exr(dir / "a.exr");
+    EXPECT_EQ(img.width, 24);
+    EXPECT_EQ(img.height, 16);
+    for (const char* ch :
+         {"AO", "AO_se", "AO_uniform", "AO_uniform_se", "depth", "mask", "Ng.X", "Ns.Y", "P.Z"}) {
+        EXPECT_TRUE(img.channels.count(ch)) << ch;
+    }
+    for (const char* attr : {"embree.version", "cpu.model", "cpu.isa", "reference.rays",
+                             "reference.seed", "scene.card"}) {
+        EXPECT_TRUE(img.attributes.count(attr)) << attr;
+    }
+    // A different seed is a different cache entry.
+    const CommandResult third = ssaobench(common + " --seed 3 --out " + (dir / "c.exr").string());
+    EXPECT_EQ(third.output.find("cache hit"), std::string::npos) << third.output;
+}
+
+} // namespace
+} // namespace ssao

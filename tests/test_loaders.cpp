@@ -1,0 +1,163 @@
+#include <cmath>
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "error.h"
+#include "loaders/model_loader.h"
+#include "test_util.h"
+
+namespace ssao {
+namespace {
+
+using test::TempDir;
+using test::write_text;
+
+const char* kQuadObj = R"(mtllib quad.mtl
+v 0 0 0
+v 1 0 0
+v 1 0 -1
+v 0 0 -1
+usemtl red
+f 1 2 3 4
+)";
+
+TEST(ObjLoader, TriangulatesQuadsComputesNormalsAndReadsMaterials) {
+    TempDir dir;
+    write_text(dir / "quad.obj", kQuadObj);
+    write_text(dir / "quad.mtl", "newmtl red\nKd 0.9 0.1 0.1\n");
+    const Scene s = load_model(dir / "quad.obj");
+    ASSERT_EQ(s.triangles.size(), 2u);
+    EXPECT_EQ(s.stats.computed_normals, 4u);
+    for (const glm::vec3& n : s.normals) {
+        EXPECT_NEAR(n.y, 1.0f, 1e-6f);
+    }
+    EXPECT_FLOAT_EQ(s.materials[s.triangle_materials[0]].base_color.x, 0.9f);
+}
+
+TEST(ObjLoader, DropsAndCountsDegenerateTriangles) {
+    TempDir dir;
+    write_text(dir / "d.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 1 2 4\nf 1 1 3\n");
+    const Scene s = load_model(dir / "d.obj");
+    EXPECT_EQ(s.triangles.size(), 1u);
+    EXPECT_EQ(s.stats.dropped_degenerate, 2u);
+}
+
+void expect_input_error(const std::filesystem::path& path, const std::string& fragment) {
+    try {
+        load_model(path);
+        FAIL() << "no error for " << path;
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(path.string()), std::string::npos) << what;
+        EXPECT_NE(what.find(fragment), std::string::npos) << what;
+    }
+}
+
+TEST(ObjLoader, BadInputNamesTheFileAndTheProblem) {
+    TempDir dir;
+    write_text(dir / "nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+    expect_input_error(dir / "nan.obj", "non-finite");
+    write_text(dir / "inf.obj", "v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n");
+    expect_input_error(dir / "inf.obj", "non-finite");
+    write_text(dir / "short.obj", "v 0 0 0\nv 1 0\nv 0 1 0\nf 1 2 3\n");
+    expect_input_error(dir / "short.obj", "short.obj:2");
+    write_text(dir / "range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+    expect_input_error(dir / "range.obj", "vertex 9");
+    write_text(dir / "empty.obj", "this is not an obj file\n");
+    expect_input_error(dir / "empty.obj", "no usable triangles");
+    expect_input_error(dir / "missing.obj", "no such");
+    write_text(dir / "model.ply", "ply\n");
+    expect_input_error(dir / "model.ply", "unknown model format");
+}
+
+TEST(ObjLoader, AlphaMaskFromMapD) {
+    TempDir dir;
+    // A 2x1 grey PGM is not readable by stb; use a tiny binary PPM-free path:
+    // write a 2x2 8-bit greyscale PNG through our PNG writer (sRGB of 0 and 1
+    // are exact), left column transparent.
+    write_png_grey(dir / "mask.png", {0.0f, 1.0f, 0.0f, 1.0f}, 2, 2);
+    write_text(dir / "leaf.mtl", "newmtl leaf\nKd 0.2 0.6 0.2\nmap_d mask.png\n");
+    write_text(dir / "leaf.obj",
+               "mtllib leaf.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+               "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl leaf\nf 1/1 2/2 3/3 4/4\n");
+    const Scene s = load_model(dir / "leaf.obj");
+    ASSERT_TRUE(s.has_alpha_masks());
+    const AlphaMask& m = *s.materials[s.triangle_materials[0]].alpha_mask;
+    EXPECT_FALSE(m.opaque_at({0.25f, 0.5f}));
+    EXPECT_TRUE(m.opaque_at({0.75f, 0.5f}));
+    EXPECT_EQ(s.uvs.size(), s.positions.size());
+
+    write_text(dir / "nomask.mtl", "newmtl leaf\nmap_d absent.png\n");
+    write_text(dir / "nomask.obj",
+               "mtllib nomask.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl leaf\nf 1 2 3\n");
+    EXPECT_THROW(load_model(dir / "nomask.obj"), InputError);
+}
+
+// A glTF file with one triangle (or what `positions` and `indices` say),
+// buffer embedded as base64.
+std::string base64(const std::vector<unsigned char>& bytes) {
+    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        const std::uint32_t b = (bytes[i] << 16) |
+                                ((i + 1 < bytes.size() ? bytes[i + 1] : 0) << 8) |
+                                (i + 2 < bytes.size() ? bytes[i + 2] : 0);
+        out += table[(b >> 18) & 63];
+        out += table[(b >> 12) & 63];
+        out += i + 1 < bytes.size() ? table[(b >> 6) & 63] : '=';
+        out += i + 2 < bytes.size() ? table[b & 63] : '=';
+    }
+    return out;
+}
+
+std::string gltf(const std::vector<float>& positions, const std::vector<std::uint32_t>& indices,
+                 const std::string& node_extra = "") {
+    std::vector<unsigned char> bytes(positions.size() * 4 + indices.size() * 4);
+    std::memcpy(bytes.data(), positions.data(), positions.size() * 4);
+    std::memcpy(bytes.data() + positions.size() * 4, indices.data(), indices.size() * 4);
+    const std::size_t pos_bytes = positions.size() * 4;
+    return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+      "nodes": [{"mesh": 0)" +
+           node_extra + R"(}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
+      "materials": [{"name": "m", "pbrMetallicRoughness": {"baseColorFactor": [0.2, 0.4, 0.6, 1]}}],
+      "buffers": [{"byteLength": )" +
+           std::to_string(bytes.size()) + R"(, "uri": "data:application/octet-stream;base64,)" +
+           base64(bytes) + R"("}],
+      "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": )" +
+           std::to_string(pos_bytes) + R"(}, {"buffer": 0, "byteOffset": )" +
+           std::to_string(pos_bytes) + R"(, "byteLength": )" + std::to_string(indices.size() * 4) +
+           R"(}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "count": )" +
+           std::to_string(positions.size() / 3) + R"(, "type": "VEC3"},
+                    {"bufferView": 1, "componentType": 5125, "count": )" +
+           std::to_string(indices.size()) + R"(, "type": "SCALAR"}]})";
+}
+
+TEST(GltfLoader, ReadsGeometryMaterialsAndNodeTransforms) {
+    TempDir dir;
+    write_text(dir / "tri.gltf",
+               gltf({0, 0, 0, 1, 0, 0, 0, 0, -1}, {0, 1, 2}, R"(, "translation": [0, 2, 0])"));
+    const Scene s = load_model(dir / "tri.gltf");
+    ASSERT_EQ(s.triangles.size(), 1u);
+    EXPECT_DOUBLE_EQ(s.positions[1].y, 2.0);
+    EXPECT_NEAR(s.normals[0].y, 1.0f, 1e-6f); // computed: the file has none
+    EXPECT_FLOAT_EQ(s.materials[s.triangle_materials[0]].base_color.z, 0.6f);
+}
+
+TEST(GltfLoader, BadInputNamesTheFileAndTheProblem) {
+    TempDir dir;
+    write_text(dir / "range.gltf", gltf({0, 0, 0, 1, 0, 0, 0, 0, -1}, {0, 1, 7}));
+    expect_input_error(dir / "range.gltf", "out of range");
+    write_text(dir / "nan.gltf", gltf({0, 0, 0, std::nanf(""), 0, 0, 0, 0, -1}, {0, 1, 2}));
+    expect_input_error(dir / "nan.gltf", "non-finite");
+    write_text(dir / "broken.gltf", "{\"asset\": ");
+    expect_input_error(dir / "broken.gltf", "not a valid glTF");
+    write_text(dir / "broken.glb", "glTF garbage");
+    expect_input_error(dir / "broken.glb", "not a valid glTF");
+    expect_input_error(dir / "absent.glb", "no such");
+}
+
+} // namespace
+} // namespace ssao

@@ -1,0 +1,63 @@
+// The real scenes of ../shared/scenes, when present: every model loads with
+// the triangle count its README gives, and every project card loads.
+#include "error.h"
+#include "loaders/model_loader.h"
+#include "scene_library.h"
+#include "test_util.h"
+
+namespace ssao {
+namespace {
+
+const std::filesystem::path kShared = SSAOBENCH_SHARED_DIR;
+
+struct SharedModel {
+    const char* file;
+    std::size_t triangles; // as listed in shared/scenes/README.md
+};
+
+class SharedScenes : public ::testing::TestWithParam<SharedModel> {};
+
+TEST_P(SharedScenes, LoadsWithTheListedTriangleCount) {
+    const std::filesystem::path path = kShared / "scenes" / GetParam().file;
+    if (!std::filesystem::exists(path)) {
+        GTEST_SKIP() << "shared scene not present: " << path;
+    }
+    const Scene s = load_model(path);
+    // Zero-area triangles (the living room has some) are dropped and counted.
+    EXPECT_EQ(s.triangles.size() + s.stats.dropped_degenerate, GetParam().triangles);
+    EXPECT_EQ(s.normals.size(), s.positions.size());
+    for (const glm::vec3& n : s.normals) {
+        ASSERT_NEAR(glm::length(n), 1.0f, 1e-4f);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, SharedScenes,
+                         ::testing::Values(SharedModel{"sibenik/sibenik.obj", 75284},
+                                           SharedModel{"sponza-dabrovic/sponza.obj", 66450},
+                                           SharedModel{"cornell-box/CornellBox-Original.obj", 36},
+                                           SharedModel{"bunny/bunny.glb", 69451},
+                                           SharedModel{"dragon/dragon.glb", 100002},
+                                           SharedModel{"buddha/buddha.obj", 100000},
+                                           SharedModel{"lucy/lucy.glb", 33446},
+                                           SharedModel{"living-room/living-room.glb", 143163}));
+
+TEST(SharedScenes, EveryProjectCardLoads) {
+    if (!std::filesystem::exists(kShared / "scenes")) {
+        GTEST_SKIP() << "shared scenes not present: " << kShared / "scenes";
+    }
+    const auto cards = list_cards(default_cards_dir());
+    EXPECT_GE(cards.size(), 8u);
+    for (const auto& card_path : cards) {
+        const SceneCard card = read_scene_card(card_path);
+        if (card.model && !std::filesystem::exists(*card.model)) {
+            ADD_FAILURE() << card_path << ": model missing: " << *card.model;
+            continue;
+        }
+        const Scene s = load_scene(card);
+        EXPECT_FALSE(s.views.empty()) << card_path;
+        EXPECT_GT(s.triangles.size(), 0u) << card_path;
+    }
+}
+
+} // namespace
+} // namespace ssao

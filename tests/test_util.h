@@ -1,0 +1,60 @@
+// Helpers shared by the tests: temporary folders, small scenes, and running
+// the reference on them.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "ao_reference.h"
+#include "builtin/mesh_builder.h"
+
+namespace ssao::test {
+
+// A fresh folder under the system's temporary folder, removed afterwards.
+class TempDir {
+  public:
+    TempDir() {
+        std::random_device rd;
+        path_ = std::filesystem::temp_directory_path() /
+                ("ssaobench-test-" + std::to_string(rd()) + std::to_string(rd()));
+        std::filesystem::create_directories(path_);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path_, ec);
+    }
+    const std::filesystem::path& path() const { return path_; }
+    std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+  private:
+    std::filesystem::path path_;
+};
+
+inline void write_text(const std::filesystem::path& path, const std::string& text) {
+    std::ofstream(path) << text;
+}
+
+inline ImageChannels render(const Scene& scene, const View& view, ReferenceSettings s,
+                            int threads = 0) {
+    const EmbreeScene embree(scene, threads);
+    ReferenceStats stats;
+    return render_reference(embree, view, s, stats);
+}
+
+inline View look_down(double height, double fov_deg = 60) {
+    View v;
+    v.name = "down";
+    v.eye = {0, height, 0};
+    v.target = {0, 0, 0};
+    v.up = {0, 0, -1};
+    v.fov_y_deg = fov_deg;
+    v.near = 0.01;
+    v.far = 100;
+    return v;
+}
+
+} // namespace ssao::test
