@@ -115,10 +115,62 @@ void copy_file_atomically(const std::filesystem::path& from, const std::filesyst
     });
 }
 
-std::filesystem::path preview_path(const std::filesystem::path& out) {
-    std::filesystem::path png = out;
-    return png.replace_extension(".png");
-}
+// One scene, several views: the scene is loaded and its BVH built once.
+class ReferenceJob {
+  public:
+    ReferenceJob(const ReferenceOptions& o, const SceneCard& card, const Scene& scene,
+                 const ReferenceSettings& s)
+        : o_(o), card_(card), scene_(scene), settings_(s) {}
+
+    void run(const View& view, const std::filesystem::path& out) {
+        const std::string key = reference_cache_key(scene_, view, settings_);
+        const std::filesystem::path cached = reference_cache_path(o_.cache_dir, scene_, view, key);
+        if (!o_.no_cache && std::filesystem::exists(cached)) {
+            const ImageChannels image = read_exr(cached); // a damaged entry is an error, not a hit
+            copy_file_atomically(cached, out);
+            write_preview(image, out);
+            std::cout << "reference " << scene_.name << " view " << view.name << ": cache hit "
+                      << cached.string() << "\nwrote " << out.string() << "\n";
+            return;
+        }
+        if (!embree_) {
+            embree_ = std::make_unique<EmbreeScene>(scene_, o_.threads);
+        }
+        ReferenceStats stats;
+        ProgressBar bar("reference " + scene_.name + " view " + view.name);
+        ImageChannels image =
+            render_reference(*embree_, view, settings_, stats, [&](double f) { bar.update(f); });
+        bar.finish();
+        annotate(image, card_, scene_, view, settings_, stats, o_.threads, key);
+        if (!o_.no_cache) {
+            std::filesystem::create_directories(cached.parent_path());
+            write_exr(image, cached);
+            copy_file_atomically(cached, out);
+        } else {
+            write_exr(image, out);
+        }
+        write_preview(image, out);
+        std::printf("reference %s view %s: %zu triangles, %dx%d, %d rays/pixel/definition, "
+                    "%.2f s, %.1f M rays/s, mean AO %.4f, mean AO_uniform %.4f\nwrote %s\n",
+                    scene_.name.c_str(), view.name.c_str(), scene_.triangles.size(),
+                    settings_.width, settings_.height, settings_.rays, stats.seconds,
+                    stats.rays_per_second() / 1e6, covered_mean(image, "AO"),
+                    covered_mean(image, "AO_uniform"), out.string().c_str());
+    }
+
+  private:
+    static void write_preview(const ImageChannels& image, const std::filesystem::path& out) {
+        std::filesystem::path png = out;
+        write_png_grey(png.replace_extension(".png"), image.channel("AO"), image.width,
+                       image.height, &image.channel("mask"));
+    }
+
+    const ReferenceOptions& o_;
+    const SceneCard& card_;
+    const Scene& scene_;
+    ReferenceSettings settings_;
+    std::unique_ptr<EmbreeScene> embree_;
+};
 
 void run_reference(const ReferenceOptions& o) {
     const std::filesystem::path out(o.out);
@@ -136,44 +188,19 @@ void run_reference(const ReferenceOptions& o) {
     s.obscurance = o.obscurance;
     validate(s); // before the (possibly slow) load
     const Scene scene = load_scene(card);
-    const View& view = select_view(scene, o.view);
-    const std::string key = reference_cache_key(scene, view, s);
-    const std::filesystem::path cached = reference_cache_path(o.cache_dir, scene, view, key);
-    if (!o.no_cache && std::filesystem::exists(cached)) {
-        const ImageChannels image = read_exr(cached); // a damaged entry is an error, not a hit
-        copy_file_atomically(cached, out);
-        write_png_grey(preview_path(out), image.channel("AO"), image.width, image.height,
-                       &image.channel("mask"));
-        std::cout << "reference " << scene.name << " view " << view.name << ": cache hit "
-                  << cached.string() << "\nwrote " << out.string() << "\n";
-        return;
-    }
     std::unique_ptr<tbb::global_control> limit;
     if (o.threads > 0) {
         limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                       o.threads);
     }
-    const EmbreeScene embree(scene, o.threads);
-    ReferenceStats stats;
-    ProgressBar bar("reference " + scene.name);
-    ImageChannels image =
-        render_reference(embree, view, s, stats, [&](double f) { bar.update(f); });
-    bar.finish();
-    annotate(image, card, scene, view, s, stats, o.threads, key);
-    if (!o.no_cache) {
-        std::filesystem::create_directories(cached.parent_path());
-        write_exr(image, cached);
-        copy_file_atomically(cached, out);
-    } else {
-        write_exr(image, out);
+    ReferenceJob job(o, card, scene, s);
+    if (o.view != "all") {
+        job.run(select_view(scene, o.view), out);
+        return;
     }
-    write_png_grey(preview_path(out), image.channel("AO"), image.width, image.height,
-                   &image.channel("mask"));
-    std::printf("reference %s view %s: %zu triangles, %dx%d, %d rays/pixel/definition, "
-                "%.2f s, %.1f M rays/s, mean AO %.4f, mean AO_uniform %.4f\nwrote %s\n",
-                scene.name.c_str(), view.name.c_str(), scene.triangles.size(), s.width, s.height,
-                s.rays, stats.seconds, stats.rays_per_second() / 1e6, covered_mean(image, "AO"),
-                covered_mean(image, "AO_uniform"), out.string().c_str());
+    for (const View& view : scene.views) {
+        job.run(view, out.parent_path() / (out.stem().string() + "-" + view.name + ".exr"));
+    }
 }
 
 } // namespace
@@ -183,7 +210,9 @@ Subcommand add_reference_command(CLI::App& app) {
     CLI::App* sub = app.add_subcommand(
         "reference", "Render the path-traced AO reference of one view (Embree, all cores)");
     sub->add_option("--scene", o->scene, "Built-in scene name, card name or card path")->required();
-    sub->add_option("--view", o->view, "View index or name")->capture_default_str();
+    sub->add_option("--view", o->view,
+                    "View index or name; 'all' writes every view, as OUT-<view>.exr")
+        ->capture_default_str();
     sub->add_option("--rays", o->rays, "AO rays per pixel, for each definition")
         ->capture_default_str();
     sub->add_option("--batches", o->batches,

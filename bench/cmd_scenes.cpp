@@ -39,8 +39,17 @@ Subcommand add_scenes_command(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("scenes", "List built-in scenes and scene cards with "
                                                  "their triangle counts");
     auto cards_dir = std::make_shared<std::string>(default_cards_dir().string());
+    auto names_only = std::make_shared<bool>(false);
     sub->add_option("--cards", *cards_dir, "Folder of scene cards")->capture_default_str();
-    return {sub, [cards_dir] {
+    sub->add_flag("--builtin-names", *names_only,
+                  "Print only the built-in scenes' names, one per line (for scripts)");
+    return {sub, [cards_dir, names_only] {
+                if (*names_only) {
+                    for (const BuiltinScene& b : builtin_scenes()) {
+                        std::cout << b.name << "\n";
+                    }
+                    return;
+                }
                 print_row("name", "kind", "triangles", "views", "radius", "description");
                 for (const BuiltinScene& b : builtin_scenes()) {
                     print_scene(resolve_scene_card(b.name, *cards_dir), "built-in");

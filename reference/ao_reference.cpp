@@ -97,10 +97,12 @@ class HemisphereTracer {
         : es_(es), settings_(s), ao_radius_(static_cast<float>(s.ao_radius_world)),
           offset_floor_(static_cast<float>(1e-3 * es.max_extent())),
           rays_(s.obscurance ? 0 : 2 * s.rays), hits_(s.obscurance ? 2 * s.rays : 0),
-          sobol_(s.rays) {
+          sobol1_reversed_(s.rays), dir_x_(s.rays), dir_y_(s.rays), dir_z_(s.rays),
+          batch_means_(static_cast<std::size_t>(s.batches) * kDefinitions) {
+        // Dimension 0 reversed is the index itself.
         for (int i = 0; i < s.rays; ++i) {
-            const auto index = static_cast<std::uint32_t>(i);
-            sobol_[i] = {sampling::sobol_dim0(index), sampling::sobol_dim1(index)};
+            sobol1_reversed_[i] =
+                sampling::reverse_bits(sampling::sobol_dim1(static_cast<std::uint32_t>(i)));
         }
         rtcInitIntersectContext(&ctx_);
         ctx_.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
@@ -148,33 +150,53 @@ class HemisphereTracer {
                 std::uint32_t seed[2];
                 scramble_seeds(settings_.seed, pixel, batch, set, seed);
                 const int count = batch_size(batch);
+                if (set == 0) {
+                    local_directions<true>(count, seed);
+                } else {
+                    local_directions<false>(count, seed);
+                }
                 for (int k = 0; k < count; ++k, ++i) {
-                    const float u0 =
-                        sampling::to_unit_float(sampling::nested_scramble(sobol_[k][0], seed[0]));
-                    const float u1 =
-                        sampling::to_unit_float(sampling::nested_scramble(sobol_[k][1], seed[1]));
-                    const glm::vec3 d = set == 0 ? sampling::cosine_hemisphere(u0, u1)
-                                                 : sampling::uniform_hemisphere(u0, u1);
-                    const glm::vec3 w = d.x * t + d.y * b + d.z * n;
-                    RTCRay& r = ray(i);
-                    r.org_x = origin.x;
-                    r.org_y = origin.y;
-                    r.org_z = origin.z;
-                    r.dir_x = w.x;
-                    r.dir_y = w.y;
-                    r.dir_z = w.z;
-                    r.tnear = 0.0f;
-                    r.tfar = ao_radius_;
-                    r.time = 0.0f;
-                    r.mask = ~0u;
-                    r.id = 0;
-                    r.flags = 0;
-                    if (settings_.obscurance) {
-                        hits_[i].hit.geomID = RTC_INVALID_GEOMETRY_ID;
-                    }
+                    init_ray(ray(i), origin, dir_x_[k] * t + dir_y_[k] * b + dir_z_[k] * n);
                 }
             }
         }
+        if (settings_.obscurance) {
+            for (RTCRayHit& h : hits_) {
+                h.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+            }
+        }
+    }
+
+    // One batch's scrambled Sobol points as directions in the local frame,
+    // in a loop of its own over separate arrays, so that it vectorizes.
+    template <bool Cosine> void local_directions(int count, const std::uint32_t seed[2]) {
+        float* __restrict dx = dir_x_.data();
+        float* __restrict dy = dir_y_.data();
+        float* __restrict dz = dir_z_.data();
+        const std::uint32_t* __restrict sobol1 = sobol1_reversed_.data();
+        const std::uint32_t seed0 = seed[0];
+        const std::uint32_t seed1 = seed[1];
+        for (int k = 0; k < count; ++k) {
+            const std::uint32_t a =
+                sampling::nested_scramble_reversed(static_cast<std::uint32_t>(k), seed0);
+            const std::uint32_t turn = sampling::nested_scramble_reversed(sobol1[k], seed1);
+            sampling::hemisphere_direction<Cosine>(a, turn, dx[k], dy[k], dz[k]);
+        }
+    }
+
+    void init_ray(RTCRay& r, const glm::vec3& origin, const glm::vec3& w) const {
+        r.org_x = origin.x;
+        r.org_y = origin.y;
+        r.org_z = origin.z;
+        r.dir_x = w.x;
+        r.dir_y = w.y;
+        r.dir_z = w.z;
+        r.tnear = 0.0f;
+        r.tfar = ao_radius_;
+        r.time = 0.0f;
+        r.mask = ~0u;
+        r.id = 0;
+        r.flags = 0;
     }
 
     int batch_size(int batch) const {
@@ -182,52 +204,55 @@ class HemisphereTracer {
         return base + (batch < settings_.rays % settings_.batches ? 1 : 0);
     }
 
-    // Per ray: visibility, and for obscurance the falloff of the closest hit.
-    void ray_values(std::size_t i, double& visible, double& unobscured) const {
-        if (settings_.obscurance) {
+    // Mean visibility and mean 1 - W(t), W = 1 - t^2/R^2, over rays
+    // [first, first + count) of a closest-hit stream.
+    void obscurance_means(std::size_t first, int count, double& visible, double& unobscured) const {
+        double visible_sum = 0;
+        double unobscured_sum = 0;
+        for (std::size_t i = first; i < first + static_cast<std::size_t>(count); ++i) {
             const RTCRayHit& h = hits_[i];
-            const bool hit = h.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-            const double tr = hit ? h.ray.tfar / settings_.ao_radius_world : 1.0;
-            visible = hit ? 0.0 : 1.0;
-            unobscured = hit ? tr * tr : 1.0; // 1 - W(t) with W = 1 - t^2/R^2
-        } else {
-            visible = rays_[i].tfar >= 0.0f ? 1.0 : 0.0; // occluded rays get tfar = -inf
-            unobscured = visible;
-        }
-    }
-
-    PixelAO accumulate() const {
-        PixelAO out;
-        const int batches = settings_.batches;
-        std::vector<double> mean(static_cast<std::size_t>(batches) * kDefinitions);
-        std::size_t i = 0;
-        for (int set = 0; set < 2; ++set) {
-            for (int batch = 0; batch < batches; ++batch) {
-                const int count = batch_size(batch);
-                double visible_sum = 0;
-                double unobscured_sum = 0;
-                for (int k = 0; k < count; ++k, ++i) {
-                    double visible;
-                    double unobscured;
-                    ray_values(i, visible, unobscured);
-                    visible_sum += visible;
-                    unobscured_sum += unobscured;
-                }
-                mean[static_cast<std::size_t>(batch) * kDefinitions + set] = visible_sum / count;
-                mean[static_cast<std::size_t>(batch) * kDefinitions + 2 + set] =
-                    unobscured_sum / count;
+            if (h.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+                visible_sum += 1.0;
+                unobscured_sum += 1.0;
+            } else {
+                const double tr = h.ray.tfar / settings_.ao_radius_world;
+                unobscured_sum += tr * tr;
             }
         }
+        visible = visible_sum / count;
+        unobscured = unobscured_sum / count;
+    }
+
+    // Per batch and definition, the batch means; then their combination.
+    PixelAO accumulate() {
+        std::size_t i = 0;
+        for (int set = 0; set < 2; ++set) {
+            for (int batch = 0; batch < settings_.batches; ++batch) {
+                const int count = batch_size(batch);
+                double* mean = &batch_means_[static_cast<std::size_t>(batch) * kDefinitions];
+                if (settings_.obscurance) {
+                    obscurance_means(i, count, mean[set], mean[2 + set]);
+                } else {
+                    int visible = 0; // occluded rays come back with tfar = -inf
+                    for (int k = 0; k < count; ++k) {
+                        visible += rays_[i + static_cast<std::size_t>(k)].tfar >= 0.0f;
+                    }
+                    mean[set] = mean[2 + set] = static_cast<double>(visible) / count;
+                }
+                i += static_cast<std::size_t>(count);
+            }
+        }
+        PixelAO out;
         for (int def = 0; def < kDefinitions; ++def) {
-            combine_batches(mean, def, out.estimate[def], out.std_error[def]);
+            combine_batches(def, out.estimate[def], out.std_error[def]);
         }
         return out;
     }
 
     // Estimate = ray-weighted mean of the batch means; standard error from
     // their spread (random-group method: B / (B - 1) sum w_b^2 (m_b - m)^2).
-    void combine_batches(const std::vector<double>& mean, int def, double& estimate,
-                         double& std_error) const {
+    void combine_batches(int def, double& estimate, double& std_error) const {
+        const std::vector<double>& mean = batch_means_;
         const int batches = settings_.batches;
         const double total = settings_.rays;
         estimate = 0;
@@ -250,7 +275,9 @@ class HemisphereTracer {
     float offset_floor_;
     std::vector<RTCRay> rays_;
     std::vector<RTCRayHit> hits_;
-    std::vector<std::array<std::uint32_t, 2>> sobol_; // unscrambled Sobol points
+    std::vector<std::uint32_t> sobol1_reversed_; // Sobol dimension 1, bit-reversed
+    std::vector<float> dir_x_, dir_y_, dir_z_;   // one batch, local frame
+    std::vector<double> batch_means_;            // batch * kDefinitions + definition
     RTCIntersectContext ctx_;
 };
 

@@ -18,12 +18,15 @@
 
 namespace ssao::sampling {
 
+// Shifts, multiplications and masks, bits first: written so that GCC does
+// not turn its last stages into a byte swap or a rotate, which SSE2 lacks, so
+// that loops over it vectorize.
 inline std::uint32_t reverse_bits(std::uint32_t x) {
-    x = __builtin_bswap32(x);
-    x = ((x & 0x0f0f0f0fu) << 4) | ((x >> 4) & 0x0f0f0f0fu);
-    x = ((x & 0x33333333u) << 2) | ((x >> 2) & 0x33333333u);
     x = ((x & 0x55555555u) << 1) | ((x >> 1) & 0x55555555u);
-    return x;
+    x = ((x & 0x33333333u) << 2) | ((x >> 2) & 0x33333333u);
+    x = ((x & 0x0f0f0f0fu) << 4) | ((x >> 4) & 0x0f0f0f0fu);
+    x = ((x & 0x00ff00ffu) * 256u) | ((x >> 8) & 0x00ff00ffu);
+    return ((x & 0xffffu) * 65536u) | (x >> 16);
 }
 
 // Sobol dimension 0 is the base-2 radical inverse of the index.
@@ -42,13 +45,13 @@ inline std::uint32_t sobol_dim1(std::uint32_t index) {
     return result;
 }
 
-// Nested scramble of a 32-bit fixed-point coordinate. Working on the
-// bit-reversed value, additions and multiplications by even constants only
-// carry information from lower to higher bits, i.e. from the coordinate's
-// leading digits to its trailing ones.
-inline std::uint32_t nested_scramble(std::uint32_t value, std::uint32_t seed) {
-    std::uint32_t x = reverse_bits(value);
-    x += seed;
+// Nested scramble of a 32-bit fixed-point coordinate, given bit-reversed
+// (leading digit in bit 0). Additions and multiplications by even constants
+// only carry information from lower to higher bits, i.e. from the
+// coordinate's leading digits to its trailing ones. Returns the scrambled
+// coordinate in the ordinary order.
+inline std::uint32_t nested_scramble_reversed(std::uint32_t reversed, std::uint32_t seed) {
+    std::uint32_t x = reversed + seed;
     x ^= x * 0xa3c59ac2u;
     x += seed >> 1 | 1u;
     x ^= x * 0x3e8b5d14u;
@@ -56,23 +59,70 @@ inline std::uint32_t nested_scramble(std::uint32_t value, std::uint32_t seed) {
     return reverse_bits(x);
 }
 
+inline std::uint32_t nested_scramble(std::uint32_t value, std::uint32_t seed) {
+    return nested_scramble_reversed(reverse_bits(value), seed);
+}
+
 // [0, 1) from the 24 leading bits, so that 1 is never reached in float.
 inline float to_unit_float(std::uint32_t x) {
     return static_cast<float>(x >> 8) * 0x1p-24f;
 }
 
-// Directions in the local frame whose +z is the surface normal.
-inline glm::vec3 cosine_hemisphere(float u0, float u1) {
-    const float r = std::sqrt(u0);
-    const float phi = 2.0f * static_cast<float>(M_PI) * u1;
-    return {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0f, 1.0f - u0))};
+// cos and sin of 2 pi u, u = turn / 2^32 in [0, 1): the quadrant from the
+// two leading bits, then Taylor polynomials on [0, pi/2) (truncation below
+// 6e-8). Integer and branch-free, so the direction loops vectorize; libm's
+// sincosf does not, and costs as much as the rest of a ray's set-up.
+inline void cos_sin_turn(std::uint32_t turn, float& c, float& s) {
+    const std::uint32_t quadrant = turn >> 30;
+    const float x = to_unit_float(turn << 2) * static_cast<float>(M_PI_2);
+    const float x2 = x * x;
+    const float sin_x =
+        x *
+        (1.0f + x2 * (-1.0f / 6 +
+                      x2 * (1.0f / 120 +
+                            x2 * (-1.0f / 5040 + x2 * (1.0f / 362880 + x2 * (-1.0f / 39916800))))));
+    const float cos_x =
+        1.0f +
+        x2 * (-0.5f +
+              x2 * (1.0f / 24 +
+                    x2 * (-1.0f / 720 +
+                          x2 * (1.0f / 40320 + x2 * (-1.0f / 3628800 + x2 * (1.0f / 479001600))))));
+    // Quadrants 0..3 turn (cos, sin) to (c, s), (-s, c), (-c, -s), (s, -c).
+    const bool swap = (quadrant & 1u) != 0;
+    const float c_base = swap ? sin_x : cos_x;
+    const float s_base = swap ? cos_x : sin_x;
+    c = (quadrant == 1u || quadrant == 2u) ? -c_base : c_base;
+    s = quadrant >= 2u ? -s_base : s_base;
 }
 
-inline glm::vec3 uniform_hemisphere(float u0, float u1) {
-    const float z = 1.0f - u0; // in (0, 1]
-    const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
-    const float phi = 2.0f * static_cast<float>(M_PI) * u1;
-    return {r * std::cos(phi), r * std::sin(phi), z};
+// A direction in the local frame whose +z is the surface normal, from two
+// 32-bit fixed-point coordinates (the second is the azimuth's turn):
+// cosine-distributed or uniform over the hemisphere. Scalars out rather than
+// a glm::vec3, which keeps the loops over it vectorizable.
+template <bool Cosine>
+inline void hemisphere_direction(std::uint32_t a, std::uint32_t turn, float& x, float& y,
+                                 float& z) {
+    const float u0 = to_unit_float(a); // in [0, 1)
+    const float height = Cosine ? std::sqrt(1.0f - u0) : 1.0f - u0;
+    const float r = Cosine ? std::sqrt(u0) : std::sqrt(std::max(0.0f, 1.0f - height * height));
+    float c;
+    float s;
+    cos_sin_turn(turn, c, s);
+    x = r * c;
+    y = r * s;
+    z = height;
+}
+
+inline glm::vec3 cosine_hemisphere(std::uint32_t a, std::uint32_t turn) {
+    glm::vec3 d;
+    hemisphere_direction<true>(a, turn, d.x, d.y, d.z);
+    return d;
+}
+
+inline glm::vec3 uniform_hemisphere(std::uint32_t a, std::uint32_t turn) {
+    glm::vec3 d;
+    hemisphere_direction<false>(a, turn, d.x, d.y, d.z);
+    return d;
 }
 
 // An orthonormal basis (t, b, n) around the unit vector n, continuous except

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -79,6 +81,34 @@ TEST(Sampler, OrthonormalBasis) {
         EXPECT_NEAR(glm::dot(t, b), 0, 1e-6);
         EXPECT_NEAR(glm::length(t), 1, 1e-6);
         EXPECT_NEAR(glm::length(b), 1, 1e-6);
+    }
+}
+
+} // namespace
+} // namespace ssao::sampling
+
+namespace ssao::sampling {
+namespace {
+
+TEST(Sampler, CosSinTurnMatchesLibm) {
+    double worst = 0;
+    for (std::uint32_t k = 0; k < (1u << 20); ++k) {
+        const std::uint32_t turn = k * 4099u + (k << 12);
+        float c;
+        float s;
+        cos_sin_turn(turn, c, s);
+        // The angle it represents: 26 leading bits (2 for the quadrant).
+        const double angle = 2 * M_PI * (static_cast<double>(turn >> 6) * 0x1p-26);
+        worst = std::max({worst, std::abs(c - std::cos(angle)), std::abs(s - std::sin(angle))});
+    }
+    EXPECT_LT(worst, 3e-7); // float rounding plus the polynomials' truncation (6e-8)
+}
+
+TEST(Sampler, ReverseBits) {
+    EXPECT_EQ(reverse_bits(1u), 0x80000000u);
+    EXPECT_EQ(reverse_bits(0x12345678u), 0x1e6a2c48u);
+    for (std::uint32_t x : {0u, 7u, 0xdeadbeefu, 0xffffffffu}) {
+        EXPECT_EQ(reverse_bits(reverse_bits(x)), x);
     }
 }
 

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Sets up and builds ssaobench, then runs the whole test suite (CTest with
+# GoogleTest). Tests that need ../shared skip with a message when it is absent.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+scripts/setup.sh
+ctest --test-dir build --output-on-failure -j "$(nproc 2>/dev/null || echo 2)"
