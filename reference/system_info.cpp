@@ -4,9 +4,7 @@
 
 #include <embree3/rtcore.h>
 
-#ifndef SSAOBENCH_GIT_DESCRIBE
-#define SSAOBENCH_GIT_DESCRIBE "unknown"
-#endif
+#include "version.h" // generated at build time
 
 namespace ssao {
 

@@ -7,6 +7,7 @@
 //
 // Scenes: a procedural 1M-triangle scene (49 spheres of 20480 triangles on a
 // plane), and the Sibenik card when ../shared is present.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <random>
@@ -141,24 +142,30 @@ void measure(const Scene& scene, int size, int rays, int repeats) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
     const View& view = scene.views.front();
     const std::vector<HitPoint> hits = hit_points(es, view, size);
-    double best_bare = 0;
-    double best_ref = 0;
+    // Interleaved, so that both see the same machine state; best and median.
+    std::vector<double> bare;
+    std::vector<double> ref;
     for (int r = 0; r < repeats; ++r) {
         std::uint64_t traced = 0;
         const double t =
             bare_loop(es, hits, 2 * rays, static_cast<float>(scene.ao_radius_world), traced);
-        best_bare = std::max(best_bare, traced / t);
+        bare.push_back(traced / t / 1e6);
         ReferenceSettings s;
         s.width = s.height = size;
         s.rays = rays;
         s.ao_radius_world = scene.ao_radius_world;
         ReferenceStats stats;
         render_reference(es, view, s, stats);
-        best_ref = std::max(best_ref, stats.rays_per_second());
+        ref.push_back(stats.rays_per_second() / 1e6);
     }
-    std::printf("%-14s %9zu %8.2f %10zu %12.1f %12.1f %7.1f%%\n", scene.name.c_str(),
-                scene.triangles.size(), build, hits.size(), best_bare / 1e6, best_ref / 1e6,
-                100 * best_ref / best_bare);
+    std::sort(bare.begin(), bare.end());
+    std::sort(ref.begin(), ref.end());
+    const double bare_median = bare[bare.size() / 2];
+    const double ref_median = ref[ref.size() / 2];
+    std::printf("%-14s %9zu %8.2f %8zu %9.1f %9.1f %9.1f %9.1f %7.1f%% %7.1f%%\n",
+                scene.name.c_str(), scene.triangles.size(), build, hits.size(), bare.back(),
+                bare_median, ref.back(), ref_median, 100 * ref.back() / bare.back(),
+                100 * ref_median / bare_median);
     std::fflush(stdout);
 }
 
@@ -170,7 +177,7 @@ int main(int argc, char** argv) {
                  "rtcOccluded1M loop, on a 1M-triangle scene and on Sibenik"};
     int size = 512;
     int rays = 256;
-    int repeats = 3;
+    int repeats = 5;
     std::string sibenik = "sibenik";
     app.add_option("--size", size, "Image width and height")->capture_default_str();
     app.add_option("--rays", rays, "Rays per pixel per definition")->capture_default_str();
@@ -183,8 +190,10 @@ int main(int argc, char** argv) {
                 size, size, rays, repeats, ssao::cpu_model().c_str(),
                 ssao::cpu_instruction_set().c_str(), ssao::embree_version().c_str(),
                 ssao::code_version().c_str());
-    std::printf("%-14s %9s %8s %10s %12s %12s %8s\n", "scene", "triangles", "build_s", "hit_px",
-                "bare_Mray/s", "ref_Mray/s", "ratio");
+    std::printf("# M rays/s of the bare loop and of the reference, best and median; ratio = "
+                "reference / bare\n");
+    std::printf("%-14s %9s %8s %8s %9s %9s %9s %9s %8s %8s\n", "scene", "triangles", "build_s",
+                "hit_px", "bare_best", "bare_med", "ref_best", "ref_med", "best", "median");
     ssao::measure(ssao::million_triangles(), size, rays, repeats);
     try {
         const ssao::Scene s =
