@@ -193,6 +193,9 @@ void run_reference(const ReferenceOptions& o) {
         limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                       o.threads);
     }
+    if (!out.parent_path().empty()) {
+        std::filesystem::create_directories(out.parent_path());
+    }
     ReferenceJob job(o, card, scene, s);
     if (o.view != "all") {
         job.run(select_view(scene, o.view), out);

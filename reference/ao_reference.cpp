@@ -68,9 +68,11 @@ bool primary_hit(const EmbreeScene& es, const Camera& cam, int x, int y, Surface
     out.depth = cam.view_depth(out.position);
     glm::dvec3 ng = glm::normalize(glm::cross(s.positions[tri.y] - s.positions[tri.x],
                                               s.positions[tri.z] - s.positions[tri.x]));
-    glm::vec3 ns = glm::normalize(static_cast<float>(1 - u - v) * s.normals[tri.x] +
-                                  static_cast<float>(u) * s.normals[tri.y] +
-                                  static_cast<float>(v) * s.normals[tri.z]);
+    const glm::vec3 ns_sum = static_cast<float>(1 - u - v) * s.normals[tri.x] +
+                             static_cast<float>(u) * s.normals[tri.y] +
+                             static_cast<float>(v) * s.normals[tri.z];
+    // Vertex normals can cancel inside a triangle: fall back to the face's.
+    glm::vec3 ns = glm::dot(ns_sum, ns_sum) > 1e-12f ? glm::normalize(ns_sum) : glm::vec3(ng);
     if (glm::dot(ng, dir) > 0) { // seen from behind: face both toward the viewer
         ng = -ng;
         ns = -ns;

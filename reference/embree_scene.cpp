@@ -85,17 +85,25 @@ EmbreeScene::EmbreeScene(const Scene& scene, int threads)
     rtcReleaseGeometry(geom);
     rtcCommitScene(scene_);
     if (!last_error_.empty()) {
-        throw std::runtime_error("Embree: " + last_error_);
+        const std::string message = "Embree: " + last_error_;
+        release();
+        throw std::runtime_error(message);
+    }
+}
+
+void EmbreeScene::release() {
+    if (scene_) {
+        rtcReleaseScene(scene_);
+        scene_ = nullptr;
+    }
+    if (device_) {
+        rtcReleaseDevice(device_);
+        device_ = nullptr;
     }
 }
 
 EmbreeScene::~EmbreeScene() {
-    if (scene_) {
-        rtcReleaseScene(scene_);
-    }
-    if (device_) {
-        rtcReleaseDevice(device_);
-    }
+    release();
 }
 
 } // namespace ssao

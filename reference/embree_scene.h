@@ -28,6 +28,8 @@ class EmbreeScene {
     glm::vec3 to_local(const glm::dvec3& world) const { return glm::vec3(world - frame_origin_); }
 
   private:
+    void release();
+
     const Scene& source_;
     glm::dvec3 frame_origin_;
     double max_extent_;

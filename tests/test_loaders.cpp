@@ -111,8 +111,11 @@ std::string base64(const std::vector<unsigned char>& bytes) {
     return out;
 }
 
-std::string gltf(const std::vector<float>& positions, const std::vector<std::uint32_t>& indices,
-                 const std::string& node_extra = "") {
+std::string
+gltf(const std::vector<float>& positions, const std::vector<std::uint32_t>& indices,
+     const std::string& node_extra = "",
+     const std::string& material =
+         R"({"name": "m", "pbrMetallicRoughness": {"baseColorFactor": [0.2, 0.4, 0.6, 1]}})") {
     std::vector<unsigned char> bytes(positions.size() * 4 + indices.size() * 4);
     std::memcpy(bytes.data(), positions.data(), positions.size() * 4);
     std::memcpy(bytes.data() + positions.size() * 4, indices.data(), indices.size() * 4);
@@ -121,7 +124,8 @@ std::string gltf(const std::vector<float>& positions, const std::vector<std::uin
       "nodes": [{"mesh": 0)" +
            node_extra + R"(}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
-      "materials": [{"name": "m", "pbrMetallicRoughness": {"baseColorFactor": [0.2, 0.4, 0.6, 1]}}],
+      "materials": [)" +
+           material + R"(],
       "buffers": [{"byteLength": )" +
            std::to_string(bytes.size()) + R"(, "uri": "data:application/octet-stream;base64,)" +
            base64(bytes) + R"("}],
@@ -144,6 +148,18 @@ TEST(GltfLoader, ReadsGeometryMaterialsAndNodeTransforms) {
     EXPECT_DOUBLE_EQ(s.positions[1].y, 2.0);
     EXPECT_NEAR(s.normals[0].y, 1.0f, 1e-6f); // computed: the file has none
     EXPECT_FLOAT_EQ(s.materials[s.triangle_materials[0]].base_color.z, 0.6f);
+}
+
+TEST(GltfLoader, AlphaMaskMaterial) {
+    TempDir dir;
+    write_text(dir / "mask.gltf", gltf({0, 0, 0, 1, 0, 0, 0, 0, -1}, {0, 1, 2}, "",
+                                       R"({"name": "leaf", "alphaMode": "MASK", "alphaCutoff": 0.3,
+                        "pbrMetallicRoughness": {"baseColorFactor": [0.2, 0.6, 0.2, 0.25]}})"));
+    const Scene s = load_model(dir / "mask.gltf");
+    ASSERT_TRUE(s.has_alpha_masks());
+    const AlphaMask& m = *s.materials[s.triangle_materials[0]].alpha_mask;
+    EXPECT_FLOAT_EQ(m.cutoff, 0.3f);
+    EXPECT_FALSE(m.opaque_at({0.5f, 0.5f})); // alpha 0.25 < cutoff 0.3
 }
 
 TEST(GltfLoader, BadInputNamesTheFileAndTheProblem) {

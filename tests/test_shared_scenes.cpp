@@ -1,5 +1,7 @@
 // The real scenes of ../shared/scenes, when present: every model loads with
 // the triangle count its README gives, and every project card loads.
+#include <algorithm>
+
 #include "error.h"
 #include "loaders/model_loader.h"
 #include "scene_library.h"
@@ -14,6 +16,10 @@ struct SharedModel {
     const char* file;
     std::size_t triangles; // as listed in shared/scenes/README.md
 };
+
+void PrintTo(const SharedModel& m, std::ostream* os) {
+    *os << m.file;
+}
 
 class SharedScenes : public ::testing::TestWithParam<SharedModel> {};
 
@@ -31,15 +37,20 @@ TEST_P(SharedScenes, LoadsWithTheListedTriangleCount) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, SharedScenes,
-                         ::testing::Values(SharedModel{"sibenik/sibenik.obj", 75284},
-                                           SharedModel{"sponza-dabrovic/sponza.obj", 66450},
-                                           SharedModel{"cornell-box/CornellBox-Original.obj", 36},
-                                           SharedModel{"bunny/bunny.glb", 69451},
-                                           SharedModel{"dragon/dragon.glb", 100002},
-                                           SharedModel{"buddha/buddha.obj", 100000},
-                                           SharedModel{"lucy/lucy.glb", 33446},
-                                           SharedModel{"living-room/living-room.glb", 143163}));
+INSTANTIATE_TEST_SUITE_P(
+    Models, SharedScenes,
+    ::testing::Values(SharedModel{"sibenik/sibenik.obj", 75284},
+                      SharedModel{"sponza-dabrovic/sponza.obj", 66450},
+                      SharedModel{"cornell-box/CornellBox-Original.obj", 36},
+                      SharedModel{"bunny/bunny.glb", 69451},
+                      SharedModel{"dragon/dragon.glb", 100002},
+                      SharedModel{"buddha/buddha.obj", 100000}, SharedModel{"lucy/lucy.glb", 33446},
+                      SharedModel{"living-room/living-room.glb", 143163}),
+    [](const ::testing::TestParamInfo<SharedModel>& param_info) {
+        std::string name = std::filesystem::path(param_info.param.file).parent_path().string();
+        std::replace(name.begin(), name.end(), '-', '_');
+        return name;
+    });
 
 TEST(SharedScenes, EveryProjectCardLoads) {
     if (!std::filesystem::exists(kShared / "scenes")) {

@@ -275,6 +275,10 @@ Scene load_gltf(const std::filesystem::path& path) {
         throw InputError(source + ": not a valid glTF 2.0 file (" + (err.empty() ? warn : err) +
                          ")");
     }
+    if (!model.extensionsRequired.empty()) {
+        throw InputError(source + ": requires glTF extension '" + model.extensionsRequired.front() +
+                         "', which ssaobench does not support");
+    }
     Scene scene;
     scene.name = path.stem().string();
     GltfContext ctx{model, source, scene};
