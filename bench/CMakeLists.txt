@@ -2,6 +2,8 @@
 add_executable(ssaobench main.cpp progress.cpp cmd_scenes.cpp cmd_reference.cpp)
 target_link_libraries(ssaobench PRIVATE ssao_reference ssao_scene CLI11::CLI11 ssaobench_warnings)
 
+add_subdirectory(metrics)
+
 if(SSAOBENCH_BUILD_PERF)
   add_subdirectory(perf)
 endif()

@@ -8,7 +8,9 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 packages=(
   g++ cmake ninja-build pkg-config
   libembree-dev libtbb-dev libopenexr-dev libtinygltf-dev libtinyobjloader-dev libstb-dev
-  libglm-dev libcli11-dev nlohmann-json3-dev libxxhash-dev libgtest-dev
+  libglm-dev libcli11-dev nlohmann-json3-dev libxxhash-dev libgtest-dev libbenchmark-dev
+  libopenimageio-dev
+  libegl-dev libgl-dev libosmesa6-dev python3-glad
 )
 
 missing=()

@@ -1,0 +1,1 @@
+# Image metrics (issue 4): filled in by the metrics work.
