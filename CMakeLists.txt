@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(ssaobench VERSION 0.1.0 LANGUAGES CXX)
+project(ssaobench VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,11 +36,15 @@ add_custom_target(ssaobench_version
           -DOUT=${PROJECT_BINARY_DIR}/generated/version.h -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
   BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/version.h)
 
+if(SSAOBENCH_BUILD_TESTS)
+  enable_testing() # before the subdirectories, so that their tests are registered too
+endif()
+
 add_subdirectory(scenes)
 add_subdirectory(reference)
+add_subdirectory(renderers)
 add_subdirectory(bench)
 
 if(SSAOBENCH_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

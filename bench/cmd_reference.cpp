@@ -37,26 +37,6 @@ struct ReferenceOptions {
     std::string cards_dir = default_cards_dir().string();
 };
 
-const View& select_view(const Scene& scene, const std::string& which) {
-    for (const View& v : scene.views) {
-        if (v.name == which) {
-            return v;
-        }
-    }
-    try {
-        std::size_t used = 0;
-        const long index = std::stol(which, &used);
-        if (used == which.size() && index >= 0 &&
-            static_cast<std::size_t>(index) < scene.views.size()) {
-            return scene.views[static_cast<std::size_t>(index)];
-        }
-    } catch (const std::exception&) {
-    }
-    throw InputError("--view " + which + ": scene '" + scene.name + "' has " +
-                     std::to_string(scene.views.size()) + " view(s), indices 0.." +
-                     std::to_string(scene.views.size() - 1));
-}
-
 nlohmann::json view_json(const View& v) {
     return {{"name", v.name},
             {"eye", {v.eye.x, v.eye.y, v.eye.z}},

@@ -46,3 +46,12 @@ void write_png_grey(const std::filesystem::path& path, const std::vector<float>&
                     int height, const std::vector<float>* coverage = nullptr);
 
 } // namespace ssao
+
+namespace ssao {
+
+// Writes channels NAME.R/G/B of an HDR image as an 8-bit sRGB PNG after
+// Reinhard tone mapping, c / (1 + c), through a temporary name.
+void write_png_rgb_reinhard(const std::filesystem::path& path, const ImageChannels& image,
+                            const std::string& name);
+
+} // namespace ssao

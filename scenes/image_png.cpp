@@ -39,4 +39,23 @@ void write_png_grey(const std::filesystem::path& path, const std::vector<float>&
     });
 }
 
+void write_png_rgb_reinhard(const std::filesystem::path& path, const ImageChannels& image,
+                            const std::string& name) {
+    const std::vector<float>* rgb[3] = {&image.channel(name + ".R"), &image.channel(name + ".G"),
+                                        &image.channel(name + ".B")};
+    std::vector<std::uint8_t> bytes(image.pixel_count() * 3);
+    for (std::size_t i = 0; i < image.pixel_count(); ++i) {
+        for (int c = 0; c < 3; ++c) {
+            const float v = (*rgb[c])[i];
+            bytes[3 * i + static_cast<std::size_t>(c)] = srgb_byte(v > 0 ? v / (1.0f + v) : 0.0f);
+        }
+    }
+    write_atomically(path, [&](const std::filesystem::path& tmp) {
+        if (!stbi_write_png(tmp.c_str(), image.width, image.height, 3, bytes.data(),
+                            image.width * 3)) {
+            throw std::runtime_error(path.string() + ": cannot write PNG");
+        }
+    });
+}
+
 } // namespace ssao

@@ -56,6 +56,26 @@ SceneCard resolve_scene_card(const std::string& name_or_path,
                      "': expected a card file (.json) or one of:" + known);
 }
 
+const View& select_view(const Scene& scene, const std::string& which) {
+    for (const View& v : scene.views) {
+        if (v.name == which) {
+            return v;
+        }
+    }
+    try {
+        std::size_t used = 0;
+        const long index = std::stol(which, &used);
+        if (used == which.size() && index >= 0 &&
+            static_cast<std::size_t>(index) < scene.views.size()) {
+            return scene.views[static_cast<std::size_t>(index)];
+        }
+    } catch (const std::exception&) {
+    }
+    throw InputError("--view " + which + ": scene '" + scene.name + "' has " +
+                     std::to_string(scene.views.size()) + " view(s), indices 0.." +
+                     std::to_string(scene.views.size() - 1));
+}
+
 Scene load_scene(const SceneCard& card) {
     Scene scene;
     if (card.builtin) {

@@ -20,6 +20,9 @@ std::vector<std::filesystem::path> list_cards(const std::filesystem::path& cards
 SceneCard resolve_scene_card(const std::string& name_or_path,
                              const std::filesystem::path& cards_dir);
 
+// A view by name or index; InputError naming the valid range otherwise.
+const View& select_view(const Scene& scene, const std::string& which);
+
 // Builds or loads the geometry and applies the card.
 Scene load_scene(const SceneCard& card);
 

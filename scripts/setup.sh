@@ -10,7 +10,7 @@ packages=(
   libembree-dev libtbb-dev libopenexr-dev libtinygltf-dev libtinyobjloader-dev libstb-dev
   libglm-dev libcli11-dev nlohmann-json3-dev libxxhash-dev libgtest-dev libbenchmark-dev
   libopenimageio-dev
-  libegl-dev libgl-dev libosmesa6-dev python3-glad
+  libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri python3-glad
 )
 
 missing=()

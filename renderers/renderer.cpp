@@ -1,0 +1,333 @@
+#include "renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+
+#include "camera.h"
+#include "gl/gl_util.h"
+#include "gpu_scene.h"
+#include "shader_library.h"
+
+namespace ssao {
+
+namespace {
+
+// Per-pass times: GL_TIME_ELAPSED where the driver's queries are
+// trustworthy, else a wall clock after glFinish (llvmpipe).
+class PassTimer {
+  public:
+    explicit PassTimer(bool gpu) : gpu_(gpu) {
+        if (gpu_) {
+            GLuint q = 0;
+            glCreateQueries(GL_TIME_ELAPSED, 1, &q);
+            query_ = gl::Query(q);
+        }
+    }
+    double time(const std::function<void()>& pass) {
+        if (gpu_) {
+            glBeginQuery(GL_TIME_ELAPSED, query_.id());
+            pass();
+            glEndQuery(GL_TIME_ELAPSED);
+            GLuint64 ns = 0;
+            glGetQueryObjectui64v(query_.id(), GL_QUERY_RESULT, &ns);
+            return static_cast<double>(ns) * 1e-6;
+        }
+        glFinish();
+        const auto start = std::chrono::steady_clock::now();
+        pass();
+        glFinish();
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count();
+    }
+
+  private:
+    bool gpu_;
+    gl::Query query_;
+};
+
+PassTime summarize(std::vector<double> ms) {
+    std::sort(ms.begin(), ms.end());
+    return {ms[ms.size() / 2], ms.front(), ms.back()};
+}
+
+void set(GLuint program, const char* name, int v) {
+    glProgramUniform1i(program, glGetUniformLocation(program, name), v);
+}
+void set(GLuint program, const char* name, unsigned v) {
+    glProgramUniform1ui(program, glGetUniformLocation(program, name), v);
+}
+void set(GLuint program, const char* name, float v) {
+    glProgramUniform1f(program, glGetUniformLocation(program, name), v);
+}
+void set(GLuint program, const char* name, glm::ivec2 v) {
+    glProgramUniform2i(program, glGetUniformLocation(program, name), v.x, v.y);
+}
+void set(GLuint program, const char* name, glm::vec3 v) {
+    glProgramUniform3f(program, glGetUniformLocation(program, name), v.x, v.y, v.z);
+}
+void set(GLuint program, const char* name, const glm::mat3& m) {
+    glProgramUniformMatrix3fv(program, glGetUniformLocation(program, name), 1, GL_FALSE, &m[0][0]);
+}
+void set(GLuint program, const char* name, const glm::mat4& m) {
+    glProgramUniformMatrix4fv(program, glGetUniformLocation(program, name), 1, GL_FALSE, &m[0][0]);
+}
+
+struct Targets {
+    Targets(int w, int h)
+        : depth_buffer(gl::make_texture(GL_DEPTH_COMPONENT32F, w, h)),
+          linear_depth(gl::make_texture(GL_R32F, w, h)),
+          geometric_normal(gl::make_texture(GL_RGBA32F, w, h)),
+          shading_normal(gl::make_texture(GL_RGBA32F, w, h)),
+          base_color(gl::make_texture(GL_RGBA8, w, h)), ao_raw(gl::make_texture(GL_R32F, w, h)),
+          ao_half(gl::make_texture(GL_R32F, w, h)), ao_blurred(gl::make_texture(GL_R32F, w, h)),
+          ao_input(gl::make_texture(GL_R32F, w, h)), shaded(gl::make_texture(GL_RGBA32F, w, h)),
+          gbuffer(gl::make_framebuffer(
+              {linear_depth.id(), geometric_normal.id(), shading_normal.id(), base_color.id()},
+              depth_buffer.id())),
+          raw_fbo(gl::make_framebuffer({ao_raw.id()})),
+          half_fbo(gl::make_framebuffer({ao_half.id()})),
+          blurred_fbo(gl::make_framebuffer({ao_blurred.id()})),
+          shaded_fbo(gl::make_framebuffer({shaded.id()})) {}
+    gl::Texture depth_buffer, linear_depth, geometric_normal, shading_normal, base_color;
+    gl::Texture ao_raw, ao_half, ao_blurred, ao_input, shaded;
+    gl::Framebuffer gbuffer, raw_fbo, half_fbo, blurred_fbo, shaded_fbo;
+};
+
+} // namespace
+
+struct Renderer::Impl {
+    Impl(const GLContext& c, const Scene& s)
+        : context(c), scene(s), gpu(s),
+          gbuffer_program(
+              gl::link_program(shader_text("gbuffer.vert.glsl"), shader_text("gbuffer.frag.glsl"))),
+          blur_program(
+              gl::link_program(shader_text("fullscreen.vert.glsl"), shader_text("blur.frag.glsl"))),
+          shade_program(gl::link_program(shader_text("fullscreen.vert.glsl"),
+                                         shader_text("shade.frag.glsl"))),
+          counters(gl::make_buffer(nullptr, 16, GL_DYNAMIC_STORAGE_BIT)) {
+        GLuint vao = 0;
+        glCreateVertexArrays(1, &vao);
+        empty_vao = gl::VertexArray(vao);
+    }
+
+    void draw_fullscreen(GLuint program, GLuint framebuffer, glm::ivec2 size) const {
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        glViewport(0, 0, size.x, size.y);
+        glDisable(GL_DEPTH_TEST);
+        glUseProgram(program);
+        glBindVertexArray(empty_vao.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+
+    void gbuffer_pass(const Camera& cam, const Targets& t) const {
+        glBindFramebuffer(GL_FRAMEBUFFER, t.gbuffer.id());
+        glViewport(0, 0, cam.width(), cam.height());
+        glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_GREATER); // reversed Z: near is 1
+        glDisable(GL_CULL_FACE);
+        const float zero[4] = {0, 0, 0, 0};
+        for (int i = 0; i < 4; ++i) {
+            glClearBufferfv(GL_COLOR, i, zero);
+        }
+        glClearBufferfv(GL_DEPTH, 0, zero);
+        glUseProgram(gbuffer_program.id());
+        gpu.bind_buffers();
+        gpu.draw();
+    }
+
+    void blur_pass(const Targets& t, glm::ivec2 size, const BlurSettings& b) const {
+        const GLuint p = blur_program.id();
+        set(p, "u_size", size);
+        set(p, "u_radius_px", b.radius_px);
+        set(p, "u_sigma_px", b.sigma_px);
+        set(p, "u_depth_scale", b.depth_scale);
+        glBindTextureUnit(1, t.linear_depth.id());
+        set(p, "u_direction", glm::ivec2(1, 0));
+        glBindTextureUnit(0, t.ao_raw.id());
+        draw_fullscreen(p, t.half_fbo.id(), size);
+        set(p, "u_direction", glm::ivec2(0, 1));
+        glBindTextureUnit(0, t.ao_half.id());
+        draw_fullscreen(p, t.blurred_fbo.id(), size);
+    }
+
+    void shade_pass(const Targets& t, GLuint ao, bool uniform_ambient, glm::ivec2 size) const {
+        set(shade_program.id(), "u_uniform_ambient", uniform_ambient ? 1 : 0);
+        glBindTextureUnit(0, ao);
+        glBindTextureUnit(1, t.linear_depth.id());
+        glBindTextureUnit(2, t.shading_normal.id());
+        glBindTextureUnit(3, t.base_color.id());
+        draw_fullscreen(shade_program.id(), t.shaded_fbo.id(), size);
+    }
+
+    RenderOutput render(const View& view, const RenderSettings& s,
+                        const std::vector<float>* reference_ao);
+
+    const GLContext& context;
+    const Scene& scene;
+    GpuScene gpu;
+    gl::Program gbuffer_program, blur_program, shade_program;
+    gl::VertexArray empty_vao;
+    gl::Buffer counters;
+};
+
+namespace {
+
+void store_rgb(ImageChannels& img, const std::string& name, const std::vector<float>& rgba) {
+    const char* axes[3] = {"R", "G", "B"};
+    for (int c = 0; c < 3; ++c) {
+        std::vector<float>& out = img.add_channel(name + "." + axes[c]);
+        for (std::size_t i = 0; i < out.size(); ++i) {
+            out[i] = rgba[4 * i + static_cast<std::size_t>(c)];
+        }
+    }
+}
+
+// View-space normals back to world space, as the reference writes them.
+void store_normals(ImageChannels& img, const std::string& name, const std::vector<float>& rgba,
+                   const glm::mat3& view_rotation) {
+    const glm::mat3 to_world = glm::transpose(view_rotation);
+    const char* axes[3] = {"X", "Y", "Z"};
+    std::vector<float>* out[3];
+    for (int c = 0; c < 3; ++c) {
+        out[c] = &img.add_channel(name + "." + axes[c]);
+    }
+    for (std::size_t i = 0; i < img.pixel_count(); ++i) {
+        const glm::vec3 n = to_world * glm::vec3(rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2]);
+        for (int c = 0; c < 3; ++c) {
+            (*out[c])[i] = n[c];
+        }
+    }
+}
+
+std::vector<float> flipped_rows(const std::vector<float>& top_first, int width, int height) {
+    std::vector<float> out(top_first.size());
+    for (int y = 0; y < height; ++y) {
+        std::copy_n(top_first.begin() + static_cast<std::ptrdiff_t>(y) * width, width,
+                    out.begin() + static_cast<std::ptrdiff_t>(height - 1 - y) * width);
+    }
+    return out;
+}
+
+} // namespace
+
+RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
+                                    const std::vector<float>* reference_ao) {
+    const SsaoMethod& method = find_ssao_method(s.method);
+    RenderOutput out;
+    out.params = resolve_params(method, s.samples, s.params);
+    out.layout = method.layout(s.samples);
+    const Camera cam(view, s.width, s.height);
+    const glm::ivec2 size(s.width, s.height);
+    const Targets t(s.width, s.height);
+    gpu.set_eye(cam.eye());
+    const glm::mat3 view_rotation(glm::mat3(cam.view_rotation()));
+    set(gbuffer_program.id(), "u_view_rotation", view_rotation);
+    set(gbuffer_program.id(), "u_projection", glm::mat4(cam.projection_reversed_z()));
+
+    const gl::Program ssao_program = gl::link_program(shader_text("fullscreen.vert.glsl"),
+                                                      ssao_fragment_source(method, out.params));
+    const GLuint sp = ssao_program.id();
+    const double tan_half = std::tan(0.5 * view.fov_y_deg * M_PI / 180.0);
+    set(sp, "u_size", size);
+    set(sp, "u_tan_half_fov_y", static_cast<float>(tan_half));
+    set(sp, "u_aspect", static_cast<float>(s.width) / static_cast<float>(s.height));
+    set(sp, "u_radius", static_cast<float>(scene.ao_radius_world));
+    set(sp, "u_proj_scale", static_cast<float>(s.height / (2.0 * tan_half)));
+    set(sp, "u_samples", s.samples);
+    set(sp, "u_outer", out.layout.outer);
+    set(sp, "u_inner", out.layout.inner);
+    set(sp, "u_seed", static_cast<unsigned>(s.seed));
+    set(sp, "u_clamp", s.clamp_ao ? 1 : 0);
+    const GLuint shp = shade_program.id();
+    set(shp, "u_size", size);
+    set(shp, "u_tan_half_fov_y", static_cast<float>(tan_half));
+    set(shp, "u_aspect", static_cast<float>(s.width) / static_cast<float>(s.height));
+    set(shp, "u_light_direction_view", view_rotation * scene.light.direction);
+    set(shp, "u_light_color", scene.light.color);
+    set(shp, "u_ambient", s.ambient);
+
+    PassTimer timer(context.timer_queries_trustworthy());
+    out.timing_mode = context.timer_queries_trustworthy()
+                          ? "GL_TIME_ELAPSED queries"
+                          : "wall clock after glFinish (GL_TIME_ELAPSED is unreliable on " +
+                                context.renderer() + ")";
+    std::map<std::string, std::vector<double>> ms;
+    std::vector<double> frame_ms;
+    const std::uint32_t zero = 0;
+    for (int frame = 0; frame < s.warmup_frames + s.timed_frames; ++frame) {
+        glNamedBufferSubData(counters.id(), 0, sizeof zero, &zero);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, counters.id());
+        std::map<std::string, double> pass;
+        pass["gbuffer"] = timer.time([&] { gbuffer_pass(cam, t); });
+        pass["ssao"] = timer.time([&] {
+            glBindTextureUnit(0, t.linear_depth.id());
+            glBindTextureUnit(1, s.ssao_shading_normal ? t.shading_normal.id()
+                                                       : t.geometric_normal.id());
+            draw_fullscreen(sp, t.raw_fbo.id(), size);
+        });
+        if (s.blur) {
+            pass["blur"] = timer.time([&] { blur_pass(t, size, s.blur_settings); });
+        }
+        pass["shading"] = timer.time(
+            [&] { shade_pass(t, s.blur ? t.ao_blurred.id() : t.ao_raw.id(), false, size); });
+        if (frame >= s.warmup_frames) {
+            double total = 0;
+            for (const auto& [name, value] : pass) {
+                ms[name].push_back(value);
+                total += value;
+            }
+            frame_ms.push_back(total);
+        }
+    }
+    gl::check("frame");
+    for (const auto& [name, values] : ms) {
+        out.passes[name] = summarize(values);
+    }
+    out.frame = summarize(frame_ms);
+    glGetNamedBufferSubData(counters.id(), 0, sizeof out.zero_weight_samples,
+                            &out.zero_weight_samples);
+
+    ImageChannels& img = out.image;
+    img = ImageChannels(s.width, s.height);
+    img.channels["depth"] = gl::read_texture(t.linear_depth.id(), s.width, s.height, 1);
+    std::vector<float>& mask = img.add_channel("mask");
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+        mask[i] = img.channels["depth"][i] > 0 ? 1.0f : 0.0f;
+    }
+    store_normals(img, "Ng", gl::read_texture(t.geometric_normal.id(), s.width, s.height, 4),
+                  view_rotation);
+    store_normals(img, "Ns", gl::read_texture(t.shading_normal.id(), s.width, s.height, 4),
+                  view_rotation);
+    img.channels["AO"] = gl::read_texture(t.ao_raw.id(), s.width, s.height, 1);
+    auto shade_into = [&](const std::string& name, GLuint ao, bool uniform_ambient) {
+        shade_pass(t, ao, uniform_ambient, size);
+        store_rgb(img, name, gl::read_texture(t.shaded.id(), s.width, s.height, 4));
+    };
+    shade_into("shaded", t.ao_raw.id(), false);
+    shade_into("shaded_uniform", t.ao_raw.id(), true);
+    if (s.blur) {
+        img.channels["AO_blurred"] = gl::read_texture(t.ao_blurred.id(), s.width, s.height, 1);
+        shade_into("shaded_blurred", t.ao_blurred.id(), false);
+    }
+    if (reference_ao) {
+        const std::vector<float> gl_rows = flipped_rows(*reference_ao, s.width, s.height);
+        glTextureSubImage2D(t.ao_input.id(), 0, 0, 0, s.width, s.height, GL_RED, GL_FLOAT,
+                            gl_rows.data());
+        shade_into("shaded_reference", t.ao_input.id(), false);
+    }
+    gl::check("read-back");
+    return out;
+}
+
+Renderer::Renderer(const GLContext& context, const Scene& scene)
+    : impl_(std::make_unique<Impl>(context, scene)) {}
+Renderer::~Renderer() = default;
+
+RenderOutput Renderer::render(const View& view, const RenderSettings& settings,
+                              const std::vector<float>* reference_ao) {
+    return impl_->render(view, settings, reference_ao);
+}
+
+} // namespace ssao

@@ -1,0 +1,74 @@
+// The frame: G-buffer, SSAO of one method at N samples, the separable
+// bilateral blur, and Phong shading of the raw, blurred and uniform AO (and
+// of a given reference AO). Times each pass over K frames after warm-up.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gl/gl_context.h"
+#include "image.h"
+#include "scene.h"
+#include "ssao/registry.h"
+
+namespace ssao {
+
+struct BlurSettings {
+    int radius_px = 4;         // taps per side (9 per direction)
+    float sigma_px = 2.0f;     // spatial Gaussian
+    float depth_scale = 0.05f; // depth weight exp(-(dz / (k z))^2)
+};
+
+struct RenderSettings {
+    int width = 512;
+    int height = 512;
+    std::string method = "mis";
+    int samples = 24; // depth fetches per pixel
+    std::map<std::string, std::string> params;
+    bool blur = true;
+    bool ssao_shading_normal = false; // default: the geometric normal, as the reference
+    std::uint32_t seed = 0;
+    int warmup_frames = 2;
+    int timed_frames = 5;
+    BlurSettings blur_settings;
+    float ambient = 0.4f;
+    bool clamp_ao = true; // false: the raw estimate (tests of an estimator's mean)
+};
+
+struct PassTime {
+    double median_ms = 0;
+    double min_ms = 0;
+    double max_ms = 0;
+};
+
+struct RenderOutput {
+    // AO, AO_blurred, shaded.R/G/B (raw AO), shaded_blurred.*, shaded_uniform.*,
+    // shaded_reference.* (with a reference AO), depth, mask, Ng.*, Ns.* (world).
+    ImageChannels image;
+    std::map<std::string, PassTime> passes; // gbuffer, ssao, blur, shading
+    PassTime frame;
+    std::string timing_mode;
+    SampleLayout layout;
+    std::map<std::string, std::string> params; // with defaults
+    std::uint32_t zero_weight_samples = 0;     // per frame (mis-paper's guarded 0/0)
+};
+
+class Renderer {
+  public:
+    Renderer(const GLContext& context, const Scene& scene);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // `reference_ao` (width x height, row 0 at the top) adds its shading.
+    RenderOutput render(const View& view, const RenderSettings& settings,
+                        const std::vector<float>* reference_ao = nullptr);
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace ssao

@@ -1,0 +1,37 @@
+#include "shader_library.h"
+
+#include <stdexcept>
+
+namespace ssao {
+
+const std::map<std::string, std::string>& embedded_shaders(); // generated
+
+const std::string& shader_text(const std::string& file) {
+    const auto& shaders = embedded_shaders();
+    const auto it = shaders.find(file);
+    if (it == shaders.end()) {
+        throw std::runtime_error("no embedded shader '" + file + "'");
+    }
+    return it->second;
+}
+
+std::string ssao_fragment_source(const SsaoMethod& method,
+                                 const std::map<std::string, std::string>& params) {
+    std::string defines;
+    for (const MethodParam& p : method.params) {
+        const std::string& value = params.at(p.name);
+        std::string name = p.name;
+        for (char& c : name) {
+            c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+        }
+        if (p.choices.empty()) {
+            defines += "#define P_" + name + " float(" + value + ")\n";
+        } else {
+            defines += "#define P_" + name + "_" + value + " 1\n";
+        }
+    }
+    return "#version 450 core\n" + defines + shader_text("ssao_common.glsl") + "\n#line 1 1\n" +
+           shader_text(method.shader);
+}
+
+} // namespace ssao

@@ -1,0 +1,21 @@
+// GLSL sources, embedded in the binary at build time from renderers/shaders/
+// and renderers/ssao/, and the composition of an SSAO pass from the common
+// prelude and one method's file.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "ssao/registry.h"
+
+namespace ssao {
+
+// The text of an embedded shader file; std::runtime_error if absent.
+const std::string& shader_text(const std::string& file);
+
+// "#version 450 core", the method's parameters as #defines (P_<name> for
+// numbers, P_<name>_<value> for choices), the common prelude, the method.
+std::string ssao_fragment_source(const SsaoMethod& method,
+                                 const std::map<std::string, std::string>& params);
+
+} // namespace ssao

@@ -1,0 +1,147 @@
+// Common prelude of every SSAO pass (ssao-variants.md section 0).
+// View space is right-handed, the camera looks down -z; z = -z_view > 0 is
+// linear depth. Window coordinates are GL's (y up), pixel centres at +0.5.
+// A method defines `float ssao(ivec2 pixel, vec3 p, vec3 n)`: p the view
+// position at the pixel centre, n its unit view-space normal; it returns the
+// accessibility (1 = unoccluded). The pass clamps it to [0, 1], the range of
+// an AO image: estimators whose per-sample weights exceed 1 (2 cos theta of
+// uniform directions for A_cos, mis's 4 cos / (1 + 2 cos)) can exceed 1 at
+// finite N, and the clamp biases them slightly low where nearly unoccluded.
+layout(binding = 0) uniform sampler2D u_depth;  // linear depth, 0 = background
+layout(binding = 1) uniform sampler2D u_normal; // view-space unit normal
+uniform ivec2 u_size;
+uniform float u_tan_half_fov_y;
+uniform float u_aspect;
+uniform float u_radius;     // AO radius R, view units (= world units)
+uniform float u_proj_scale; // S = H / (2 tan(fovy / 2)), pixels per unit at unit depth
+uniform int u_samples;      // N, depth fetches asked for
+uniform int u_outer;        // the method's loop counts (registry layout)
+uniform int u_inner;
+uniform uint u_seed;
+uniform int u_clamp;        // 1: clamp to [0, 1] (default); 0: the raw estimate, for tests
+layout(std430, binding = 3) buffer Counters { uint zero_weight_samples; };
+layout(location = 0) out float o_ao;
+
+const float PI = 3.14159265358979;
+
+vec3 view_position(vec2 window, float z) {
+    vec2 ndc = 2.0 * window / vec2(u_size) - 1.0;
+    return vec3(ndc.x * u_tan_half_fov_y * u_aspect * z, ndc.y * u_tan_half_fov_y * z, -z);
+}
+
+vec2 project(vec3 q) {
+    float z = -q.z;
+    vec2 ndc = vec2(q.x / (z * u_tan_half_fov_y * u_aspect), q.y / (z * u_tan_half_fov_y));
+    return (ndc + 1.0) * 0.5 * vec2(u_size);
+}
+
+// One depth fetch: nearest texel, clamped to the image's edge; background
+// (and anything behind the camera) is infinitely far, so it never occludes.
+float depth_at(vec2 window) {
+    ivec2 texel = clamp(ivec2(floor(window)), ivec2(0), u_size - 1);
+    float z = texelFetch(u_depth, texel, 0).r;
+    return z > 0.0 ? z : 1e30;
+}
+
+// Integer hash (xorshift-multiply rounds) and uniform [0, 1) values.
+uint mix_bits(uint x) {
+    x ^= x >> 16;
+    x *= 0x2c1b3c6du;
+    x ^= x >> 12;
+    x *= 0x297a2d39u;
+    x ^= x >> 15;
+    return x;
+}
+float unit_from_bits(uint x) { return float(x >> 8) * (1.0 / 16777216.0); }
+float hash_unit(uint a, uint b, uint c) {
+    return unit_from_bits(mix_bits(mix_bits(mix_bits(a ^ u_seed * 0x9e3779b9u) + b) + c * 0x85ebca6bu));
+}
+
+// The per-pixel random values of the 4x4 tile, re-drawn per seed.
+vec4 tile_random(ivec2 pixel) {
+    uint cell = uint((pixel.x & 3) | ((pixel.y & 3) << 2));
+    return vec4(hash_unit(1u, cell, 0u), hash_unit(1u, cell, 1u), hash_unit(1u, cell, 2u),
+                hash_unit(1u, cell, 3u));
+}
+
+// Per-sample kernel values, the same for every pixel, re-drawn per seed.
+float kernel_random(int sample_index, int dimension) {
+    return hash_unit(2u, uint(sample_index), uint(dimension));
+}
+
+// An orthonormal basis (t, b) around n (Duff et al. 2017), turned by alpha.
+void tangent_frame(vec3 n, float alpha, out vec3 t, out vec3 b) {
+    float s = n.z >= 0.0 ? 1.0 : -1.0;
+    float a = -1.0 / (s + n.z);
+    float c = n.x * n.y * a;
+    vec3 t0 = vec3(1.0 + s * n.x * n.x * a, s * c, -s * n.x);
+    vec3 b0 = vec3(c, s + n.y * n.y * a, -n.y);
+    t = cos(alpha) * t0 + sin(alpha) * b0;
+    b = cross(n, t);
+}
+
+// ---- The hemisphere-kernel family (ssao-variants.md section 7) ----
+
+// The test point q = p + R s w is hidden when it lies more than beta = 0.05 R
+// behind the depth buffer and that surface is within R of p in depth; the
+// estimate of V_R is then 0, else 1 (everything behind the buffer is solid).
+float hemi_visibility(vec3 p, vec3 w, float s) {
+    vec3 q = p + u_radius * s * w;
+    float z_b = depth_at(project(q));
+    float delta = -q.z - z_b;
+    return (delta > 0.05 * u_radius && abs(z_b + p.z) <= u_radius) ? 0.0 : 1.0;
+}
+
+// The largest divisor of `count` that is <= sqrt(count): rows of a grid.
+int grid_rows(int count) {
+    int rows = int(floor(sqrt(float(count)) + 1e-4));
+    while (count % rows != 0) {
+        rows--;
+    }
+    return rows;
+}
+
+// Cell `cell` of a rows x (count / rows) grid over the unit square, jittered
+// by the per-seed values of `salt`.
+vec2 grid_point(int cell, int count, int salt) {
+    int rows = grid_rows(count);
+    int cols = count / rows;
+    vec2 jitter = vec2(kernel_random(cell + salt, 0), kernel_random(cell + salt, 1));
+    return vec2((float(cell % rows) + jitter.x) / float(rows), (float(cell / rows) + jitter.y) / float(cols));
+}
+
+// Directions in the tangent frame (+z = n), from unit-square points.
+vec3 uniform_direction(vec2 xi) {
+    float c = 1.0 - xi.x;
+    float s = sqrt(max(0.0, 1.0 - c * c));
+    return vec3(s * cos(2.0 * PI * xi.y), s * sin(2.0 * PI * xi.y), c);
+}
+vec3 cosine_direction(vec2 xi) {
+    float s = sqrt(xi.x);
+    return vec3(s * cos(2.0 * PI * xi.y), s * sin(2.0 * PI * xi.y), sqrt(max(0.0, 1.0 - xi.x)));
+}
+
+// The sample distance s of sample i of count: 1 (s=endpoint) or stratified
+// in (0, 1] (s=uniform).
+float sample_distance(int i, int count) {
+#ifdef P_s_uniform
+    return 1.0 - (float(i) + kernel_random(i, 2)) / float(count);
+#else
+    return 1.0;
+#endif
+}
+
+float ssao(ivec2 pixel, vec3 p, vec3 n);
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    float z = texelFetch(u_depth, pixel, 0).r;
+    if (z <= 0.0) {
+        o_ao = 1.0;
+        return;
+    }
+    vec3 p = view_position(gl_FragCoord.xy, z);
+    vec3 n = normalize(texelFetch(u_normal, pixel, 0).xyz);
+    float ao = ssao(pixel, p, n);
+    o_ao = u_clamp == 1 ? clamp(ao, 0.0, 1.0) : ao;
+}

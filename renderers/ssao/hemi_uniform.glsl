@@ -1,0 +1,25 @@
+// hemi-uniform: the seed paper's hemisphere kernel (Section 3.2.2) with
+// uniformly distributed directions, i.i.d. per seed: cos theta = 1 - xi1,
+// phi = 2 pi xi2 (Alg. 3). Per pixel the 4x4 tile shifts xi1 toroidally and
+// turns the frame about n (tbn=onb, ssao-variants.md section 7).
+// Estimates A_uni as (1/N) sum V (target=uniform, default: the paper's
+// Eq. 8, its "regular uniform sampling") or A_cos as (1/N) sum 2 cos(theta) V
+// (target=cos). N directions, one depth fetch each.
+float ssao(ivec2 pixel, vec3 p, vec3 n) {
+    vec4 r = tile_random(pixel);
+    vec3 t;
+    vec3 b;
+    tangent_frame(n, 2.0 * PI * r.x, t, b);
+    float sum = 0.0;
+    for (int i = 0; i < u_outer; ++i) {
+        vec2 xi = vec2(fract(kernel_random(i, 0) + r.y), kernel_random(i, 1));
+        vec3 d = uniform_direction(xi);
+        float v = hemi_visibility(p, d.x * t + d.y * b + d.z * n, sample_distance(i, u_outer));
+#ifdef P_target_uniform
+        sum += v;
+#else
+        sum += 2.0 * d.z * v;
+#endif
+    }
+    return sum / float(u_outer);
+}

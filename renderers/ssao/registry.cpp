@@ -1,0 +1,181 @@
+#include "ssao/registry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "error.h"
+
+namespace ssao {
+
+namespace {
+
+SampleLayout taps(int n) {
+    return {n, 1, n};
+}
+
+// Two halves of N (pairs, or two techniques of N/2 each).
+SampleLayout halves(int n) {
+    return {n / 2, 2, 2 * (n / 2)};
+}
+
+// HBAO: N_d = 2^ceil(log2 sqrt N) directions x N_s = N / N_d steps.
+SampleLayout hbao_layout(int n) {
+    const int directions = 1 << static_cast<int>(std::ceil(std::log2(std::sqrt(n)) - 1e-9));
+    const int steps = std::max(1, n / directions);
+    return {directions, steps, directions * steps};
+}
+
+// GTAO: K = 2^floor(log2 sqrt(N/2)) steps per side, S = N / (2K) slices.
+SampleLayout gtao_layout(int n) {
+    const int steps = 1 << static_cast<int>(std::floor(std::log2(std::sqrt(n / 2.0)) + 1e-9));
+    const int slices = std::max(1, n / (2 * steps));
+    return {slices, steps, 2 * slices * steps};
+}
+
+const MethodParam kTarget{"target",
+                          "cos",
+                          {"cos", "uniform"},
+                          "which integral the estimator targets: cosine-weighted AO or uniform AO"};
+// hemi-uniform defaults to the paper's own estimator, Eq. 8 (mean V).
+const MethodParam kTargetUniform{"target", "uniform", {"cos", "uniform"}, kTarget.help};
+const MethodParam kDistance{"s",
+                            "endpoint",
+                            {"endpoint", "uniform"},
+                            "sample distance: the kernel's end point (estimates V_R) or uniform "
+                            "in (0, R] (obscurance with linear falloff)"};
+
+const char* kHemiSamples = "N kernel directions, one depth fetch each";
+const char* kHemiCitation = "Seed paper (ssao-mis-paper.md) Section 3.2.2; LearnOpenGL SSAO; "
+                            "shared/methods/ssao-variants.md section 7";
+
+std::vector<SsaoMethod> make_registry() {
+    return {
+        {"hemi-uniform",
+         "hemi_uniform.glsl",
+         kHemiCitation,
+         "uniform AO, the paper's Eq. 8 (target=uniform, default) or cosine-weighted AO "
+         "(target=cos, weight 2 cos theta)",
+         "",
+         kHemiSamples,
+         1,
+         taps,
+         {kTargetUniform, kDistance}},
+        {"hemi-cosine",
+         "hemi_cosine.glsl",
+         kHemiCitation,
+         "cosine-weighted AO (cosine-distributed directions)",
+         "AO",
+         kHemiSamples,
+         1,
+         taps,
+         {kDistance}},
+        {"hemi-stratified",
+         "hemi_stratified.glsl",
+         kHemiCitation,
+         "cosine-weighted AO (target=cos) or uniform AO (target=uniform)",
+         "",
+         "N directions on an n1 x n2 jittered grid (n1 the largest divisor of N <= sqrt N)",
+         1,
+         taps,
+         {kTarget, kDistance}},
+        {"mis",
+         "mis.glsl",
+         "Seed paper Section 3.2.2 with Veach's balance heuristic, corrected as "
+         "reading-notes.md items 1-3 say; ssao-variants.md section 7",
+         "cosine-weighted AO (target=cos) or uniform AO (target=uniform); unbiased",
+         "",
+         "N/2 cosine + N/2 uniform directions, each an independently jittered grid of N/2 cells",
+         2,
+         halves,
+         {kTarget, kDistance}},
+        {"mis-paper",
+         "mis_paper.glsl",
+         "Seed paper Algorithms 2-6 as printed, under reading-notes.md item 6 "
+         "(ssao-variants.md section 7, mis-paper)",
+         "nominally cosine-weighted AO; biased (expectation 0.9585 when unoccluded)",
+         "AO",
+         "N/2 strata, two depth fetches each (Algorithms 5 and 6)",
+         2,
+         halves,
+         {kDistance}},
+    };
+}
+
+} // namespace
+
+const std::vector<SsaoMethod>& ssao_methods() {
+    static const std::vector<SsaoMethod> registry = make_registry();
+    return registry;
+}
+
+const SsaoMethod& find_ssao_method(const std::string& name) {
+    std::string valid;
+    for (const SsaoMethod& m : ssao_methods()) {
+        if (m.name == name) {
+            return m;
+        }
+        valid += (valid.empty() ? "" : ", ") + m.name;
+    }
+    throw InputError("unknown method '" + name + "' (valid: " + valid + ")");
+}
+
+std::map<std::string, std::string> resolve_params(const SsaoMethod& method, int samples,
+                                                  const std::map<std::string, std::string>& given) {
+    if (samples < method.min_samples || samples > kMaxSamples) {
+        throw InputError("--samples " + std::to_string(samples) + ": method '" + method.name +
+                         "' takes " + std::to_string(method.min_samples) + " to " +
+                         std::to_string(kMaxSamples) + " depth fetches per pixel");
+    }
+    std::map<std::string, std::string> out;
+    for (const MethodParam& p : method.params) {
+        out[p.name] = p.default_value;
+    }
+    for (const auto& [key, value] : given) {
+        const auto it = std::find_if(method.params.begin(), method.params.end(),
+                                     [&](const MethodParam& p) { return p.name == key; });
+        if (it == method.params.end()) {
+            std::string valid;
+            for (const MethodParam& p : method.params) {
+                valid += (valid.empty() ? "" : ", ") + p.name;
+            }
+            throw InputError("--param " + key + "=" + value + ": method '" + method.name +
+                             "' has no parameter '" + key +
+                             "' (it has: " + (valid.empty() ? "none" : valid) + ")");
+        }
+        const bool ok =
+            it->choices.empty()
+                ? (std::strtod(value.c_str(), nullptr),
+                   !value.empty() &&
+                       value.find_first_not_of("0123456789.eE+-") == std::string::npos)
+                : std::find(it->choices.begin(), it->choices.end(), value) != it->choices.end();
+        if (!ok) {
+            std::string choices;
+            for (const std::string& c : it->choices) {
+                choices += (choices.empty() ? "" : ", ") + c;
+            }
+            throw InputError("--param " + key + "=" + value + ": expected " +
+                             (choices.empty() ? "a number" : "one of " + choices));
+        }
+        out[key] = value;
+    }
+    return out;
+}
+
+std::string estimated_channel(const SsaoMethod& method,
+                              const std::map<std::string, std::string>& params) {
+    const auto distance = params.find("s");
+    if (distance != params.end() && distance->second != "endpoint") {
+        return ""; // obscurance with linear falloff: no reference channel holds it
+    }
+    if (!method.reference_channel.empty()) {
+        return method.reference_channel;
+    }
+    const auto it = params.find("target");
+    if (it != params.end()) {
+        return it->second == "uniform" ? "AO_uniform" : "AO";
+    }
+    return "";
+}
+
+} // namespace ssao

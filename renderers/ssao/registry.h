@@ -1,0 +1,57 @@
+// The SSAO method registry. One method is one GLSL file in renderers/ssao/
+// plus one entry in registry.cpp that states its citation, the quantity it
+// estimates, how the sample count N (depth-buffer fetches per pixel) maps onto
+// its loops, the smallest N it accepts, and the parameters its source
+// defines. Adding a method touches nothing else.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace ssao {
+
+// How a method spends N fetches: `outer` x `inner` loop counts, and the
+// fetches it really makes (the largest count <= N its loops allow).
+struct SampleLayout {
+    int outer = 0;
+    int inner = 0;
+    int fetches = 0;
+};
+
+struct MethodParam {
+    std::string name;
+    std::string default_value;
+    std::vector<std::string> choices; // empty: a number
+    std::string help;
+};
+
+struct SsaoMethod {
+    std::string name;
+    std::string shader; // file name in renderers/ssao/
+    std::string citation;
+    std::string estimates;         // the quantity, in words
+    std::string reference_channel; // the reference channel holding that quantity, or ""
+    std::string samples;           // how N maps onto the loops, in words
+    int min_samples = 1;
+    SampleLayout (*layout)(int samples) = nullptr;
+    std::vector<MethodParam> params;
+};
+
+inline constexpr int kMaxSamples = 1024;
+
+const std::vector<SsaoMethod>& ssao_methods();
+// InputError listing the valid names when there is none called `name`.
+const SsaoMethod& find_ssao_method(const std::string& name);
+
+// Checks N against the method's range and KEY=VALUE settings against its
+// parameters (InputError naming what is wrong); returns every parameter
+// with its value, defaults filled in.
+std::map<std::string, std::string> resolve_params(const SsaoMethod& method, int samples,
+                                                  const std::map<std::string, std::string>& given);
+
+// The reference channel a method with these parameters estimates.
+std::string estimated_channel(const SsaoMethod& method,
+                              const std::map<std::string, std::string>& params);
+
+} // namespace ssao

@@ -1,0 +1,234 @@
+// The GL renderer: its G-buffer against the reference's primary hits, the
+// SSAO methods on analytic scenes, determinism and range.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "error.h"
+#include "gl/gl_context.h"
+#include "renderer.h"
+#include "scene_library.h"
+#include "ssao/registry.h"
+#include "test_util.h"
+
+namespace ssao {
+namespace {
+
+// One context for the whole suite; the tests skip when none can be made.
+GLContext* context() {
+    static std::unique_ptr<GLContext> ctx;
+    static std::string why;
+    static bool tried = false;
+    if (!tried) {
+        tried = true;
+        try {
+            ctx = GLContext::create(GLBackend::Auto);
+        } catch (const std::exception& e) {
+            why = e.what();
+        }
+    }
+    return ctx.get();
+}
+
+#define REQUIRE_GL()                                                                               \
+    if (!context()) {                                                                              \
+        GTEST_SKIP() << "no OpenGL 4.5 context here";                                              \
+    }
+
+Scene builtin(const std::string& name) {
+    return load_scene(resolve_scene_card(name, "."));
+}
+
+RenderOutput render(const Scene& scene, const View& view, const std::string& method, int samples,
+                    int size, std::map<std::string, std::string> params = {},
+                    std::uint32_t seed = 0, bool clamp_ao = true) {
+    Renderer renderer(*context(), scene);
+    RenderSettings s;
+    s.seed = seed;
+    s.clamp_ao = clamp_ao;
+    s.width = s.height = size;
+    s.method = method;
+    s.samples = samples;
+    s.params = std::move(params);
+    s.warmup_frames = 0;
+    s.timed_frames = 1;
+    return renderer.render(view, s);
+}
+
+double covered_mean(const ImageChannels& img, const std::string& channel) {
+    const auto& mask = img.channel("mask");
+    const auto& v = img.channel(channel);
+    double sum = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (mask[i] > 0) {
+            sum += v[i];
+            ++n;
+        }
+    }
+    return sum / static_cast<double>(n);
+}
+
+// A pixel is on a silhouette when its 3x3 neighbourhood in `mask` mixes
+// covered and uncovered pixels, or spans a depth jump of more than 5%.
+bool silhouette(const ImageChannels& ref, int x, int y) {
+    const auto& mask = ref.channel("mask");
+    const auto& depth = ref.channel("depth");
+    const float centre = depth[static_cast<std::size_t>(y) * ref.width + x];
+    for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+            const int qx = std::clamp(x + dx, 0, ref.width - 1);
+            const int qy = std::clamp(y + dy, 0, ref.height - 1);
+            const std::size_t q = static_cast<std::size_t>(qy) * ref.width + qx;
+            if (mask[q] != mask[static_cast<std::size_t>(y) * ref.width + x] ||
+                std::abs(depth[q] - centre) > 0.05f * centre) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+TEST(Renderer, GBufferMatchesTheReferencePrimaryHits) {
+    REQUIRE_GL();
+    for (const char* name : {"sphere-on-plane", "cornell-like", "stairs", "colonnade"}) {
+        const Scene scene = builtin(name);
+        const int size = 96;
+        const ImageChannels gl_img = render(scene, scene.views[0], "hemi-cosine", 1, size).image;
+        ReferenceSettings rs;
+        rs.width = rs.height = size;
+        rs.rays = 8;
+        rs.batches = 8;
+        rs.ao_radius_world = scene.ao_radius_world;
+        const ImageChannels ref = test::render(scene, scene.views[0], rs);
+        std::size_t interior = 0;
+        std::size_t depth_ok = 0;
+        std::size_t normal_ok = 0;
+        std::size_t coverage_mismatch = 0;
+        for (int y = 0; y < size; ++y) {
+            for (int x = 0; x < size; ++x) {
+                const std::size_t i = static_cast<std::size_t>(y) * size + x;
+                if (silhouette(ref, x, y)) {
+                    continue;
+                }
+                if (gl_img.channel("mask")[i] != ref.channel("mask")[i]) {
+                    ++coverage_mismatch;
+                }
+                if (ref.channel("mask")[i] == 0) {
+                    continue;
+                }
+                ++interior;
+                const float d_ref = ref.channel("depth")[i];
+                depth_ok += std::abs(gl_img.channel("depth")[i] - d_ref) <= 1e-4f * d_ref;
+                float worst = 0;
+                for (const char* axis : {"Ng.X", "Ng.Y", "Ng.Z", "Ns.X", "Ns.Y", "Ns.Z"}) {
+                    worst =
+                        std::max(worst, std::abs(gl_img.channel(axis)[i] - ref.channel(axis)[i]));
+                }
+                normal_ok += worst <= 1e-3f;
+            }
+        }
+        EXPECT_EQ(coverage_mismatch, 0u) << name;
+        EXPECT_GT(interior, 1000u) << name;
+        EXPECT_GE(depth_ok, 0.99 * interior) << name;
+        EXPECT_GE(normal_ok, 0.99 * interior) << name;
+    }
+}
+
+View look_down() {
+    View v;
+    v.eye = {0, 3, 0};
+    v.target = {0, 0, 0};
+    v.up = {0, 0, -1};
+    v.fov_y_deg = 60;
+    return v;
+}
+
+// The mean and standard error, over `seeds` seeds, of a method's raw
+// (unclamped) estimate averaged over a 32 x 32 view of the unoccluded plane.
+// Pixels share each seed's kernel and differ only through the 4x4 tile, so
+// the seeds, not the pixels, are the independent replicates.
+std::pair<double, double> plane_estimate(const std::string& method, int samples, int seeds) {
+    const Scene plane = builtin("plane");
+    std::vector<double> means;
+    for (int seed = 0; seed < seeds; ++seed) {
+        means.push_back(covered_mean(render(plane, look_down(), method, samples, 32, {},
+                                            static_cast<std::uint32_t>(seed), false)
+                                         .image,
+                                     "AO"));
+    }
+    double mean = 0;
+    for (double m : means) {
+        mean += m / seeds;
+    }
+    double var = 0;
+    for (double m : means) {
+        var += (m - mean) * (m - mean) / (seeds - 1);
+    }
+    return {mean, std::sqrt(var / seeds)};
+}
+
+TEST(Renderer, UnoccludedPlane) {
+    REQUIRE_GL();
+    for (const char* method : {"hemi-uniform", "hemi-cosine", "hemi-stratified", "mis"}) {
+        const auto [mean, se] = plane_estimate(method, 24, 8);
+        EXPECT_GE(mean, 0.99) << method << " (standard error " << se << ")";
+    }
+    // mis converges to 1; mis-paper to 0.9585, the expectation of its literal
+    // reading (reading-notes.md item 6; ssao-variants.md, Monte Carlo over
+    // 4e5 trials, itself within 1e-3). Tolerance: 4 standard errors over 8
+    // seeds, plus that 1e-3.
+    const auto [mis, mis_se] = plane_estimate("mis", 1024, 8);
+    EXPECT_NEAR(mis, 1.0, 4 * mis_se + 1e-3);
+    const auto [paper, paper_se] = plane_estimate("mis-paper", 1024, 8);
+    EXPECT_NEAR(paper, 0.9585, 4 * paper_se + 1e-3);
+}
+
+TEST(Renderer, EveryMethodIsFiniteInRangeAndDeterministic) {
+    REQUIRE_GL();
+    for (const char* name : {"plane", "sphere-on-plane", "corner", "cornell-like", "stairs",
+                             "colonnade", "closed-box"}) {
+        const Scene scene = builtin(name);
+        for (const SsaoMethod& m : ssao_methods()) {
+            const RenderOutput a = render(scene, scene.views[0], m.name, 16, 48);
+            for (const auto& [channel, values] : a.image.channels) {
+                for (float v : values) {
+                    ASSERT_TRUE(std::isfinite(v)) << name << " " << m.name << " " << channel;
+                }
+            }
+            for (const char* ao : {"AO", "AO_blurred"}) {
+                for (float v : a.image.channel(ao)) {
+                    ASSERT_GE(v, 0.0f) << name << " " << m.name;
+                    ASSERT_LE(v, 1.0f) << name << " " << m.name;
+                }
+            }
+            const RenderOutput b = render(scene, scene.views[0], m.name, 16, 48);
+            for (const auto& [channel, values] : a.image.channels) {
+                const auto& other = b.image.channel(channel);
+                EXPECT_EQ(std::memcmp(values.data(), other.data(), values.size() * sizeof(float)),
+                          0)
+                    << name << " " << m.name << " " << channel;
+            }
+        }
+    }
+}
+
+TEST(Renderer, BadMethodsSamplesAndParameters) {
+    EXPECT_THROW(find_ssao_method("no-such-method"), InputError);
+    try {
+        find_ssao_method("no-such-method");
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("mis-paper"), std::string::npos) << e.what();
+    }
+    const SsaoMethod& mis = find_ssao_method("mis");
+    EXPECT_THROW(resolve_params(mis, 0, {}), InputError);
+    EXPECT_THROW(resolve_params(mis, 1, {}), InputError); // below its smallest N
+    EXPECT_THROW(resolve_params(mis, kMaxSamples + 1, {}), InputError);
+    EXPECT_THROW(resolve_params(mis, 24, {{"colour", "red"}}), InputError);
+    EXPECT_THROW(resolve_params(mis, 24, {{"target", "both"}}), InputError);
+    EXPECT_NO_THROW(resolve_params(mis, 24, {{"target", "uniform"}}));
+    EXPECT_THROW(parse_gl_backend("vulkan"), InputError);
+}
+
+} // namespace
+} // namespace ssao
