@@ -1,0 +1,56 @@
+// gtao: Jimenez, Wu, Pesce and Jarabo 2016, "Practical Realtime Strategies
+// for Accurate Indirect Occlusion", through Intel's XeGTAO, which follows its
+// Algorithm 1 (ssao-variants.md section 6). S slices phi_k = pi (k + u)/S,
+// screen direction (cos phi, sin phi) (GL: y up); in each, the horizon is
+// searched on both sides over K steps at offsets ((j + u_j)/K + s_min) r'
+// pixels, s_min = 1.3 / r', r' = R S / z, u_j = frac(u + (k + jK) 0.618034).
+// A sample's cosine c = v.(Q - p)/|Q - p| is faded toward -1 (the paper's
+// falloff direction) with XeGTAO's weight sat(1 - (|Q - p| - (1 - f) R)/(f R)),
+// f = 0.615 (harness choice: the paper's falloff range is not read). The
+// horizons are clamped to the normal's hemisphere and the cosine-weighted
+// inner integral is taken against the projected normal (weight |n_p|).
+// Estimates cosine-weighted AO under the heightfield assumption.
+float ssao(ivec2 pixel, vec3 p, vec3 n) {
+    vec4 r4 = tile_random(pixel);
+    int slices = u_outer;
+    int steps = u_inner;
+    vec3 v = -normalize(p);
+    float radius_px = u_radius * u_proj_scale / -p.z;
+    float s_min = 1.3 / radius_px;
+    float falloff = 0.615;
+    float sum = 0.0;
+    for (int k = 0; k < slices; ++k) {
+        float phi = PI * (float(k) + r4.x) / float(slices);
+        vec3 d = vec3(cos(phi), sin(phi), 0.0);
+        vec3 d_perp = d - dot(d, v) * v;
+        vec3 axis = normalize(cross(d_perp, v));
+        vec3 n_p = n - axis * dot(axis, n);
+        float n_p_len = length(n_p);
+        if (n_p_len < 1e-6) {
+            sum += 0.0;
+            continue;
+        }
+        float gamma = sign(dot(d_perp, n_p)) * acos(clamp(dot(n_p, v) / n_p_len, 0.0, 1.0));
+        float cos_h[2] = float[2](-1.0, -1.0);
+        for (int side = 0; side < 2; ++side) {
+            vec2 dir = (side == 0 ? 1.0 : -1.0) * d.xy;
+            for (int j = 0; j < steps; ++j) {
+                float u_j = fract(r4.y + float(k + j * steps) * 0.618034);
+                float s = (float(j) + u_j) / float(steps) + s_min;
+                vec2 window = floor(gl_FragCoord.xy + dir * s * radius_px) + 0.5;
+                vec3 q = view_position(window, depth_at(window));
+                vec3 w = q - p;
+                float len = length(w);
+                float c = dot(v, w) / max(len, 1e-20);
+                float weight = clamp(1.0 - (len - (1.0 - falloff) * u_radius) / (falloff * u_radius), 0.0, 1.0);
+                cos_h[side] = max(cos_h[side], mix(-1.0, c, weight));
+            }
+        }
+        float h2 = gamma + min(acos(cos_h[0]) - gamma, 0.5 * PI);
+        float h1 = gamma + max(-acos(cos_h[1]) - gamma, -0.5 * PI);
+        float a = 0.25 * (-cos(2.0 * h1 - gamma) + cos(gamma) + 2.0 * h1 * sin(gamma)) +
+                  0.25 * (-cos(2.0 * h2 - gamma) + cos(gamma) + 2.0 * h2 * sin(gamma));
+        sum += n_p_len * a;
+    }
+    return sum / float(slices);
+}
