@@ -30,7 +30,7 @@ add_custom_command(
   COMMENT "Embedding GLSL shaders")
 
 add_library(ssao_renderer STATIC
-  gl/gl_context.cpp gl/gl_util.cpp shader_library.cpp gpu_scene.cpp renderer.cpp
+  gl/gl_context.cpp gl/gl_util.cpp shader_library.cpp gpu_scene.cpp renderer.cpp kernel_dump.cpp
   ssao/registry.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
 target_include_directories(ssao_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ssao_renderer PUBLIC ssao_scene ssao_glad PRIVATE ssaobench_warnings)

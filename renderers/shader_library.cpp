@@ -15,8 +15,10 @@ const std::string& shader_text(const std::string& file) {
     return it->second;
 }
 
-std::string ssao_fragment_source(const SsaoMethod& method,
-                                 const std::map<std::string, std::string>& params) {
+namespace {
+
+std::string method_source(const SsaoMethod& method,
+                          const std::map<std::string, std::string>& params) {
     std::string defines;
     for (const MethodParam& p : method.params) {
         const std::string& value = params.at(p.name);
@@ -31,7 +33,19 @@ std::string ssao_fragment_source(const SsaoMethod& method,
         }
     }
     return "#version 450 core\n" + defines + shader_text("ssao_common.glsl") + "\n#line 1 1\n" +
-           shader_text(method.shader);
+           shader_text(method.shader) + "\n#line 1 2\n";
+}
+
+} // namespace
+
+std::string ssao_fragment_source(const SsaoMethod& method,
+                                 const std::map<std::string, std::string>& params) {
+    return method_source(method, params) + shader_text("ssao_main.glsl");
+}
+
+std::string kernel_dump_source(const SsaoMethod& method,
+                               const std::map<std::string, std::string>& params) {
+    return method_source(method, params) + shader_text("kernel_dump.glsl");
 }
 
 } // namespace ssao

@@ -6,6 +6,7 @@
 
 #include "error.h"
 #include "gl/gl_context.h"
+#include "kernel_dump.h"
 #include "renderer.h"
 #include "scene_library.h"
 #include "ssao/registry.h"
@@ -228,6 +229,79 @@ TEST(Renderer, BadMethodsSamplesAndParameters) {
     EXPECT_THROW(resolve_params(mis, 24, {{"target", "both"}}), InputError);
     EXPECT_NO_THROW(resolve_params(mis, 24, {{"target", "uniform"}}));
     EXPECT_THROW(parse_gl_backend("vulkan"), InputError);
+}
+
+} // namespace
+} // namespace ssao
+
+namespace ssao {
+namespace {
+
+// The chi-square quantile with k degrees of freedom at 1 - alpha, by
+// Wilson and Hilferty's cube-root normal approximation (z = 3.0902 for
+// alpha = 1e-3).
+double chi_square_critical(int k, double z = 3.0902) {
+    const double c = 2.0 / (9.0 * k);
+    return k * std::pow(1.0 - c + z * std::sqrt(c), 3.0);
+}
+
+double chi_square(const std::vector<double>& counts) {
+    double total = 0;
+    for (double c : counts) {
+        total += c;
+    }
+    const double expected = total / static_cast<double>(counts.size());
+    double x2 = 0;
+    for (double c : counts) {
+        x2 += (c - expected) * (c - expected) / expected;
+    }
+    return x2;
+}
+
+// Directions of samples [first, last) of each cell, over `seeds` seeds, are
+// mapped through the declared density's CDF in theta (u) and in phi (v):
+// under that density (u, v) is uniform. One-sided chi-square tests at
+// alpha = 1e-3, 63 degrees of freedom each: 64 bins in u, 64 in v, and an
+// 8 x 8 grid of (u, v).
+void expect_density(const std::string& method, int samples, int first, int last, bool cosine,
+                    std::map<std::string, std::string> params = {}) {
+    const KernelDump dump(find_ssao_method(method), samples, params);
+    std::vector<double> u_bins(64, 0.0);
+    std::vector<double> v_bins(64, 0.0);
+    std::vector<double> joint(64, 0.0);
+    for (std::uint32_t seed = 0; seed < 1500; ++seed) {
+        const std::vector<glm::vec3> d = dump.directions(seed);
+        for (int cell = 0; cell < 16; ++cell) {
+            for (int i = first; i < last; ++i) {
+                const glm::vec3 w = d[static_cast<std::size_t>(cell * dump.count() + i)];
+                ASSERT_NEAR(glm::length(w), 1.0f, 1e-5f);
+                ASSERT_GE(w.z, 0.0f);
+                const double c = std::min(1.0, static_cast<double>(w.z));
+                const double u = cosine ? 1.0 - c * c : 1.0 - c; // the CDF of theta
+                double phi = std::atan2(w.y, w.x) / (2 * M_PI);
+                const double v = phi < 0 ? phi + 1 : phi;
+                const int ub = std::min(63, static_cast<int>(u * 64));
+                const int vb = std::min(63, static_cast<int>(v * 64));
+                u_bins[static_cast<std::size_t>(ub)] += 1;
+                v_bins[static_cast<std::size_t>(vb)] += 1;
+                joint[static_cast<std::size_t>((ub / 8) * 8 + vb / 8)] += 1;
+            }
+        }
+    }
+    const double critical = chi_square_critical(63);
+    EXPECT_LT(chi_square(u_bins), critical) << method << " theta";
+    EXPECT_LT(chi_square(v_bins), critical) << method << " phi";
+    EXPECT_LT(chi_square(joint), critical) << method << " joint";
+}
+
+TEST(Renderer, KernelDirectionsFollowTheDeclaredDensities) {
+    REQUIRE_GL();
+    expect_density("hemi-uniform", 24, 0, 24, false);
+    expect_density("hemi-cosine", 24, 0, 24, true);
+    expect_density("hemi-stratified", 24, 0, 24, false);
+    expect_density("hemi-stratified", 23, 0, 23, false); // a prime: a 1 x 23 grid
+    expect_density("mis", 24, 0, 12, true);              // its cosine-distributed half
+    expect_density("mis", 24, 12, 24, false);            // its uniform half
 }
 
 } // namespace

@@ -20,7 +20,6 @@ uniform int u_inner;
 uniform uint u_seed;
 uniform int u_clamp;        // 1: clamp to [0, 1] (default); 0: the raw estimate, for tests
 layout(std430, binding = 3) buffer Counters { uint zero_weight_samples; };
-layout(location = 0) out float o_ao;
 
 const float PI = 3.14159265358979;
 
@@ -65,6 +64,8 @@ vec4 tile_random(ivec2 pixel) {
 }
 
 // Per-sample kernel values, the same for every pixel, re-drawn per seed.
+// The hemisphere family turns them per pixel by the tile: xi1 += tile.y and
+// xi2 += tile.x (mod 1), the toroidal shift and the turn about n.
 float kernel_random(int sample_index, int dimension) {
     return hash_unit(2u, uint(sample_index), uint(dimension));
 }
@@ -132,16 +133,3 @@ float sample_distance(int i, int count) {
 }
 
 float ssao(ivec2 pixel, vec3 p, vec3 n);
-
-void main() {
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
-    float z = texelFetch(u_depth, pixel, 0).r;
-    if (z <= 0.0) {
-        o_ao = 1.0;
-        return;
-    }
-    vec3 p = view_position(gl_FragCoord.xy, z);
-    vec3 n = normalize(texelFetch(u_normal, pixel, 0).xyz);
-    float ao = ssao(pixel, p, n);
-    o_ao = u_clamp == 1 ? clamp(ao, 0.0, 1.0) : ao;
-}
