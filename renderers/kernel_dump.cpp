@@ -1,5 +1,8 @@
 #include "kernel_dump.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "gl/gl_util.h"
 #include "shader_library.h"
 
@@ -21,6 +24,11 @@ KernelDump::KernelDump(const SsaoMethod& method, int samples,
     glProgramUniform1i(p, glGetUniformLocation(p, "u_inner"), layout.inner);
     glProgramUniform1i(p, glGetUniformLocation(p, "u_samples"), samples);
     glProgramUniform1i(p, glGetUniformLocation(p, "u_count"), count_);
+    int rows = static_cast<int>(std::floor(std::sqrt(static_cast<double>(layout.outer)) + 1e-4));
+    while (rows > 1 && layout.outer % rows != 0) {
+        --rows;
+    }
+    glProgramUniform1i(p, glGetUniformLocation(p, "u_grid_rows"), std::max(rows, 1));
     impl_->output =
         gl::make_buffer(nullptr, 16u * static_cast<std::size_t>(count_) * sizeof(glm::vec4));
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <functional>
 
 #include "camera.h"
@@ -45,6 +46,17 @@ class PassTimer {
     bool gpu_;
     gl::Query query_;
 };
+
+// The largest divisor of count not above sqrt(count) (ssao_common.glsl's
+// grid_rows, computed once per pass).
+int grid_rows(int count) {
+    int rows =
+        std::max(1, static_cast<int>(std::floor(std::sqrt(static_cast<double>(count)) + 1e-4)));
+    while (count % rows != 0) {
+        --rows;
+    }
+    return rows;
+}
 
 PassTime summarize(std::vector<double> ms) {
     std::sort(ms.begin(), ms.end());
@@ -214,7 +226,8 @@ std::vector<float> flipped_rows(const std::vector<float>& top_first, int width, 
 
 RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
                                     const std::vector<float>* reference_ao) {
-    const SsaoMethod& method = find_ssao_method(s.method);
+    const SsaoMethod& method =
+        s.method_definition ? *s.method_definition : find_ssao_method(s.method);
     RenderOutput out;
     out.params = resolve_params(method, s.samples, s.params);
     out.layout = method.layout(s.samples);
@@ -238,6 +251,7 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
     set(sp, "u_samples", s.samples);
     set(sp, "u_outer", out.layout.outer);
     set(sp, "u_inner", out.layout.inner);
+    set(sp, "u_grid_rows", grid_rows(out.layout.outer));
     set(sp, "u_seed", static_cast<unsigned>(s.seed));
     set(sp, "u_clamp", s.clamp_ao ? 1 : 0);
     const GLuint shp = shade_program.id();

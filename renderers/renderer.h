@@ -35,6 +35,9 @@ struct RenderSettings {
     BlurSettings blur_settings;
     float ambient = 0.4f;
     bool clamp_ao = true; // false: the raw estimate (tests of an estimator's mean)
+    // When set, used instead of looking `method` up in the registry (the
+    // benchmarks' bare fetch loop, which is not an SSAO method).
+    const SsaoMethod* method_definition = nullptr;
 };
 
 struct PassTime {

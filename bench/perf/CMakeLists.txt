@@ -2,3 +2,7 @@
 # tests. Results are committed under results/perf/.
 add_executable(reference_rays reference_rays.cpp)
 target_link_libraries(reference_rays PRIVATE ssao_reference ssao_scene CLI11::CLI11 ssaobench_warnings)
+
+add_executable(ssao_speed ssao_speed.cpp)
+target_link_libraries(ssao_speed PRIVATE ssao_renderer ssao_scene CLI11::CLI11 ssaobench_warnings)
+

@@ -17,6 +17,7 @@ uniform float u_proj_scale; // S = H / (2 tan(fovy / 2)), pixels per unit at uni
 uniform int u_samples;      // N, depth fetches asked for
 uniform int u_outer;        // the method's loop counts (registry layout)
 uniform int u_inner;
+uniform int u_grid_rows;    // grid_rows(u_outer), computed once on the CPU
 uniform uint u_seed;
 uniform int u_clamp;        // 1: clamp to [0, 1] (default); 0: the raw estimate, for tests
 layout(std430, binding = 3) buffer Counters { uint zero_weight_samples; };
@@ -105,7 +106,7 @@ int grid_rows(int count) {
 // Cell `cell` of a rows x (count / rows) grid over the unit square, jittered
 // by the per-seed values of `salt`.
 vec2 grid_point(int cell, int count, int salt) {
-    int rows = grid_rows(count);
+    int rows = count == u_outer ? u_grid_rows : grid_rows(count);
     int cols = count / rows;
     vec2 jitter = vec2(kernel_random(cell + salt, 0), kernel_random(cell + salt, 1));
     return vec2((float(cell % rows) + jitter.x) / float(rows), (float(cell / rows) + jitter.y) / float(cols));

@@ -7,33 +7,39 @@
 // A_cos = (1/2M) sum V 4 cos(theta) / (1 + 2 cos theta) (target=cos) and
 // A_uni = (1/2M) sum V 2 / (1 + 2 cos theta) (target=uniform). Unbiased:
 // each stratum's sample has density M p_t on its image. 2M = N fetches.
-// Sample i of 2M: the first M cosine-distributed, the next M uniform.
-vec3 kernel_direction(int i, vec4 tile) {
-    int strata = u_outer;
-    int technique = i / strata;
-    vec2 xi = grid_point(i % strata, strata, technique * strata);
-    xi = fract(xi + tile.yx);
+// Stratum j of technique 0 (cosine-distributed) or 1 (uniform).
+vec3 mis_direction(int technique, int j, vec4 tile) {
+    vec2 xi = fract(grid_point(j, u_outer, technique * u_outer) + tile.yx);
     return technique == 0 ? cosine_direction(xi) : uniform_direction(xi);
+}
+
+// Sample i of 2M: the first M cosine-distributed, the next M uniform.
+vec3 kernel_direction(int i, vec4 tile) { return mis_direction(i / u_outer, i % u_outer, tile); }
+
+// Sample of technique t and stratum j, weighted by the balance heuristic.
+float mis_term(vec3 p, vec3 n, vec3 t, vec3 b, int technique, int j, vec4 tile) {
+    vec3 d = mis_direction(technique, j, tile);
+    float v = hemi_visibility(p, d.x * t + d.y * b + d.z * n,
+                              sample_distance(j + technique * u_outer, 2 * u_outer));
+#ifdef P_target_uniform
+    return v * 2.0 / (1.0 + 2.0 * d.z);
+#else
+    return v * 4.0 * d.z / (1.0 + 2.0 * d.z);
+#endif
 }
 
 float ssao(ivec2 pixel, vec3 p, vec3 n) {
     vec4 r = tile_random(pixel);
     vec3 t;
     vec3 b;
-    tangent_frame(n, 0.0, t, b); // the per-pixel turn is in kernel_direction
-    int strata = u_outer;
+    tangent_frame(n, 0.0, t, b); // the per-pixel turn is in mis_direction
     float sum = 0.0;
-    for (int technique = 0; technique < 2; ++technique) {
-        for (int i = 0; i < strata; ++i) {
-            vec3 d = kernel_direction(i + technique * strata, r);
-            float v = hemi_visibility(p, d.x * t + d.y * b + d.z * n,
-                                      sample_distance(i + technique * strata, 2 * strata));
-#ifdef P_target_uniform
-            sum += v * 2.0 / (1.0 + 2.0 * d.z);
-#else
-            sum += v * 4.0 * d.z / (1.0 + 2.0 * d.z);
-#endif
-        }
+    // One loop per technique, so that each loop's mapping is fixed.
+    for (int j = 0; j < u_outer; ++j) {
+        sum += mis_term(p, n, t, b, 0, j, r);
     }
-    return sum / float(2 * strata);
+    for (int j = 0; j < u_outer; ++j) {
+        sum += mis_term(p, n, t, b, 1, j, r);
+    }
+    return sum / float(2 * u_outer);
 }

@@ -36,24 +36,27 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
         float xi3 = kernel_random(j, 3);
         float xi6 = kernel_random(j, 4);
 
-        float theta_a = asin(xi12.x);
-        float theta_b = acos(1.0 - xi3);
-        float pdf1 = cos(theta_a) * sin(theta_a) / PI;
-        float pdf2 = sin(theta_b) / (2.0 * PI);
-        vec3 da = vec3(sin(theta_a) * cos(2.0 * PI * xi12.y), sin(theta_a) * sin(2.0 * PI * xi12.y),
-                       cos(theta_a));
+        // theta = asin(xi) and acos(1 - xi) without inverse trigonometry.
+        float sin_a = xi12.x;
+        float cos_a = sqrt(max(0.0, 1.0 - sin_a * sin_a));
+        float cos_b = 1.0 - xi3;
+        float sin_b = sqrt(max(0.0, 1.0 - cos_b * cos_b));
+        float pdf1 = cos_a * sin_a / PI;
+        float pdf2 = sin_b / (2.0 * PI);
+        vec3 da = vec3(sin_a * cos(2.0 * PI * xi12.y), sin_a * sin(2.0 * PI * xi12.y), cos_a);
         float va = hemi_visibility(p, da.x * t + da.y * b + da.z * n, sample_distance(2 * j, 2 * strata));
         sum += balance(pdf1, pdf2) * va;
 
-        float theta_c = acos(1.0 - xi45.x);
-        float theta_d = asin(xi6);
-        float pdf3 = sin(theta_c) / (2.0 * PI);
-        float pdf4 = cos(theta_d) * sin(theta_d) / PI;
-        vec3 dc = vec3(sin(theta_c) * cos(2.0 * PI * xi45.y), sin(theta_c) * sin(2.0 * PI * xi45.y),
-                       cos(theta_c));
+        float cos_c = 1.0 - xi45.x;
+        float sin_c = sqrt(max(0.0, 1.0 - cos_c * cos_c));
+        float sin_d = xi6;
+        float cos_d = sqrt(max(0.0, 1.0 - sin_d * sin_d));
+        float pdf3 = sin_c / (2.0 * PI);
+        float pdf4 = cos_d * sin_d / PI;
+        vec3 dc = vec3(sin_c * cos(2.0 * PI * xi45.y), sin_c * sin(2.0 * PI * xi45.y), cos_c);
         float vc = hemi_visibility(p, dc.x * t + dc.y * b + dc.z * n,
                                    sample_distance(2 * j + 1, 2 * strata));
-        sum += balance(pdf3, pdf4) * 2.0 * cos(theta_c) * vc;
+        sum += balance(pdf3, pdf4) * 2.0 * cos_c * vc;
     }
     return sum / float(strata);
 }

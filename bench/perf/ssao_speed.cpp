@@ -1,0 +1,92 @@
+// ssao_speed: the SSAO pass time of every method at 16 to 256 samples, next
+// to a bare shader that makes the same number of depth fetches (and nothing
+// else), measured in the same run on the same context. Prints the ratio and
+// the fetch rate; timing mode and GL_RENDERER are in the header.
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "gl/gl_context.h"
+#include "renderer.h"
+#include "scene_library.h"
+#include "ssao/registry.h"
+
+namespace ssao {
+namespace {
+
+SampleLayout bare_layout(int n) {
+    return {n, 1, n};
+}
+
+double ssao_ms(Renderer& renderer, const Scene& scene, RenderSettings s) {
+    return renderer.render(scene.views.front(), s).passes.at("ssao").median_ms;
+}
+
+} // namespace
+} // namespace ssao
+
+int main(int argc, char** argv) {
+    using namespace ssao;
+    CLI::App app{"SSAO pass time of every method against a bare loop with the same depth fetches"};
+    std::string scene_name = "sphere-on-plane";
+    int size = 512;
+    int frames = 5;
+    std::string gl = "auto";
+    std::vector<int> counts = {16, 32, 64, 128, 256};
+    app.add_option("--scene", scene_name, "Scene")->capture_default_str();
+    app.add_option("--size", size, "Image width and height")->capture_default_str();
+    app.add_option("--frames", frames, "Timed frames per measurement (median kept)")
+        ->capture_default_str();
+    app.add_option("--samples", counts, "Sample counts")->delimiter(',')->capture_default_str();
+    app.add_option("--gl", gl, "GL platform: auto, egl or osmesa")->capture_default_str();
+    CLI11_PARSE(app, argc, argv);
+    try {
+        const Scene scene = load_scene(resolve_scene_card(scene_name, default_cards_dir()));
+        const auto context = GLContext::create(parse_gl_backend(gl));
+        Renderer renderer(*context, scene);
+        const SsaoMethod bare{
+            "bare-fetches", "bare_fetches.glsl", "-", "-", "", "N fetches", 1, bare_layout, {}};
+        RenderSettings base;
+        base.width = base.height = size;
+        base.blur = false;
+        base.warmup_frames = 1;
+        base.timed_frames = frames;
+        const RenderOutput probe = [&] {
+            RenderSettings s = base;
+            s.method_definition = &bare;
+            s.samples = 16;
+            return renderer.render(scene.views.front(), s);
+        }();
+        std::printf("# ssao_speed: %s, %dx%d, median of %d frames\n# GL_RENDERER %s, GL_VERSION %s "
+                    "(%s); timing: %s\n",
+                    scene.name.c_str(), size, size, frames, context->renderer().c_str(),
+                    context->version().c_str(), context->platform().c_str(),
+                    probe.timing_mode.c_str());
+        std::printf("%-16s %7s %8s %10s %10s %7s %12s\n", "method", "samples", "fetches", "ssao_ms",
+                    "bare_ms", "ratio", "M_fetch/s");
+        for (const SsaoMethod& m : ssao_methods()) {
+            for (int n : counts) {
+                if (n < m.min_samples) {
+                    continue;
+                }
+                RenderSettings s = base;
+                s.method = m.name;
+                s.samples = n;
+                const double method_ms = ssao_ms(renderer, scene, s);
+                const int fetches = m.layout(n).fetches;
+                RenderSettings b = base;
+                b.method_definition = &bare;
+                b.samples = fetches;
+                const double bare_ms = ssao_ms(renderer, scene, b);
+                std::printf("%-16s %7d %8d %10.2f %10.2f %7.2f %12.0f\n", m.name.c_str(), n,
+                            fetches, method_ms, bare_ms, method_ms / bare_ms,
+                            static_cast<double>(fetches) * size * size / (bare_ms * 1e3));
+                std::fflush(stdout);
+            }
+        }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "ssao_speed: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
