@@ -75,20 +75,6 @@ void annotate(ImageChannels& image, const SceneCard& card, const Scene& scene, c
     a["cpu.isa"] = cpu_instruction_set();
 }
 
-double covered_mean(const ImageChannels& image, const std::string& channel) {
-    const auto& mask = image.channel("mask");
-    const auto& values = image.channel(channel);
-    double sum = 0;
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < mask.size(); ++i) {
-        if (mask[i] > 0) {
-            sum += values[i];
-            ++n;
-        }
-    }
-    return n ? sum / static_cast<double>(n) : 1.0;
-}
-
 void copy_file_atomically(const std::filesystem::path& from, const std::filesystem::path& to) {
     write_atomically(to, [&](const std::filesystem::path& tmp) {
         std::filesystem::copy_file(from, tmp, std::filesystem::copy_options::overwrite_existing);
@@ -134,8 +120,8 @@ class ReferenceJob {
                     "%.2f s, %.1f M rays/s, mean AO %.4f, mean AO_uniform %.4f\nwrote %s\n",
                     scene_.name.c_str(), view.name.c_str(), scene_.triangles.size(),
                     settings_.width, settings_.height, settings_.rays, stats.seconds,
-                    stats.rays_per_second() / 1e6, covered_mean(image, "AO"),
-                    covered_mean(image, "AO_uniform"), out.string().c_str());
+                    stats.rays_per_second() / 1e6, image.covered_mean("AO"),
+                    image.covered_mean("AO_uniform"), out.string().c_str());
     }
 
   private:

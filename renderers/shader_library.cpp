@@ -17,6 +17,26 @@ const std::string& shader_text(const std::string& file) {
 
 namespace {
 
+// Expands lines `#include "file"` with embedded shader files (one level).
+std::string expand_includes(const std::string& source) {
+    std::string out;
+    std::size_t start = 0;
+    while (start < source.size()) {
+        std::size_t end = source.find('\n', start);
+        end = end == std::string::npos ? source.size() : end + 1;
+        const std::string line = source.substr(start, end - start);
+        const std::size_t open = line.find("#include \"");
+        if (open == 0) {
+            const std::size_t close = line.find('"', open + 10);
+            out += shader_text(line.substr(open + 10, close - open - 10)) + "\n";
+        } else {
+            out += line;
+        }
+        start = end;
+    }
+    return out;
+}
+
 std::string method_source(const SsaoMethod& method,
                           const std::map<std::string, std::string>& params) {
     std::string defines;
@@ -33,7 +53,7 @@ std::string method_source(const SsaoMethod& method,
         }
     }
     return "#version 450 core\n" + defines + shader_text("ssao_common.glsl") + "\n#line 1 1\n" +
-           shader_text(method.shader) + "\n#line 1 2\n";
+           expand_includes(shader_text(method.shader)) + "\n#line 1 2\n";
 }
 
 } // namespace

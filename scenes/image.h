@@ -24,6 +24,8 @@ struct ImageChannels {
     std::vector<float>& add_channel(const std::string& name, float fill = 0.0f);
     // Throws InputError naming the channel when it is absent.
     const std::vector<float>& channel(const std::string& name) const;
+    // The mean of a channel over the pixels where `mask` > 0 (1 when none).
+    double covered_mean(const std::string& name) const;
 };
 
 // Writes all channels as 32-bit float, ZIP-compressed, with the attributes as

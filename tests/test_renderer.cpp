@@ -56,20 +56,6 @@ RenderOutput render(const Scene& scene, const View& view, const std::string& met
     return renderer.render(view, s);
 }
 
-double covered_mean(const ImageChannels& img, const std::string& channel) {
-    const auto& mask = img.channel("mask");
-    const auto& v = img.channel(channel);
-    double sum = 0;
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        if (mask[i] > 0) {
-            sum += v[i];
-            ++n;
-        }
-    }
-    return sum / static_cast<double>(n);
-}
-
 // A pixel is on a silhouette when its 3x3 neighbourhood in `mask` mixes
 // covered and uncovered pixels, or spans a depth jump of more than 5%.
 bool silhouette(const ImageChannels& ref, int x, int y) {
@@ -153,10 +139,9 @@ std::pair<double, double> plane_estimate(const std::string& method, int samples,
     const Scene plane = builtin("plane");
     std::vector<double> means;
     for (int seed = 0; seed < seeds; ++seed) {
-        means.push_back(covered_mean(render(plane, look_down(), method, samples, 32, {},
-                                            static_cast<std::uint32_t>(seed), false)
-                                         .image,
-                                     "AO"));
+        const RenderOutput r = render(plane, look_down(), method, samples, 32, {},
+                                      static_cast<std::uint32_t>(seed), false);
+        means.push_back(r.image.covered_mean("AO"));
     }
     double mean = 0;
     for (double m : means) {
@@ -263,7 +248,9 @@ double chi_square(const std::vector<double>& counts) {
 // under that density (u, v) is uniform. One-sided chi-square tests at
 // alpha = 1e-3, 63 degrees of freedom each: 64 bins in u, 64 in v, and an
 // 8 x 8 grid of (u, v).
-void expect_density(const std::string& method, int samples, int first, int last, bool cosine,
+enum class Density { Uniform, Cosine, SinUniform }; // the last: theta = asin(xi)
+
+void expect_density(const std::string& method, int samples, int first, int last, Density density,
                     std::map<std::string, std::string> params = {}) {
     const KernelDump dump(find_ssao_method(method), samples, params);
     std::vector<double> u_bins(64, 0.0);
@@ -277,7 +264,10 @@ void expect_density(const std::string& method, int samples, int first, int last,
                 ASSERT_NEAR(glm::length(w), 1.0f, 1e-5f);
                 ASSERT_GE(w.z, 0.0f);
                 const double c = std::min(1.0, static_cast<double>(w.z));
-                const double u = cosine ? 1.0 - c * c : 1.0 - c; // the CDF of theta
+                // The CDF of theta under the declared density.
+                const double u = density == Density::Cosine    ? 1.0 - c * c
+                                 : density == Density::Uniform ? 1.0 - c
+                                                               : std::sqrt(1.0 - c * c);
                 double phi = std::atan2(w.y, w.x) / (2 * M_PI);
                 const double v = phi < 0 ? phi + 1 : phi;
                 const int ub = std::min(63, static_cast<int>(u * 64));
@@ -296,12 +286,14 @@ void expect_density(const std::string& method, int samples, int first, int last,
 
 TEST(Renderer, KernelDirectionsFollowTheDeclaredDensities) {
     REQUIRE_GL();
-    expect_density("hemi-uniform", 24, 0, 24, false);
-    expect_density("hemi-cosine", 24, 0, 24, true);
-    expect_density("hemi-stratified", 24, 0, 24, false);
-    expect_density("hemi-stratified", 23, 0, 23, false); // a prime: a 1 x 23 grid
-    expect_density("mis", 24, 0, 12, true);              // its cosine-distributed half
-    expect_density("mis", 24, 12, 24, false);            // its uniform half
+    expect_density("hemi-uniform", 24, 0, 24, Density::Uniform);
+    expect_density("hemi-cosine", 24, 0, 24, Density::Cosine);
+    expect_density("hemi-stratified", 24, 0, 24, Density::Uniform);
+    expect_density("hemi-stratified", 23, 0, 23, Density::Uniform); // a prime: 1 x 23
+    expect_density("mis", 24, 0, 12, Density::Cosine);              // its cosine half
+    expect_density("mis", 24, 12, 24, Density::Uniform);            // its uniform half
+    expect_density("mis-paper", 24, 0, 12, Density::SinUniform);    // Alg. 2's asin sampler
+    expect_density("mis-paper", 24, 12, 24, Density::Uniform);      // Alg. 6's directions
 }
 
 } // namespace

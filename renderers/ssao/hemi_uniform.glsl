@@ -5,24 +5,16 @@
 // Estimates A_uni as (1/N) sum V (target=uniform, default: the paper's
 // Eq. 8, its "regular uniform sampling") or A_cos as (1/N) sum 2 cos(theta) V
 // (target=cos). N directions, one depth fetch each.
+#include "hemi_family.glsl"
+
 vec3 kernel_direction(int i, vec4 tile) {
     return uniform_direction(vec2(fract(kernel_random(i, 0) + tile.y), fract(kernel_random(i, 1) + tile.x)));
 }
 
 float ssao(ivec2 pixel, vec3 p, vec3 n) {
-    vec4 r = tile_random(pixel);
-    vec3 t;
-    vec3 b;
-    tangent_frame(n, 0.0, t, b); // the per-pixel turn is in kernel_direction
-    float sum = 0.0;
-    for (int i = 0; i < u_outer; ++i) {
-        vec3 d = kernel_direction(i, r);
-        float v = hemi_visibility(p, d.x * t + d.y * b + d.z * n, sample_distance(i, u_outer));
-#ifdef P_target_uniform
-        sum += v;
+#ifdef P_target_cos
+    return hemi_estimate(pixel, p, n, u_outer, true);
 #else
-        sum += 2.0 * d.z * v;
+    return hemi_estimate(pixel, p, n, u_outer, false);
 #endif
-    }
-    return sum / float(u_outer);
 }

@@ -13,6 +13,7 @@
 // A = (1/M) sum (c1 + c2). Its expectation when unoccluded is 0.9585, not 1:
 // the bias is left in, as printed. Where a weight is 0/0 (xi1 = xi3 = 0, or
 // xi4 = xi6 = 0) the sample contributes 0 and the pass counts it.
+#include "hemi_family.glsl"
 float balance(float a, float b) {
     if (a + b <= 0.0) {
         atomicAdd(zero_weight_samples, 1u);
@@ -21,42 +22,41 @@ float balance(float a, float b) {
     return a / (a + b);
 }
 
+// Sample i of 2M: Alg. 5's direction a of stratum i (theta = asin xi1, so
+// sin theta is uniform), then Alg. 6's direction c of stratum i - M
+// (uniform); both turned per pixel by the tile.
+vec3 kernel_direction(int i, vec4 tile) {
+    int strata = u_outer;
+    vec2 xi = fract(grid_point(i % strata, strata, i < strata ? 0 : strata) + tile.yx);
+    float sin_t = i < strata ? xi.x : sqrt(max(0.0, 1.0 - (1.0 - xi.x) * (1.0 - xi.x)));
+    float cos_t = i < strata ? sqrt(max(0.0, 1.0 - xi.x * xi.x)) : 1.0 - xi.x;
+    return vec3(sin_t * cos(2.0 * PI * xi.y), sin_t * sin(2.0 * PI * xi.y), cos_t);
+}
+
 float ssao(ivec2 pixel, vec3 p, vec3 n) {
     vec4 r = tile_random(pixel);
     vec3 t;
     vec3 b;
-    tangent_frame(n, 2.0 * PI * r.x, t, b);
+    tangent_frame(n, 0.0, t, b); // the per-pixel turn is in kernel_direction
     int strata = u_outer;
     float sum = 0.0;
     for (int j = 0; j < strata; ++j) {
-        vec2 xi12 = grid_point(j, strata, 0);
-        xi12.x = fract(xi12.x + r.y);
-        vec2 xi45 = grid_point(j, strata, strata);
-        xi45.x = fract(xi45.x + r.y);
-        float xi3 = kernel_random(j, 3);
-        float xi6 = kernel_random(j, 4);
-
-        // theta = asin(xi) and acos(1 - xi) without inverse trigonometry.
-        float sin_a = xi12.x;
-        float cos_a = sqrt(max(0.0, 1.0 - sin_a * sin_a));
-        float cos_b = 1.0 - xi3;
-        float sin_b = sqrt(max(0.0, 1.0 - cos_b * cos_b));
-        float pdf1 = cos_a * sin_a / PI;
-        float pdf2 = sin_b / (2.0 * PI);
-        vec3 da = vec3(sin_a * cos(2.0 * PI * xi12.y), sin_a * sin(2.0 * PI * xi12.y), cos_a);
+        // Alg. 5: pdf1 at a, pdf2 at the fetch-free theta_b = acos(1 - xi3).
+        vec3 da = kernel_direction(j, r);
+        float sin_a = length(da.xy);
+        float cos_b = 1.0 - kernel_random(j, 3);
+        float pdf1 = da.z * sin_a / PI;
+        float pdf2 = sqrt(max(0.0, 1.0 - cos_b * cos_b)) / (2.0 * PI);
         float va = hemi_visibility(p, da.x * t + da.y * b + da.z * n, sample_distance(2 * j, 2 * strata));
         sum += balance(pdf1, pdf2) * va;
-
-        float cos_c = 1.0 - xi45.x;
-        float sin_c = sqrt(max(0.0, 1.0 - cos_c * cos_c));
-        float sin_d = xi6;
-        float cos_d = sqrt(max(0.0, 1.0 - sin_d * sin_d));
-        float pdf3 = sin_c / (2.0 * PI);
-        float pdf4 = cos_d * sin_d / PI;
-        vec3 dc = vec3(sin_c * cos(2.0 * PI * xi45.y), sin_c * sin(2.0 * PI * xi45.y), cos_c);
+        // Alg. 6: pdf3 at c, pdf4 at the fetch-free theta_d = asin(xi6).
+        vec3 dc = kernel_direction(j + strata, r);
+        float sin_d = kernel_random(j, 4);
+        float pdf3 = length(dc.xy) / (2.0 * PI);
+        float pdf4 = sqrt(max(0.0, 1.0 - sin_d * sin_d)) * sin_d / PI;
         float vc = hemi_visibility(p, dc.x * t + dc.y * b + dc.z * n,
                                    sample_distance(2 * j + 1, 2 * strata));
-        sum += balance(pdf3, pdf4) * 2.0 * cos_c * vc;
+        sum += balance(pdf3, pdf4) * 2.0 * dc.z * vc;
     }
     return sum / float(strata);
 }

@@ -1,0 +1,71 @@
+// Shared by the hemisphere-kernel family (ssao-variants.md section 7), which
+// includes it: a method defines kernel_direction (its tangent-space
+// directions, turned per pixel by the tile) and calls hemi_estimate.
+
+vec3 kernel_direction(int i, vec4 tile); // defined by the method
+
+
+// The test point q = p + R s w is hidden when it lies more than beta = 0.05 R
+// behind the depth buffer and that surface is within R of p in depth; the
+// estimate of V_R is then 0, else 1 (everything behind the buffer is solid).
+float hemi_visibility(vec3 p, vec3 w, float s) {
+    vec3 q = p + u_radius * s * w;
+    float z_b = depth_at(project(q));
+    float delta = -q.z - z_b;
+    return (delta > 0.05 * u_radius && abs(z_b + p.z) <= u_radius) ? 0.0 : 1.0;
+}
+
+// The largest divisor of `count` that is <= sqrt(count): rows of a grid.
+int grid_rows(int count) {
+    int rows = int(floor(sqrt(float(count)) + 1e-4));
+    while (count % rows != 0) {
+        rows--;
+    }
+    return rows;
+}
+
+// Cell `cell` of a rows x (count / rows) grid over the unit square, jittered
+// by the per-seed values of `salt`.
+vec2 grid_point(int cell, int count, int salt) {
+    int rows = count == u_outer ? u_grid_rows : grid_rows(count);
+    int cols = count / rows;
+    vec2 jitter = vec2(kernel_random(cell + salt, 0), kernel_random(cell + salt, 1));
+    return vec2((float(cell % rows) + jitter.x) / float(rows), (float(cell / rows) + jitter.y) / float(cols));
+}
+
+// Directions in the tangent frame (+z = n), from unit-square points.
+vec3 uniform_direction(vec2 xi) {
+    float c = 1.0 - xi.x;
+    float s = sqrt(max(0.0, 1.0 - c * c));
+    return vec3(s * cos(2.0 * PI * xi.y), s * sin(2.0 * PI * xi.y), c);
+}
+vec3 cosine_direction(vec2 xi) {
+    float s = sqrt(xi.x);
+    return vec3(s * cos(2.0 * PI * xi.y), s * sin(2.0 * PI * xi.y), sqrt(max(0.0, 1.0 - xi.x)));
+}
+
+// The sample distance s of sample i of count: 1 (s=endpoint) or stratified
+// in (0, 1] (s=uniform).
+float sample_distance(int i, int count) {
+#ifdef P_s_uniform
+    return 1.0 - (float(i) + kernel_random(i, 2)) / float(count);
+#else
+    return 1.0;
+#endif
+}
+
+// (1/count) sum w V over the method's kernel, with w = 2 cos(theta) when
+// uniformly distributed directions estimate A_cos, else 1.
+float hemi_estimate(ivec2 pixel, vec3 p, vec3 n, int count, bool two_cos_weight) {
+    vec4 r = tile_random(pixel);
+    vec3 t;
+    vec3 b;
+    tangent_frame(n, 0.0, t, b); // the per-pixel turn is in kernel_direction
+    float sum = 0.0;
+    for (int i = 0; i < count; ++i) {
+        vec3 d = kernel_direction(i, r);
+        float v = hemi_visibility(p, d.x * t + d.y * b + d.z * n, sample_distance(i, count));
+        sum += two_cos_weight ? 2.0 * d.z * v : v;
+    }
+    return sum / float(count);
+}
