@@ -10,6 +10,13 @@ endif()
 
 option(SSAOBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SSAOBENCH_BUILD_PERF "Build the performance programs under bench/perf" ON)
+# A renderer-only build: the scene code, the GL renderer, `ssaobench scenes |
+# render | methods` and ssao_speed, without Embree, TBB or OpenImageIO, to be
+# carried with its few shared libraries to a GPU machine.
+option(SSAOBENCH_RENDERER_ONLY "Build only the scene code and the GL renderer" OFF)
+if(SSAOBENCH_RENDERER_ONLY)
+  set(SSAOBENCH_BUILD_TESTS OFF)
+endif()
 
 # Warnings on for our own targets only; third-party headers come in as SYSTEM.
 add_library(ssaobench_warnings INTERFACE)
@@ -23,8 +30,10 @@ find_package(TinyGLTF REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(OpenEXR 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(embree 3 REQUIRED)
-find_package(TBB REQUIRED)
+if(NOT SSAOBENCH_RENDERER_ONLY)
+  find_package(embree 3 REQUIRED)
+  find_package(TBB REQUIRED)
+endif()
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 find_library(STB_LIBRARY stb REQUIRED)
@@ -41,7 +50,9 @@ if(SSAOBENCH_BUILD_TESTS)
 endif()
 
 add_subdirectory(scenes)
-add_subdirectory(reference)
+if(NOT SSAOBENCH_RENDERER_ONLY)
+  add_subdirectory(reference)
+endif()
 add_subdirectory(renderers)
 add_subdirectory(bench)
 

@@ -16,6 +16,7 @@ struct Subcommand {
 
 Subcommand add_scenes_command(CLI::App& app);
 Subcommand add_reference_command(CLI::App& app);
+Subcommand add_compare_command(CLI::App& app);
 Subcommand add_render_command(CLI::App& app);
 Subcommand add_methods_command(CLI::App& app);
 

@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     const std::vector<ssao::Subcommand> commands = {
         ssao::add_scenes_command(app), ssao::add_reference_command(app),
-        ssao::add_render_command(app), ssao::add_methods_command(app)};
+        ssao::add_render_command(app), ssao::add_methods_command(app),
+        ssao::add_compare_command(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,402 @@
+// The VDP-style detection map, as ../shared/metrics/vdp-style.md fixes it:
+// absolute luminance (luma-display model or scene-referred scaling), a
+// Laplacian pyramid (Burt and Adelson 1983, [1 4 6 4 1] / 16, reflecting
+// borders) with Peli's band-limited contrast C_k = B_k / G_{k+1} at full
+// resolution, Daly's CSF (1993) at each band's peak frequency and the
+// reference's local adaptation luminance, Daly's mutual-masking threshold
+// elevation, a Weibull psychometric function per band and probability
+// summation over the bands.
+//
+// Choices where the page leaves room (recorded with every result):
+// - Display-referred inputs: V in L = 99 V^2.2 + 1 is the value sent to the
+//   display, i.e. the sRGB encoding of the image's linear luminance (how
+//   ssaobench shows AO: write_png_grey, and LDR-FLIP after sRGB encoding).
+// - "Reflecting" borders mirror about the edge pixel (x[-1] = x[1]).
+// - A level is reduced to the next while its shorter side has >= 8 pixels;
+//   the first level below 8 pixels is the last low-pass, so a 512x512 image
+//   has 7 bands. Downsampling keeps the even pixels (size (n + 1) / 2);
+//   upsampling is Burt and Adelson's EXPAND (zeros inserted, the same kernel
+//   times 2 per axis), repeated up to full resolution. EXPAND is linear, so
+//   the full-resolution band is F_k - F_{k+1} with F_j = EXPAND^j(G_j).
+// - C_k of each image uses its own G_{k+1}; the CSF is evaluated at the
+//   reference's G_{k+1} for both (as the page says).
+// - Probability summation 1 - prod(1 - P_k) = 1 - exp(-sum D_k^beta),
+//   computed in that second, equal form.
+// - Invalid pixels are outside the mask or NaN/Inf in the test image; they
+//   get the reference's value in both images. Luminance is clamped to
+//   [1e-5, 1e12] cd/m^2 (counted).
+#include "vdp_style.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "error.h"
+#include "parallel.h"
+#include "picture.h"
+
+namespace ssao::metrics {
+
+namespace {
+
+constexpr float kMinLuminance = 1e-5f;
+constexpr float kMaxLuminance = 1e12f;
+
+struct Level {
+    int w = 0;
+    int h = 0;
+    std::vector<float> v;
+};
+
+inline int reflect(int i, int n) {
+    if (n == 1) {
+        return 0;
+    }
+    while (i < 0 || i >= n) {
+        i = i < 0 ? -i : 2 * (n - 1) - i;
+    }
+    return i;
+}
+
+constexpr float kBinomial[5] = {1.0f / 16, 4.0f / 16, 6.0f / 16, 4.0f / 16, 1.0f / 16};
+
+// REDUCE: blur with the binomial kernel (reflecting), keep the even pixels.
+Level reduce(const Level& in) {
+    const int w2 = (in.w + 1) / 2;
+    const int h2 = (in.h + 1) / 2;
+    std::vector<float> rows(static_cast<std::size_t>(w2) * in.h);
+    parallel_rows(in.h, [&](int y) {
+        const float* r = in.v.data() + static_cast<std::size_t>(y) * in.w;
+        for (int x = 0; x < w2; ++x) {
+            float s = 0;
+            for (int i = -2; i <= 2; ++i) {
+                s += kBinomial[i + 2] * r[reflect(2 * x + i, in.w)];
+            }
+            rows[static_cast<std::size_t>(y) * w2 + x] = s;
+        }
+    });
+    Level out{w2, h2, std::vector<float>(static_cast<std::size_t>(w2) * h2)};
+    parallel_rows(h2, [&](int y) {
+        for (int x = 0; x < w2; ++x) {
+            float s = 0;
+            for (int j = -2; j <= 2; ++j) {
+                s += kBinomial[j + 2] *
+                     rows[static_cast<std::size_t>(reflect(2 * y + j, in.h)) * w2 + x];
+            }
+            out.v[static_cast<std::size_t>(y) * w2 + x] = s;
+        }
+    });
+    return out;
+}
+
+// EXPAND to w x h: zeros inserted between the samples, the binomial kernel
+// (reflecting about the edge of the w x h grid), times 2 per axis.
+Level expand(const Level& in, int w, int h) {
+    auto tap = [](const float* src, int stride, int n_out, int x) {
+        float s = 0;
+        for (int i = -2; i <= 2; ++i) {
+            const int j = reflect(x + i, n_out);
+            if ((j & 1) == 0) {
+                s += kBinomial[i + 2] * src[static_cast<std::size_t>(j / 2) * stride];
+            }
+        }
+        return 2.0f * s;
+    };
+    std::vector<float> rows(static_cast<std::size_t>(w) * in.h);
+    parallel_rows(in.h, [&](int y) {
+        const float* r = in.v.data() + static_cast<std::size_t>(y) * in.w;
+        for (int x = 0; x < w; ++x) {
+            rows[static_cast<std::size_t>(y) * w + x] = tap(r, 1, w, x);
+        }
+    });
+    Level out{w, h, std::vector<float>(static_cast<std::size_t>(w) * h)};
+    parallel_rows(h, [&](int y) {
+        for (int x = 0; x < w; ++x) {
+            out.v[static_cast<std::size_t>(y) * w + x] = tap(rows.data() + x, w, h, y);
+        }
+    });
+    return out;
+}
+
+// F_j = EXPAND^j(G_j) for j = 0..K, each at full resolution.
+std::vector<std::vector<float>> full_resolution_lowpass(const std::vector<Level>& g) {
+    std::vector<std::vector<float>> f(g.size());
+    f[0] = g[0].v;
+    for (std::size_t j = 1; j < g.size(); ++j) {
+        Level l = g[j];
+        for (std::size_t k = j; k-- > 0;) {
+            l = expand(l, g[k].w, g[k].h);
+        }
+        f[j] = std::move(l.v);
+    }
+    return f;
+}
+
+std::vector<Level> pyramid(const std::vector<float>& lum, int w, int h) {
+    std::vector<Level> g{{w, h, lum}};
+    while (std::min(g.back().w, g.back().h) >= 8) {
+        g.push_back(reduce(g.back()));
+    }
+    return g;
+}
+
+// Daly's CSF, foveal and isotropic (r = 1): P S1(rho, L).
+struct Csf {
+    double rho;
+    double area_factor; // ((3.23 (rho^2 i^2)^-0.3)^5 + 1)^-0.2
+    double peak;
+
+    double operator()(double l) const {
+        constexpr double eps = 0.9;
+        const double a = 0.801 * std::pow(1.0 + 0.7 / l, -0.2);
+        const double b = 0.3 * std::pow(1.0 + 100.0 / l, 0.15);
+        const double e = std::exp(b * eps * rho);
+        return peak * area_factor * a * eps * rho / e * std::sqrt(1.0 + 0.06 * e);
+    }
+};
+
+} // namespace
+
+std::vector<float> vdp_luminance(const Planes& image, Encoding encoding, const VdpOptions& o,
+                                 double k, std::size_t* clamped_display) {
+    std::vector<float> out(image.pixel_count());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        float y;
+        if (image.c.size() == 1) {
+            y = image.c[0][i];
+        } else if (encoding == Encoding::SrgbRgb) {
+            y = luminance(srgb_decode(image.c[0][i]), srgb_decode(image.c[1][i]),
+                          srgb_decode(image.c[2][i]));
+        } else {
+            y = luminance(image.c[0][i], image.c[1][i], image.c[2][i]);
+        }
+        if (encoding == Encoding::LinearHdr) {
+            out[i] = static_cast<float>(k * y);
+        } else {
+            if (clamped_display && !(y >= 0.0f && y <= 1.0f)) {
+                ++*clamped_display;
+            }
+            const double v = srgb_encode(y > 0.0f ? std::min(y, 1.0f) : 0.0f);
+            out[i] = static_cast<float>((o.display_peak_cd_m2 - o.display_black_cd_m2) *
+                                            std::pow(v, 2.2) +
+                                        o.display_black_cd_m2);
+        }
+    }
+    return out;
+}
+
+VdpResult vdp_style(const Pair& pair, const VdpOptions& o) {
+    const int w = pair.reference.width;
+    const int h = pair.reference.height;
+    const std::size_t n = pair.reference.pixel_count();
+    if (std::min(w, h) < 8) {
+        throw InputError("VDP-style needs images of at least 8x8 pixels, got " + std::to_string(w) +
+                         "x" + std::to_string(h));
+    }
+    if (!(o.ppd > 0) || !std::isfinite(o.ppd) || !(o.adaptation_cd_m2 > 0) ||
+        !(o.display_peak_cd_m2 > o.display_black_cd_m2) || !(o.display_black_cd_m2 >= 0)) {
+        throw InputError("VDP-style: ppd, adaptation luminance and display peak must be > 0, "
+                         "black >= 0 and below the peak");
+    }
+    VdpResult r;
+    r.valid.assign(n, 0);
+    Planes test = pair.test;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!pair.is_covered(i)) {
+            ++r.left_out_mask;
+        } else if (pair.test_nonfinite[i]) {
+            ++r.left_out_nonfinite;
+            for (std::size_t c = 0; c < test.c.size(); ++c) {
+                test.c[c][i] = pair.reference.c[c][i];
+            }
+        } else {
+            r.valid[i] = 1;
+            ++r.pooled;
+        }
+    }
+    if (pair.encoding == Encoding::LinearHdr) {
+        const std::vector<float> y = vdp_luminance(pair.reference, pair.encoding, o, 1.0, nullptr);
+        double ymax = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (r.valid[i]) {
+                ymax = std::max(ymax, static_cast<double>(y[i]));
+            }
+        }
+        if (ymax > 0) {
+            double log_sum = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                if (r.valid[i]) {
+                    log_sum += std::log(std::max(static_cast<double>(y[i]), 1e-5 * ymax));
+                }
+            }
+            r.scale_k = o.adaptation_cd_m2 / std::exp(log_sum / static_cast<double>(r.pooled));
+        } else {
+            r.scale_k = o.adaptation_cd_m2;
+            r.notes.push_back("the reference is black where valid: k = adaptation luminance");
+        }
+        r.luminance_model = "scene-referred: L = k Y, geometric mean of the reference -> " +
+                            std::to_string(o.adaptation_cd_m2) + " cd/m^2";
+    } else {
+        r.luminance_model =
+            "luma-display: L = " + std::to_string(o.display_peak_cd_m2 - o.display_black_cd_m2) +
+            " V^2.2 + " + std::to_string(o.display_black_cd_m2) +
+            ", V = sRGB encoding of the linear luminance";
+    }
+    std::vector<float> lum[2] = {
+        vdp_luminance(pair.reference, pair.encoding, o, r.scale_k, &r.clamped_display),
+        vdp_luminance(test, pair.encoding, o, r.scale_k, &r.clamped_display)};
+    for (auto& l : lum) {
+        for (float& v : l) {
+            if (!(v >= kMinLuminance && v <= kMaxLuminance)) {
+                ++r.clamped_luminance;
+                v = std::isnan(v) || v < kMinLuminance ? kMinLuminance : kMaxLuminance;
+            }
+        }
+    }
+
+    const std::vector<Level> g_ref = pyramid(lum[0], w, h);
+    const std::vector<Level> g_test = pyramid(lum[1], w, h);
+    const std::vector<std::vector<float>> f_ref = full_resolution_lowpass(g_ref);
+    const std::vector<std::vector<float>> f_test = full_resolution_lowpass(g_test);
+    r.bands = static_cast<int>(g_ref.size()) - 1;
+
+    const double area = (w / o.ppd) * (h / o.ppd); // i^2, square degrees
+    constexpr double k1 = 0.0153, k2 = 392.498;    // and b = 4, below
+    const bool beta_is_3_5 = o.beta == 3.5;
+    std::vector<double> sum(n, 0.0); // sum over bands of D_k^beta
+    for (int k = 0; k < r.bands; ++k) {
+        Csf csf;
+        csf.rho = o.ppd / std::pow(2.0, k + 1);
+        csf.area_factor =
+            std::pow(std::pow(3.23 * std::pow(csf.rho * csf.rho * area, -0.3), 5.0) + 1.0, -0.2);
+        csf.peak = o.peak_sensitivity;
+        const std::vector<float>& fr0 = f_ref[k];
+        const std::vector<float>& fr1 = f_ref[k + 1];
+        const std::vector<float>& ft0 = f_test[k];
+        const std::vector<float>& ft1 = f_test[k + 1];
+        parallel_rows(h, [&](int y) {
+            for (std::size_t i = static_cast<std::size_t>(y) * w;
+                 i < static_cast<std::size_t>(y + 1) * w; ++i) {
+                const double adapt_r = std::max(fr1[i], kMinLuminance);
+                const double adapt_t = std::max(ft1[i], kMinLuminance);
+                const double c_r = (fr0[i] - fr1[i]) / adapt_r;
+                const double c_t = (ft0[i] - ft1[i]) / adapt_t;
+                const double s = csf(adapt_r);
+                const double n_r = c_r * s;
+                const double n_t = c_t * s;
+                const double m = std::min(std::abs(n_r), std::abs(n_t));
+                const double x = k1 * std::pow(k2 * m, o.masking_slope);
+                const double x2 = x * x;
+                const double elevation = std::sqrt(std::sqrt(1.0 + x2 * x2)); // b = 4
+                const double d = std::abs(n_t - n_r) / elevation;
+                sum[i] += beta_is_3_5 ? d * d * d * std::sqrt(d) : std::pow(d, o.beta);
+            }
+        });
+    }
+    r.probability.assign(n, 0.0f);
+    double total = 0;
+    std::size_t above = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double p = -std::expm1(-sum[i]);
+        const float pf = std::isfinite(p) ? static_cast<float>(p) : 1.0f;
+        if (!r.valid[i]) {
+            continue;
+        }
+        r.probability[i] = pf;
+        total += pf;
+        above += pf >= 0.75f ? 1 : 0;
+        r.max = std::max(r.max, static_cast<double>(pf));
+    }
+    if (r.pooled > 0) {
+        r.mean = total / static_cast<double>(r.pooled);
+        r.share_075 = static_cast<double>(above) / static_cast<double>(r.pooled);
+    } else {
+        r.notes.push_back("no valid pixel");
+    }
+    return r;
+}
+
+std::vector<std::uint8_t> vdp_style_picture(const Pair& pair, const VdpResult& result,
+                                            int& picture_width, int& picture_height) {
+    const int w = pair.reference.width;
+    const int h = pair.reference.height;
+    // The grey context: the reference as a display shows it.
+    std::vector<float> grey(pair.reference.pixel_count());
+    if (pair.encoding == Encoding::LinearHdr) {
+        const Planes tm = reinhard(pair.reference);
+        for (std::size_t i = 0; i < grey.size(); ++i) {
+            grey[i] = srgb_encode(luminance(tm.c[0][i], tm.c[1][i], tm.c[2][i]));
+        }
+    } else {
+        for (std::size_t i = 0; i < grey.size(); ++i) {
+            const float y = pair.reference.c.size() == 1
+                                ? pair.reference.c[0][i]
+                                : luminance(srgb_decode(pair.reference.c[0][i]),
+                                            srgb_decode(pair.reference.c[1][i]),
+                                            srgb_decode(pair.reference.c[2][i]));
+            grey[i] = srgb_encode(y > 0.0f ? std::min(y, 1.0f) : 0.0f);
+        }
+    }
+    struct Band {
+        float from;
+        Rgb8 colour;
+        const char* label;
+    };
+    const Band bands[] = {{0.95f, {230, 30, 30}, ">=0.95"},
+                          {0.75f, {240, 220, 0}, "0.75-0.95"},
+                          {0.5f, {40, 200, 40}, "0.5-0.75"},
+                          {0.25f, {40, 90, 255}, "0.25-0.5"}};
+    const int scale = std::max(w, h) >= 1024 ? 2 : 1;
+    const int pad = 4 * scale;
+    const int swatch = 7 * scale;
+    const std::string title = "VDP-STYLE P:";
+    int legend_w = pad + Canvas::text_width(title, scale) + pad;
+    for (const Band& b : bands) {
+        legend_w += swatch + 2 * scale + Canvas::text_width(b.label, scale) + pad;
+    }
+    const std::string none = "<0.25 NONE";
+    legend_w += Canvas::text_width(none, scale) + pad;
+    const int legend_h = Canvas::text_height(scale) + 2 * pad;
+    picture_width = std::max(w, legend_w);
+    picture_height = h + legend_h;
+    Canvas canvas(picture_width, picture_height, {255, 255, 255});
+    canvas.fill_rect(w, 0, picture_width - w, h, {210, 210, 210}); // beside a narrow image
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * w + x;
+            float g = std::clamp(grey[i], 0.0f, 1.0f);
+            if (!result.valid[i]) {
+                g *= 0.5f; // background and NaN pixels: dimmed, no colour
+            }
+            const float p = result.probability[i];
+            float rgb[3] = {g, g, g};
+            for (const Band& b : bands) {
+                if (result.valid[i] && p >= b.from) {
+                    for (int c = 0; c < 3; ++c) {
+                        rgb[c] = 0.35f * g + 0.65f * (b.colour[c] / 255.0f);
+                    }
+                    break;
+                }
+            }
+            canvas.set(x, y,
+                       {static_cast<std::uint8_t>(std::lround(255 * rgb[0])),
+                        static_cast<std::uint8_t>(std::lround(255 * rgb[1])),
+                        static_cast<std::uint8_t>(std::lround(255 * rgb[2]))});
+        }
+    }
+    const Rgb8 ink = {0, 0, 0};
+    int x = pad;
+    const int ty = h + pad;
+    canvas.text(x, ty, title, scale, ink);
+    x += Canvas::text_width(title, scale) + pad;
+    canvas.text(x, ty, none, scale, ink);
+    x += Canvas::text_width(none, scale) + pad;
+    for (auto it = std::rbegin(bands); it != std::rend(bands); ++it) {
+        canvas.fill_rect(x, ty, swatch, swatch, it->colour);
+        x += swatch + 2 * scale;
+        canvas.text(x, ty, it->label, scale, ink);
+        x += Canvas::text_width(it->label, scale) + pad;
+    }
+    return canvas.rgb;
+}
+
+} // namespace ssao::metrics

@@ -1,0 +1,136 @@
+// metrics_speed: times each metric of issue 4 on a 512x512 pair, as
+// `ssaobench compare` computes them: an AO pair (grey, with a coverage mask
+// and standard errors: RMSE with the noise correction, SSIM, LDR-FLIP,
+// VDP-style) and a shaded HDR pair (RMSE, SSIM, HDR-FLIP, VDP-style).
+// Prints the best and median of --repeats runs of each. Not a test.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "flip.h"
+#include "metric_image.h"
+#include "rmse.h"
+#include "ssim.h"
+#include "vdp_style.h"
+
+namespace ssao::metrics {
+namespace {
+
+struct Timing {
+    double best = 1e30;
+    double median = 0;
+};
+
+Timing time_it(int repeats, const std::function<void()>& f) {
+    std::vector<double> t;
+    for (int i = 0; i < repeats; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        f();
+        t.push_back(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    std::sort(t.begin(), t.end());
+    return {t.front(), t[t.size() / 2]};
+}
+
+// A synthetic AO reference (a disc of covered pixels on a background),
+// with a per-pixel SE, and a test with bias and noise.
+Pair ao_pair(int size, std::mt19937_64& rng) {
+    std::normal_distribution<float> normal(0.0f, 1.0f);
+    const std::size_t n = static_cast<std::size_t>(size) * size;
+    std::vector<float> ref(n), test(n), mask(n), se(n);
+    for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * size + x;
+            const float dx = x - size / 2.0f, dy = y - size / 2.0f;
+            mask[i] = dx * dx + dy * dy < 0.2f * size * size ? 1.0f : 0.0f;
+            ref[i] = mask[i] > 0 ? 0.6f + 0.3f * std::sin(x * 0.05f) * std::cos(y * 0.03f) : 1.0f;
+            se[i] = mask[i] > 0 ? 0.015f : 0.0f;
+            test[i] = ref[i] + 0.02f * std::sin(x * 0.2f) + 0.03f * normal(rng);
+        }
+    }
+    Planes r, t;
+    r.width = t.width = r.height = t.height = size;
+    r.c = {ref};
+    t.c = {test};
+    return make_pair(Encoding::LinearGrey, r, t, &mask, &se, "reference", "test");
+}
+
+// A shaded HDR pair: albedo times the AO-lit ambient plus a bright light.
+Pair shaded_pair(const Pair& ao, std::mt19937_64& rng) {
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    const std::size_t n = ao.reference.pixel_count();
+    Planes r, t;
+    r.width = t.width = ao.reference.width;
+    r.height = t.height = ao.reference.height;
+    r.c.assign(3, std::vector<float>(n));
+    t.c.assign(3, std::vector<float>(n));
+    const float albedo[3] = {0.8f, 0.6f, 0.4f};
+    for (std::size_t i = 0; i < n; ++i) {
+        const float light = 3.0f * u(rng) * u(rng);
+        for (int c = 0; c < 3; ++c) {
+            r.c[c][i] = albedo[c] * (0.4f * ao.reference.c[0][i] + light);
+            t.c[c][i] = albedo[c] * (0.4f * ao.test.c[0][i] + light);
+        }
+    }
+    std::vector<float> mask(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        mask[i] = ao.is_covered(i) ? 1.0f : 0.0f;
+    }
+    return make_pair(Encoding::LinearHdr, r, t, &mask, nullptr, "reference", "test");
+}
+
+void run(int size, int repeats) {
+    std::mt19937_64 rng(1);
+    const Pair ao = ao_pair(size, rng);
+    const Pair shaded = shaded_pair(ao, rng);
+    std::printf("metrics_speed: %dx%d pair, %u hardware threads, best and median of %d runs (s)\n",
+                size, size, std::thread::hardware_concurrency(), repeats);
+    std::printf("%-8s %-30s %9s %9s\n", "pair", "metric", "best", "median");
+    for (const auto* p : {&ao, &shaded}) {
+        const char* name = p == &ao ? "AO" : "shaded";
+        double best_total = 0, median_total = 0;
+        auto report = [&](const std::string& metric, const Timing& t) {
+            std::printf("%-8s %-30s %9.4f %9.4f\n", name, metric.c_str(), t.best, t.median);
+            best_total += t.best;
+            median_total += t.median;
+        };
+        double sink = 0;
+        report("RMSE, MAE, PSNR, noise floor",
+               time_it(repeats, [&] { sink += error_stats(*p).rmse; }));
+        report("SSIM", time_it(repeats, [&] { sink += ssim(*p).mean; }));
+        FlipResult f;
+        report(p == &ao ? "LDR-FLIP (67 ppd)" : "HDR-FLIP (67 ppd, ACES)",
+               time_it(repeats, [&] { f = flip(*p, {}); }));
+        report("VDP-style", time_it(repeats, [&] { sink += vdp_style(*p).mean; }));
+        std::printf("%-8s %-30s %9.4f %9.4f\n", name, "all four", best_total, median_total);
+        if (f.hdr) {
+            std::printf("%-8s (HDR-FLIP ran %d exposures; FLIP mean %.6f)\n", name,
+                        f.hdr->exposures, f.stats.mean);
+        }
+        if (sink < 0) {
+            std::printf("%f\n", sink);
+        }
+    }
+}
+
+} // namespace
+} // namespace ssao::metrics
+
+int main(int argc, char** argv) {
+    CLI::App app{"Times each image metric on a 512x512 pair"};
+    int size = 512, repeats = 5;
+    app.add_option("--size", size, "Image width and height")->capture_default_str();
+    app.add_option("--repeats", repeats, "Runs of each metric")->capture_default_str();
+    CLI11_PARSE(app, argc, argv);
+    ssao::metrics::run(size, std::max(1, repeats));
+    return 0;
+}
