@@ -12,10 +12,15 @@ int main(int argc, char** argv) {
     CLI::App app{"ssaobench: screen-space ambient occlusion against path-traced references.\n"
                  "Exit codes: 0 success, 2 bad input, 1 any other failure."};
     app.require_subcommand(1);
-    const std::vector<ssao::Subcommand> commands = {
-        ssao::add_scenes_command(app), ssao::add_reference_command(app),
-        ssao::add_render_command(app), ssao::add_methods_command(app),
-        ssao::add_compare_command(app)};
+    std::vector<ssao::Subcommand> commands = {ssao::add_scenes_command(app)};
+#ifndef SSAOBENCH_RENDERER_ONLY
+    commands.push_back(ssao::add_reference_command(app));
+#endif
+    commands.push_back(ssao::add_render_command(app));
+    commands.push_back(ssao::add_methods_command(app));
+#ifndef SSAOBENCH_RENDERER_ONLY
+    commands.push_back(ssao::add_compare_command(app));
+#endif
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
