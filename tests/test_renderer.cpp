@@ -156,10 +156,16 @@ std::pair<double, double> plane_estimate(const std::string& method, int samples,
 
 TEST(Renderer, UnoccludedPlane) {
     REQUIRE_GL();
-    for (const char* method : {"hemi-uniform", "hemi-cosine", "hemi-stratified", "mis"}) {
+    for (const char* method : {"hemi-uniform", "hemi-cosine", "hemi-stratified", "mis",
+                               "starcraft2", "mittring", "alchemy", "hbao", "gtao"}) {
         const auto [mean, se] = plane_estimate(method, 24, 8);
         EXPECT_GE(mean, 0.99) << method << " (standard error " << se << ")";
     }
+    // crytek's sphere of taps is half below the surface: about 0.5, plus the
+    // drift of its range term toward 0.55 (ssao-variants.md section 1).
+    const auto [crytek, crytek_se] = plane_estimate("crytek", 24, 8);
+    EXPECT_GT(crytek, 0.45) << crytek_se;
+    EXPECT_LT(crytek, 0.6) << crytek_se;
     // mis converges to 1; mis-paper to 0.9585, the expectation of its literal
     // reading (reading-notes.md item 6; ssao-variants.md, Monte Carlo over
     // 4e5 trials, itself within 1e-3). Tolerance: 4 standard errors over 8

@@ -2,6 +2,7 @@
 // to a bare shader that makes the same number of depth fetches (and nothing
 // else), measured in the same run on the same context. Prints the ratio and
 // the fetch rate; timing mode and GL_RENDERER are in the header.
+#include <algorithm>
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
@@ -33,11 +34,13 @@ int main(int argc, char** argv) {
     int frames = 5;
     std::string gl = "auto";
     std::vector<int> counts = {16, 32, 64, 128, 256};
+    std::vector<std::string> only;
     app.add_option("--scene", scene_name, "Scene")->capture_default_str();
     app.add_option("--size", size, "Image width and height")->capture_default_str();
     app.add_option("--frames", frames, "Timed frames per measurement (median kept)")
         ->capture_default_str();
     app.add_option("--samples", counts, "Sample counts")->delimiter(',')->capture_default_str();
+    app.add_option("--methods", only, "Methods to time (default: all)")->delimiter(',');
     app.add_option("--gl", gl, "GL platform: auto, egl or osmesa")->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     try {
@@ -65,6 +68,9 @@ int main(int argc, char** argv) {
         std::printf("%-16s %7s %8s %10s %10s %7s %12s\n", "method", "samples", "fetches", "ssao_ms",
                     "bare_ms", "ratio", "M_fetch/s");
         for (const SsaoMethod& m : ssao_methods()) {
+            if (!only.empty() && std::find(only.begin(), only.end(), m.name) == only.end()) {
+                continue;
+            }
             for (int n : counts) {
                 if (n < m.min_samples) {
                     continue;

@@ -30,7 +30,11 @@ vec2 grid_point(int cell, int count, int salt) {
     int rows = count == u_outer ? u_grid_rows : grid_rows(count);
     int cols = count / rows;
     vec2 jitter = vec2(kernel_random(cell + salt, 0), kernel_random(cell + salt, 1));
-    return vec2((float(cell % rows) + jitter.x) / float(rows), (float(cell / rows) + jitter.y) / float(cols));
+    // cell / rows and cell % rows in float (exact for these sizes): integer
+    // division does not vectorise on llvmpipe.
+    int col = int((float(cell) + 0.5) / float(rows));
+    int row = cell - col * rows;
+    return vec2((float(row) + jitter.x) / float(rows), (float(col) + jitter.y) / float(cols));
 }
 
 // Directions in the tangent frame (+z = n), from unit-square points.

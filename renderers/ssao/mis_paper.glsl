@@ -22,16 +22,17 @@ float balance(float a, float b) {
     return a / (a + b);
 }
 
-// Sample i of 2M: Alg. 5's direction a of stratum i (theta = asin xi1, so
-// sin theta is uniform), then Alg. 6's direction c of stratum i - M
-// (uniform); both turned per pixel by the tile.
-vec3 kernel_direction(int i, vec4 tile) {
-    int strata = u_outer;
-    vec2 xi = fract(grid_point(i % strata, strata, i < strata ? 0 : strata) + tile.yx);
-    float sin_t = i < strata ? xi.x : sqrt(max(0.0, 1.0 - (1.0 - xi.x) * (1.0 - xi.x)));
-    float cos_t = i < strata ? sqrt(max(0.0, 1.0 - xi.x * xi.x)) : 1.0 - xi.x;
+// Stratum j of Alg. 5 (technique 0: theta = asin xi1, so sin theta is
+// uniform) or of Alg. 6 (technique 1: uniform), turned per pixel by the tile.
+vec3 paper_direction(int technique, int j, vec4 tile) {
+    vec2 xi = fract(grid_point(j, u_outer, technique * u_outer) + tile.yx);
+    float sin_t = technique == 0 ? xi.x : sqrt(max(0.0, 1.0 - (1.0 - xi.x) * (1.0 - xi.x)));
+    float cos_t = technique == 0 ? sqrt(max(0.0, 1.0 - xi.x * xi.x)) : 1.0 - xi.x;
     return vec3(sin_t * cos(2.0 * PI * xi.y), sin_t * sin(2.0 * PI * xi.y), cos_t);
 }
+
+// Sample i of 2M: the M directions a of Alg. 5, then the M directions c of Alg. 6.
+vec3 kernel_direction(int i, vec4 tile) { return paper_direction(i / u_outer, i % u_outer, tile); }
 
 float ssao(ivec2 pixel, vec3 p, vec3 n) {
     vec4 r = tile_random(pixel);
@@ -42,7 +43,7 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
     float sum = 0.0;
     for (int j = 0; j < strata; ++j) {
         // Alg. 5: pdf1 at a, pdf2 at the fetch-free theta_b = acos(1 - xi3).
-        vec3 da = kernel_direction(j, r);
+        vec3 da = paper_direction(0, j, r);
         float sin_a = length(da.xy);
         float cos_b = 1.0 - kernel_random(j, 3);
         float pdf1 = da.z * sin_a / PI;
@@ -50,7 +51,7 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
         float va = hemi_visibility(p, da.x * t + da.y * b + da.z * n, sample_distance(2 * j, 2 * strata));
         sum += balance(pdf1, pdf2) * va;
         // Alg. 6: pdf3 at c, pdf4 at the fetch-free theta_d = asin(xi6).
-        vec3 dc = kernel_direction(j + strata, r);
+        vec3 dc = paper_direction(1, j, r);
         float sin_d = kernel_random(j, 4);
         float pdf3 = length(dc.xy) / (2.0 * PI);
         float pdf4 = sqrt(max(0.0, 1.0 - sin_d * sin_d)) * sin_d / PI;
