@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 
 #include "error.h"
 #include "gl/gl_context.h"
@@ -249,35 +250,27 @@ double chi_square(const std::vector<double>& counts) {
     return x2;
 }
 
-// Directions of samples [first, last) of each cell, over `seeds` seeds, are
-// mapped through the declared density's CDF in theta (u) and in phi (v):
-// under that density (u, v) is uniform. One-sided chi-square tests at
-// alpha = 1e-3, 63 degrees of freedom each: 64 bins in u, 64 in v, and an
-// 8 x 8 grid of (u, v).
-enum class Density { Uniform, Cosine, SinUniform }; // the last: theta = asin(xi)
+// Samples [first, last) of each cell, over 1500 seeds, are mapped to (u, v)
+// in [0, 1)^2 by the CDFs of the density the method declares; under that
+// density (u, v) is uniform. One-sided chi-square tests at alpha = 1e-3, 63
+// degrees of freedom each: 64 bins in u, 64 in v, and an 8 x 8 grid.
+using Mapping = std::function<glm::dvec2(int sample, const glm::vec3& w)>;
 
-void expect_density(const std::string& method, int samples, int first, int last, Density density,
-                    std::map<std::string, std::string> params = {}) {
-    const KernelDump dump(find_ssao_method(method), samples, params);
+void expect_uniform_after(const std::string& method, int samples, int first, int last,
+                          const Mapping& to_unit_square, int cells = 16) {
+    const KernelDump dump(find_ssao_method(method), samples);
     std::vector<double> u_bins(64, 0.0);
     std::vector<double> v_bins(64, 0.0);
     std::vector<double> joint(64, 0.0);
     for (std::uint32_t seed = 0; seed < 1500; ++seed) {
         const std::vector<glm::vec3> d = dump.directions(seed);
-        for (int cell = 0; cell < 16; ++cell) {
+        for (int cell = 0; cell < cells; ++cell) {
             for (int i = first; i < last; ++i) {
-                const glm::vec3 w = d[static_cast<std::size_t>(cell * dump.count() + i)];
-                ASSERT_NEAR(glm::length(w), 1.0f, 1e-5f);
-                ASSERT_GE(w.z, 0.0f);
-                const double c = std::min(1.0, static_cast<double>(w.z));
-                // The CDF of theta under the declared density.
-                const double u = density == Density::Cosine    ? 1.0 - c * c
-                                 : density == Density::Uniform ? 1.0 - c
-                                                               : std::sqrt(1.0 - c * c);
-                double phi = std::atan2(w.y, w.x) / (2 * M_PI);
-                const double v = phi < 0 ? phi + 1 : phi;
-                const int ub = std::min(63, static_cast<int>(u * 64));
-                const int vb = std::min(63, static_cast<int>(v * 64));
+                const glm::dvec2 uv =
+                    to_unit_square(i, d[static_cast<std::size_t>(cell * dump.count() + i)]);
+                ASSERT_TRUE(uv.x >= 0 && uv.x <= 1 && uv.y >= 0 && uv.y <= 1) << method;
+                const int ub = std::min(63, static_cast<int>(uv.x * 64));
+                const int vb = std::min(63, static_cast<int>(uv.y * 64));
                 u_bins[static_cast<std::size_t>(ub)] += 1;
                 v_bins[static_cast<std::size_t>(vb)] += 1;
                 joint[static_cast<std::size_t>((ub / 8) * 8 + vb / 8)] += 1;
@@ -285,21 +278,90 @@ void expect_density(const std::string& method, int samples, int first, int last,
         }
     }
     const double critical = chi_square_critical(63);
-    EXPECT_LT(chi_square(u_bins), critical) << method << " theta";
-    EXPECT_LT(chi_square(v_bins), critical) << method << " phi";
+    EXPECT_LT(chi_square(u_bins), critical) << method << " u";
+    EXPECT_LT(chi_square(v_bins), critical) << method << " v";
     EXPECT_LT(chi_square(joint), critical) << method << " joint";
+}
+
+double azimuth_unit(double x, double y) {
+    const double phi = std::atan2(y, x) / (2 * M_PI);
+    return phi < 0 ? phi + 1 : phi;
+}
+
+enum class Density { Uniform, Cosine, SinUniform }; // the last: theta = asin(xi)
+
+// A unit direction in the hemisphere (+z = n) under a declared density.
+Mapping hemisphere(Density density) {
+    return [density](int, const glm::vec3& w) {
+        EXPECT_NEAR(glm::length(w), 1.0f, 1e-5f);
+        EXPECT_GE(w.z, 0.0f);
+        const double c = std::clamp(static_cast<double>(w.z), 0.0, 1.0);
+        const double u = density == Density::Cosine    ? 1.0 - c * c
+                         : density == Density::Uniform ? 1.0 - c
+                                                       : std::sqrt(1.0 - c * c);
+        return glm::dvec2(u, azimuth_unit(w.x, w.y));
+    };
 }
 
 TEST(Renderer, KernelDirectionsFollowTheDeclaredDensities) {
     REQUIRE_GL();
-    expect_density("hemi-uniform", 24, 0, 24, Density::Uniform);
-    expect_density("hemi-cosine", 24, 0, 24, Density::Cosine);
-    expect_density("hemi-stratified", 24, 0, 24, Density::Uniform);
-    expect_density("hemi-stratified", 23, 0, 23, Density::Uniform); // a prime: 1 x 23
-    expect_density("mis", 24, 0, 12, Density::Cosine);              // its cosine half
-    expect_density("mis", 24, 12, 24, Density::Uniform);            // its uniform half
-    expect_density("mis-paper", 24, 0, 12, Density::SinUniform);    // Alg. 2's asin sampler
-    expect_density("mis-paper", 24, 12, 24, Density::Uniform);      // Alg. 6's directions
+    expect_uniform_after("hemi-uniform", 24, 0, 24, hemisphere(Density::Uniform));
+    expect_uniform_after("hemi-cosine", 24, 0, 24, hemisphere(Density::Cosine));
+    expect_uniform_after("hemi-stratified", 24, 0, 24, hemisphere(Density::Uniform));
+    expect_uniform_after("hemi-stratified", 23, 0, 23, hemisphere(Density::Uniform)); // 1 x 23
+    expect_uniform_after("mis", 24, 0, 12, hemisphere(Density::Cosine));   // its cosine half
+    expect_uniform_after("mis", 24, 12, 24, hemisphere(Density::Uniform)); // its uniform half
+    expect_uniform_after("mis-paper", 24, 0, 12, hemisphere(Density::SinUniform)); // Alg. 2
+    expect_uniform_after("mis-paper", 24, 12, 24, hemisphere(Density::Uniform));   // Alg. 6
+}
+
+// starcraft2: tap directions uniform over the normal's hemisphere (a
+// uniformly random point reflected about a random unit vector stays
+// uniform), and tap lengths whose cube is uniform (points uniform in the
+// ball), checked as (1 - cos theta, phi) and (length^3, phi). One tile cell
+// per seed: the cells of a seed share its kernel points (and their lengths),
+// so they are not independent draws.
+TEST(Renderer, StarcraftTapsAreUniformInTheHemisphereBall) {
+    REQUIRE_GL();
+    expect_uniform_after(
+        "starcraft2", 24, 0, 24,
+        [](int, const glm::vec3& o) {
+            const glm::vec3 w = glm::normalize(o);
+            EXPECT_GE(w.z, 0.0f);
+            return glm::dvec2(1.0 - std::clamp(static_cast<double>(w.z), 0.0, 1.0),
+                              azimuth_unit(w.x, w.y));
+        },
+        1);
+    expect_uniform_after(
+        "starcraft2", 24, 0, 24,
+        [](int, const glm::vec3& o) {
+            const double len = glm::length(o);
+            return glm::dvec2(std::min(1.0, len * len * len), azimuth_unit(o.x, o.y));
+        },
+        1);
+}
+
+// crytek: tap i's fixed spherical-Fibonacci direction d_i reflected about a
+// unit vector r uniform on the sphere. With t = d_i.r uniform in [-1, 1],
+// u = d'.d_i = 1 - 2 t^2 has CDF 1 - sqrt((1 - u)/2), and the azimuth of d'
+// about d_i is uniform: that is the density crytek's points declare.
+TEST(Renderer, CrytekTapsFollowTheirReflectionDensity) {
+    REQUIRE_GL();
+    const int count = 24;
+    expect_uniform_after("crytek", count, 0, count, [count](int i, const glm::vec3& w) {
+        const double zf = 1.0 - (2.0 * i + 1.0) / count;
+        const double sf = std::sqrt(std::max(0.0, 1.0 - zf * zf));
+        const double phi = 2.39996323 * i;
+        const glm::dvec3 d(sf * std::cos(phi), sf * std::sin(phi), zf);
+        // An orthonormal frame around d for the azimuth.
+        const glm::dvec3 helper = std::abs(d.z) < 0.9 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
+        const glm::dvec3 t = glm::normalize(glm::cross(helper, d));
+        const glm::dvec3 b = glm::cross(d, t);
+        const glm::dvec3 wd(w);
+        const double u = std::clamp(glm::dot(wd, d), -1.0, 1.0);
+        return glm::dvec2(1.0 - std::sqrt((1.0 - u) / 2.0),
+                          azimuth_unit(glm::dot(wd, t), glm::dot(wd, b)));
+    });
 }
 
 } // namespace

@@ -6,19 +6,32 @@
 // invalid = (sat|x| + sat x) / 2, a' = lerp(a, 0.55, invalid).
 // Estimates no named integral: the visible fraction of the sphere of taps,
 // about 0.5 on flat ground (the "grey" look); raw output, no remap.
+// The random unit vector of a tile cell (uniform on the sphere).
+vec3 tile_mirror(vec4 tile) {
+    float z = 1.0 - 2.0 * tile.x;
+    float s = sqrt(max(0.0, 1.0 - z * z));
+    return vec3(s * cos(2.0 * PI * tile.y), s * sin(2.0 * PI * tile.y), z);
+}
+
+// Tap i's fixed direction: a spherical-Fibonacci set of count points.
+vec3 fibonacci_direction(int i, int count) {
+    float z = 1.0 - (2.0 * float(i) + 1.0) / float(count);
+    float s = sqrt(max(0.0, 1.0 - z * z));
+    float phi = 2.39996323 * float(i); // the golden angle
+    return vec3(s * cos(phi), s * sin(phi), z);
+}
+
+// Tap i's direction at a pixel: its Fibonacci direction reflected about the
+// tile's unit vector (the tests check this against its declared density).
+vec3 kernel_direction(int i, vec4 tile) {
+    return reflect(fibonacci_direction(i, u_outer), tile_mirror(tile));
+}
+
 float ssao(ivec2 pixel, vec3 p, vec3 n) {
     vec4 r4 = tile_random(pixel);
-    float rz = 1.0 - 2.0 * r4.x;
-    float rr = sqrt(max(0.0, 1.0 - rz * rz));
-    vec3 mirror = vec3(rr * cos(2.0 * PI * r4.y), rr * sin(2.0 * PI * r4.y), rz);
     float sum = 0.0;
     for (int i = 0; i < u_outer; ++i) {
-        float z = 1.0 - (2.0 * float(i) + 1.0) / float(u_outer);
-        float s = sqrt(max(0.0, 1.0 - z * z));
-        float phi = 2.39996323 * float(i); // the golden angle
-        vec3 d = vec3(s * cos(phi), s * sin(phi), z);
-        vec3 k = reflect(d, mirror) * (u_radius * float(i + 1) / float(u_outer));
-        vec3 q = p + k;
+        vec3 q = p + kernel_direction(i, r4) * (u_radius * float(i + 1) / float(u_outer));
         float delta = -q.z - depth_at(project(q));
         float a = clamp(-delta / (u_radius / 32.0), 0.0, 1.0);
         float x = 0.85 * delta / u_radius;

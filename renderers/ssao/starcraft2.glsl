@@ -5,25 +5,34 @@
 // from its depth difference delta: 0 up to eps = 0.02 R, 1 up to 0.2 R, then
 // linear to 0 at R (the range check); A = 1 - mean O (harness defaults:
 // unsourced). Estimates a uniform obscurance with piecewise-linear falloff.
+// Tap i in the tangent frame (+z = n): the kernel point (uniform direction
+// per seed, stratified radius), reflected about the tile's random unit vector
+// (isotropic, so the frame it is taken in does not matter) and flipped into
+// the hemisphere; its length is the tap's distance in units of R.
+vec3 kernel_direction(int i, vec4 tile) {
+    float z = 1.0 - 2.0 * kernel_random(i, 0);
+    float s = sqrt(max(0.0, 1.0 - z * z));
+    float phi = 2.0 * PI * kernel_random(i, 1);
+    float len = pow((float(i) + kernel_random(i, 2)) / float(u_outer), 1.0 / 3.0);
+    float mz = 1.0 - 2.0 * tile.x;
+    float ms = sqrt(max(0.0, 1.0 - mz * mz));
+    vec3 mirror = vec3(ms * cos(2.0 * PI * tile.y), ms * sin(2.0 * PI * tile.y), mz);
+    vec3 o = reflect(vec3(s * cos(phi), s * sin(phi), z), mirror) * len;
+    return o.z < 0.0 ? -o : o;
+}
+
 float ssao(ivec2 pixel, vec3 p, vec3 n) {
     vec4 r4 = tile_random(pixel);
-    float rz = 1.0 - 2.0 * r4.x;
-    float rr = sqrt(max(0.0, 1.0 - rz * rz));
-    vec3 mirror = vec3(rr * cos(2.0 * PI * r4.y), rr * sin(2.0 * PI * r4.y), rz);
+    vec3 t;
+    vec3 b;
+    tangent_frame(n, 0.0, t, b);
     float eps = 0.02 * u_radius;
     float full = 0.2 * u_radius;
     float none = u_radius;
     float occlusion = 0.0;
     for (int i = 0; i < u_outer; ++i) {
-        float z = 1.0 - 2.0 * kernel_random(i, 0);
-        float s = sqrt(max(0.0, 1.0 - z * z));
-        float phi = 2.0 * PI * kernel_random(i, 1);
-        float len = pow((float(i) + kernel_random(i, 2)) / float(u_outer), 1.0 / 3.0);
-        vec3 o = reflect(vec3(s * cos(phi), s * sin(phi), z), mirror) * len;
-        if (dot(o, n) < 0.0) {
-            o = -o;
-        }
-        vec3 q = p + u_radius * o;
+        vec3 o = kernel_direction(i, r4);
+        vec3 q = p + u_radius * (o.x * t + o.y * b + o.z * n);
         float delta = -q.z - depth_at(project(q));
         occlusion += delta <= eps ? 0.0 : delta <= full ? 1.0 : delta < none ? (none - delta) / (none - full) : 0.0;
     }
