@@ -43,7 +43,8 @@ void expect_bad_input(const TempDir& dir, const std::string& args, const std::st
 }
 
 TEST(Cli, HelpOnEveryCommand) {
-    for (const char* cmd : {"--help", "scenes --help", "reference --help"}) {
+    for (const char* cmd : {"--help", "scenes --help", "reference --help", "render --help",
+                            "methods --help", "compare --help"}) {
         const CommandResult r = ssaobench(cmd);
         EXPECT_EQ(r.exit_code, 0) << cmd;
         EXPECT_NE(r.output.find("Usage"), std::string::npos) << cmd;
@@ -80,6 +81,32 @@ TEST(Cli, BadInputIsAClearErrorWithExitCodeTwo) {
     expect_bad_input(dir, "--scene plane --rays 0", "rays");
     expect_bad_input(dir, "--scene plane --view 7", "view");
     expect_bad_input(dir, "--scene no-such-scene", "unknown scene");
+}
+
+TEST(Cli, RenderBadInputIsAClearErrorWithExitCodeTwo) {
+    TempDir dir;
+    const std::string out = " --width 16 --height 16 --frames 1 --out " + (dir / "r").string();
+    for (const auto& [args, fragment] : std::vector<std::pair<std::string, std::string>>{
+             {"--scene plane --method nope --samples 16", "valid: crytek"},
+             {"--scene plane --method mis --samples 0", "--samples 0"},
+             {"--scene plane --method mis --samples 100000", "--samples 100000"},
+             {"--scene plane --method mis --samples 16 --gl vulkan", "--gl vulkan"},
+             {"--scene plane --method mis --samples 16 --param colour=red", "colour"},
+             {"--scene plane --method mis --samples 16 --blur maybe", "--blur"}}) {
+        const CommandResult r = ssaobench("render " + args + out);
+        EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+        EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
+        EXPECT_FALSE(std::filesystem::exists(dir / "r")) << args;
+    }
+}
+
+TEST(Cli, MethodsListsTheRegistry) {
+    const CommandResult r = ssaobench("methods");
+    EXPECT_EQ(r.exit_code, 0);
+    for (const char* m : {"crytek", "starcraft2", "mittring", "alchemy", "hbao", "gtao",
+                          "hemi-uniform", "hemi-cosine", "hemi-stratified", "mis", "mis-paper"}) {
+        EXPECT_NE(r.output.find(std::string(m) + "\n"), std::string::npos) << m;
+    }
 }
 
 TEST(Cli, ReferenceWritesExrAndPreviewAndCacheHitReturnsTheSameFile) {

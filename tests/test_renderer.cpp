@@ -5,6 +5,7 @@
 #include <cstring>
 #include <functional>
 
+#include "builtin/mesh_builder.h"
 #include "error.h"
 #include "gl/gl_context.h"
 #include "kernel_dump.h"
@@ -121,6 +122,60 @@ TEST(Renderer, GBufferMatchesTheReferencePrimaryHits) {
         EXPECT_GE(depth_ok, 0.99 * interior) << name;
         EXPECT_GE(normal_ok, 0.99 * interior) << name;
     }
+}
+
+// A floor under a ceiling quad whose alpha mask is a 2 x 2 checkerboard
+// repeated 3 times across: seen from above, half the ceiling is cut away.
+Scene masked_ceiling() {
+    Scene s;
+    MeshBuilder b(s);
+    b.material("floor", glm::vec3(0.8f));
+    const std::uint32_t ceiling = b.material("ceiling", glm::vec3(0.8f));
+    s.materials[ceiling].alpha_mask = AlphaMask{2, 2, {0, 255, 255, 0}, 0.5f};
+    b.quad({-5, 0, 5}, {5, 0, 5}, {5, 0, -5}, {-5, 0, -5}, 0);
+    b.quad({-1, 0.5, 1}, {1, 0.5, 1}, {1, 0.5, -1}, {-1, 0.5, -1}, ceiling);
+    s.uvs.assign(s.positions.size(), glm::vec2(0.0f));
+    const glm::vec2 corners[4] = {{0, 0}, {3, 0}, {3, 3}, {0, 3}};
+    for (int k = 0; k < 4; ++k) {
+        s.uvs[4 + static_cast<std::size_t>(k)] = corners[k];
+    }
+    finalize_geometry(s, "masked ceiling");
+    s.ao_radius_world = 1.0;
+    return s;
+}
+
+TEST(Renderer, AlphaMasksCutTheSameHolesAsTheReference) {
+    REQUIRE_GL();
+    const Scene scene = masked_ceiling();
+    View view;
+    view.eye = {0.1, 3, 0.05};
+    view.target = {0, 0, 0};
+    view.up = {0, 0, -1};
+    view.fov_y_deg = 40;
+    const int size = 96;
+    const ImageChannels gl_img = render(scene, view, "hemi-cosine", 1, size).image;
+    ReferenceSettings rs;
+    rs.width = rs.height = size;
+    rs.rays = 8;
+    rs.batches = 8;
+    const ImageChannels ref = test::render(scene, view, rs);
+    std::size_t interior = 0;
+    std::size_t same = 0;
+    std::size_t holes = 0;
+    for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * size + x;
+            if (silhouette(ref, x, y)) {
+                continue;
+            }
+            ++interior;
+            const float d = ref.channel("depth")[i];
+            same += std::abs(gl_img.channel("depth")[i] - d) <= 1e-4f * d;
+            holes += d > 2.9f; // the floor seen through a hole
+        }
+    }
+    EXPECT_GT(holes, interior / 5); // the holes are there
+    EXPECT_GE(same, 0.99 * interior);
 }
 
 View look_down() {
