@@ -1,12 +1,12 @@
 # The ssaobench command (the driver) and its performance programs.
 if(SSAOBENCH_RENDERER_ONLY)
   # scenes, render and methods only: no Embree, TBB or OpenImageIO.
-  add_executable(ssaobench main.cpp progress.cpp cmd_scenes.cpp cmd_render.cpp)
+  add_executable(ssaobench main.cpp progress.cpp cmd_scenes.cpp cmd_render.cpp render_outputs.cpp)
   target_compile_definitions(ssaobench PRIVATE SSAOBENCH_RENDERER_ONLY)
   target_link_libraries(ssaobench PRIVATE ssao_renderer ssao_scene CLI11::CLI11 ssaobench_warnings)
 else()
   add_executable(ssaobench main.cpp progress.cpp cmd_scenes.cpp cmd_reference.cpp cmd_render.cpp
-                           cmd_compare.cpp)
+                           render_outputs.cpp cmd_compare.cpp cmd_sweep.cpp)
   target_link_libraries(ssaobench PRIVATE ssao_reference ssao_renderer ssao_metrics ssao_scene
                                           CLI11::CLI11 ssaobench_warnings)
   add_subdirectory(metrics)

@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "error.h"
 #include "gl/gl_context.h"
+#include "render_outputs.h"
 #include "renderer.h"
 #include "scene_library.h"
 #include "ssao/registry.h"
@@ -49,72 +50,6 @@ std::map<std::string, std::string> parse_params(const std::vector<std::string>& 
         out[item.substr(0, eq)] = item.substr(eq + 1);
     }
     return out;
-}
-
-nlohmann::json pass_json(const PassTime& t) {
-    return {{"median_ms", t.median_ms}, {"min_ms", t.min_ms}, {"max_ms", t.max_ms}};
-}
-
-nlohmann::json describe(const RenderOptions& o, const RenderSettings& s, const RenderOutput& r,
-                        const GLContext& ctx, const SsaoMethod& m, const Scene& scene,
-                        const View& view) {
-    nlohmann::json passes;
-    for (const auto& [name, t] : r.passes) {
-        passes[name] = pass_json(t);
-    }
-    return {{"scene", scene.name},
-            {"view", view.name},
-            {"method", m.name},
-            {"citation", m.citation},
-            {"estimates", m.estimates},
-            {"reference_channel", estimated_channel(m, r.params)},
-            {"samples", s.samples},
-            {"fetches", r.layout.fetches},
-            {"loops", {r.layout.outer, r.layout.inner}},
-            {"params", r.params},
-            {"seed", s.seed},
-            {"width", s.width},
-            {"height", s.height},
-            {"ao_radius", scene.ao_radius_world},
-            {"ssao_normal", s.ssao_shading_normal ? "shading" : "geometric"},
-            {"blur", s.blur ? nlohmann::json{{"radius_px", s.blur_settings.radius_px},
-                                             {"sigma_px", s.blur_settings.sigma_px},
-                                             {"depth_weight", "exp(-(dz / (k z))^2)"},
-                                             {"k", s.blur_settings.depth_scale}}
-                            : nlohmann::json("off")},
-            {"shading", {{"ambient", s.ambient}, {"model", "Phong, specular 0.1 x 32"}}},
-            {"passes", passes},
-            {"frame", pass_json(r.frame)},
-            {"fps", r.frame.median_ms > 0 ? 1000.0 / r.frame.median_ms : 0.0},
-            {"timed_frames", s.timed_frames},
-            {"timing_mode", r.timing_mode},
-            {"gl_renderer", ctx.renderer()},
-            {"gl_version", ctx.version()},
-            {"gl_platform", ctx.platform()},
-            {"zero_weight_samples", r.zero_weight_samples},
-            {"reference", o.reference}};
-}
-
-void write_outputs(const std::filesystem::path& dir, const RenderOutput& r,
-                   const nlohmann::json& info) {
-    std::filesystem::create_directories(dir);
-    ImageChannels image = r.image;
-    image.attributes["ssaobench.render"] = info.dump();
-    write_exr(image, dir / "render.exr");
-    write_png_grey(dir / "ao.png", image.channel("AO"), image.width, image.height,
-                   &image.channel("mask"));
-    if (image.channels.count("AO_blurred")) {
-        write_png_grey(dir / "ao_blurred.png", image.channel("AO_blurred"), image.width,
-                       image.height, &image.channel("mask"));
-    }
-    for (const char* shaded : {"shaded", "shaded_blurred", "shaded_uniform", "shaded_reference"}) {
-        if (image.channels.count(std::string(shaded) + ".R")) {
-            write_png_rgb_reinhard(dir / (std::string(shaded) + ".png"), image, shaded);
-        }
-    }
-    write_atomically(dir / "render.json", [&](const std::filesystem::path& tmp) {
-        std::ofstream(tmp) << info.dump(2) << "\n";
-    });
 }
 
 void run_render(const RenderOptions& o) {
@@ -161,8 +96,8 @@ void run_render(const RenderOptions& o) {
     Renderer renderer(*context, scene);
     const RenderOutput r =
         renderer.render(view, s, reference ? &reference->channel("AO") : nullptr);
-    const nlohmann::json info = describe(o, s, r, *context, method, scene, view);
-    write_outputs(o.out, r, info);
+    const nlohmann::json info = describe_render(s, r, *context, method, scene, view, o.reference);
+    write_render_outputs(o.out, r, info);
     std::printf("render %s view %s, %s at %d samples (%d fetches), %dx%d on %s: frame %.2f ms "
                 "median (%.1f FPS), ssao %.2f ms; timing: %s\nwrote %s\n",
                 scene.name.c_str(), view.name.c_str(), method.name.c_str(), s.samples,

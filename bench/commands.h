@@ -17,6 +17,8 @@ struct Subcommand {
 Subcommand add_scenes_command(CLI::App& app);
 Subcommand add_reference_command(CLI::App& app);
 Subcommand add_compare_command(CLI::App& app);
+Subcommand add_sweep_command(CLI::App& app);
+Subcommand add_check_command(CLI::App& app);
 Subcommand add_render_command(CLI::App& app);
 Subcommand add_methods_command(CLI::App& app);
 

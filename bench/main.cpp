@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
     commands.push_back(ssao::add_methods_command(app));
 #ifndef SSAOBENCH_RENDERER_ONLY
     commands.push_back(ssao::add_compare_command(app));
+    commands.push_back(ssao::add_sweep_command(app));
+    commands.push_back(ssao::add_check_command(app));
 #endif
     try {
         app.parse(argc, argv);

@@ -3,11 +3,12 @@ include(GoogleTest)
 
 add_executable(ssaobench_tests
   test_camera.cpp test_sampler.cpp test_loaders.cpp test_cards.cpp test_reference.cpp
-  test_cli.cpp test_shared_scenes.cpp test_renderer.cpp)
+  test_cli.cpp test_shared_scenes.cpp test_renderer.cpp test_sweep.cpp)
 target_link_libraries(ssaobench_tests PRIVATE ssao_reference ssao_renderer ssao_scene GTest::gtest_main
                                               ssaobench_warnings)
 target_compile_definitions(ssaobench_tests PRIVATE
   SSAOBENCH_BINARY="$<TARGET_FILE:ssaobench>"
-  SSAOBENCH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  SSAOBENCH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  SSAOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(ssaobench_tests ssaobench)
 gtest_discover_tests(ssaobench_tests DISCOVERY_TIMEOUT 60)
