@@ -13,6 +13,7 @@
 
 #include "ao_reference.h"
 #include "atomic_file.h"
+#include "bootstrap.h"
 #include "commands.h"
 #include "compare.h"
 #include "error.h"
@@ -180,6 +181,8 @@ const std::vector<std::string> kColumns = {"scene",
                                            "gl_renderer",
                                            "gl_version",
                                            "rmse_ao",
+                                           "rmse_ao_ci_low",
+                                           "rmse_ao_ci_high",
                                            "rmse_ao_blurred",
                                            "rmse_shaded",
                                            "rmse_shaded_blurred",
@@ -260,6 +263,7 @@ ImageChannels reference_for(const Scene& scene, const View& view, const Referenc
 
 struct RowScores {
     metrics::CompareResult ao;
+    metrics::Interval ao_interval; // 95%, block bootstrap (bootstrap.h)
     std::optional<metrics::ErrorStats> ao_blurred, shaded, shaded_blurred, own;
 };
 
@@ -281,7 +285,10 @@ RowScores score_row(const ImageChannels& ref, const ImageChannels& img,
     metrics::parse_metric_list(metric_list, o);
     o.rmse = true;
     o.channel = "AO";
-    s.ao = metrics::score(metrics::pair_from_images(ref, img, o, "reference", "render").pair, o);
+    const metrics::LoadedPair loaded =
+        metrics::pair_from_images(ref, img, o, "reference", "render");
+    s.ao = metrics::score(loaded.pair, o);
+    s.ao_interval = metrics::rmse_interval(metrics::block_errors(loaded.pair, 16));
     if (img.channels.count("AO_blurred")) {
         s.ao_blurred = rmse_only(ref, img, "AO", "AO_blurred");
     }
@@ -334,6 +341,8 @@ std::vector<std::string> csv_row(const Scene& scene, const View& view, const Ssa
     v["gl_version"] = ctx.version();
     const metrics::ErrorStats& e = *s.ao.rmse;
     v["rmse_ao"] = number(e.rmse);
+    v["rmse_ao_ci_low"] = number(s.ao_interval.low);
+    v["rmse_ao_ci_high"] = number(s.ao_interval.high);
     v["rmse_ao_blurred"] = s.ao_blurred ? number(s.ao_blurred->rmse) : "";
     v["rmse_shaded"] = s.shaded ? number(s.shaded->rmse) : "";
     v["rmse_shaded_blurred"] = s.shaded_blurred ? number(s.shaded_blurred->rmse) : "";

@@ -1,0 +1,43 @@
+// Confidence intervals for RMSE by a block bootstrap: the image is cut into
+// blocks (16 x 16 pixels by default, so that neighbouring pixels' correlated
+// errors, from the 4x4 noise tile and the blur, stay together), blocks are
+// drawn with replacement, and RMSE is recomputed from their summed squared
+// errors; the 2.5% and 97.5% quantiles of 1000 resamples (fixed seed) give
+// the 95% interval. The paired form draws the same blocks for two tests
+// against one reference and bootstraps the difference of their RMSEs.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "metric_image.h"
+
+namespace ssao::metrics {
+
+struct BootstrapOptions {
+    int block = 16;
+    int resamples = 1000;
+    std::uint64_t seed = 1;
+};
+
+struct Interval {
+    double low = 0;
+    double high = 0;
+};
+
+// Per-block sums of squared error and pooled-pixel counts of a grey pair
+// (non-finite test pixels score 1, as in error_stats).
+struct BlockErrors {
+    std::vector<double> squared;
+    std::vector<double> pixels;
+};
+BlockErrors block_errors(const Pair& pair, int block);
+
+Interval rmse_interval(const BlockErrors& e, const BootstrapOptions& o = {});
+
+// The 95% interval of RMSE(a) - RMSE(b) over the same resampled blocks;
+// the difference is significant at 5% when the interval excludes 0.
+Interval paired_difference_interval(const BlockErrors& a, const BlockErrors& b,
+                                    const BootstrapOptions& o = {});
+
+} // namespace ssao::metrics
