@@ -11,6 +11,7 @@ packages=(
   libglm-dev libcli11-dev nlohmann-json3-dev libxxhash-dev libgtest-dev libbenchmark-dev
   libopenimageio-dev
   libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri python3-glad
+  python3-matplotlib
 )
 
 missing=()

@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+"""Pictures of a sweep (ssaobench sweep --out DIR): for each scene and view,
+speed against error (SSAO pass time on x, RMSE of the raw AO against the
+cosine-weighted reference on y, one curve per method over its sample counts,
+95% bootstrap intervals as error bars, the Pareto front marked), and a bar
+chart of every method's RMSE at one sample count.
+
+Run with Debian's matplotlib: MPLBACKEND=Agg /usr/bin/python3 scripts/plot_sweep.py DIR
+Writes DIR/plots/*.png through temporary names."""
+import argparse
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def rows_of(csv_path):
+    try:
+        with open(csv_path, newline="") as f:
+            return list(csv.DictReader(f))
+    except OSError as e:
+        sys.exit(f"plot_sweep: cannot read {csv_path}: {e.strerror}")
+
+
+def save(fig, path):
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=120, bbox_inches="tight")
+    plt.close(fig)
+    os.replace(tmp, path)
+    print(f"wrote {path}")
+
+
+def pareto(points):
+    """Points (time, rmse, label) not dominated by a faster and better one."""
+    front, best = [], float("inf")
+    for t, e, label in sorted(points):
+        if e < best:
+            front.append((t, e, label))
+            best = e
+    return front
+
+
+def speed_error(rows, scene, view, out_dir):
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    points = []
+    colours = plt.get_cmap("tab20").colors
+    markers = "osD^v<>pPX*h"
+    for k, method in enumerate(sorted({r["method"] for r in rows})):
+        mine = sorted((r for r in rows if r["method"] == method), key=lambda r: int(r["samples"]))
+        t = [float(r["ssao_ms"]) for r in mine]
+        e = [float(r["rmse_ao"]) for r in mine]
+        lo = [max(0.0, v - float(r["rmse_ao_ci_low"])) for v, r in zip(e, mine)]
+        hi = [max(0.0, float(r["rmse_ao_ci_high"]) - v) for v, r in zip(e, mine)]
+        ax.errorbar(t, e, yerr=[lo, hi], marker=markers[k % len(markers)], ms=4, capsize=2,
+                    color=colours[(2 * k) % len(colours)], label=method)
+        points += [(a, b, f"{method} N={r['samples']}") for a, b, r in zip(t, e, mine)]
+    front = pareto(points)
+    ax.plot([p[0] for p in front], [p[1] for p in front], "k--", lw=1.5, zorder=5,
+            label="Pareto front")
+    ax.scatter([p[0] for p in front], [p[1] for p in front], s=60, facecolors="none",
+               edgecolors="k", zorder=6)
+    first = rows[0]
+    ax.set_xscale("log")
+    ax.set_xlabel(f"SSAO pass time, ms (median; {first['timing_mode'].split(' (')[0]})")
+    ax.set_ylabel("RMSE of raw AO vs cosine-weighted reference")
+    ax.set_title(f"{scene} view {view}, {first['width']}x{first['height']}\n{first['gl_renderer']}",
+                 fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    save(fig, os.path.join(out_dir, f"speed_error_{scene}_{view}.png"))
+
+
+def bars(rows, scene, view, samples, out_dir):
+    mine = sorted((r for r in rows if r["samples"] == str(samples)), key=lambda r: r["method"])
+    if not mine:
+        return
+    fig, ax = plt.subplots(figsize=(7.5, 3.5))
+    names = [r["method"] for r in mine]
+    e = [float(r["rmse_ao"]) for r in mine]
+    lo = [max(0.0, v - float(r["rmse_ao_ci_low"])) for v, r in zip(e, mine)]
+    hi = [max(0.0, float(r["rmse_ao_ci_high"]) - v) for v, r in zip(e, mine)]
+    ax.bar(names, e, yerr=[lo, hi], capsize=2, color="tab:blue")
+    ax.set_ylabel("RMSE (raw AO)")
+    ax.set_title(f"{scene} view {view}: every method at {samples} samples (95% intervals)", fontsize=9)
+    ax.tick_params(axis="x", rotation=45, labelsize=8)
+    save(fig, os.path.join(out_dir, f"rmse_{scene}_{view}_N{samples}.png"))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("dir", help="sweep folder holding sweep.csv")
+    parser.add_argument("--samples", type=int, default=24, help="sample count of the bar charts")
+    args = parser.parse_args()
+    rows = rows_of(os.path.join(args.dir, "sweep.csv"))
+    if not rows:
+        sys.exit(f"plot_sweep: {args.dir}/sweep.csv has no rows")
+    out_dir = os.path.join(args.dir, "plots")
+    os.makedirs(out_dir, exist_ok=True)
+    for scene, view in sorted({(r["scene"], r["view"]) for r in rows}):
+        mine = [r for r in rows if r["scene"] == scene and r["view"] == view and r["seed"] == "0"]
+        speed_error(mine, scene, view, out_dir)
+        counts = sorted({int(r["samples"]) for r in mine})
+        bars(mine, scene, view, args.samples if args.samples in counts else counts[0], out_dir)
+
+
+if __name__ == "__main__":
+    main()
