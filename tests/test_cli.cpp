@@ -3,31 +3,16 @@
 #include <cstdio>
 #include <sys/wait.h>
 
+#include "run_ssaobench.h"
 #include "test_util.h"
 
 namespace ssao {
 namespace {
 
+using test::CommandResult;
+using test::ssaobench;
 using test::TempDir;
 using test::write_text;
-
-struct CommandResult {
-    int exit_code;
-    std::string output; // stdout and stderr
-};
-
-CommandResult ssaobench(const std::string& args) {
-    const std::string cmd = std::string(SSAOBENCH_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    CommandResult r{-1, ""};
-    std::array<char, 512> buf{};
-    while (pipe && std::fgets(buf.data(), buf.size(), pipe)) {
-        r.output += buf.data();
-    }
-    const int status = pipe ? pclose(pipe) : -1;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
 
 const char* kSmall = " --width 16 --height 16 --rays 16 --batches 8 --no-cache";
 

@@ -7,30 +7,15 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "run_ssaobench.h"
 #include "test_util.h"
 
 namespace ssao {
 namespace {
 
+using Result = test::CommandResult;
+using test::ssaobench;
 using test::TempDir;
-
-struct Result {
-    int exit_code;
-    std::string output;
-};
-
-Result ssaobench(const std::string& args) {
-    const std::string cmd = std::string(SSAOBENCH_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    Result r{-1, ""};
-    std::array<char, 512> buf{};
-    while (pipe && std::fgets(buf.data(), buf.size(), pipe)) {
-        r.output += buf.data();
-    }
-    const int status = pipe ? pclose(pipe) : -1;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
 
 // The quick sweep whose figures are committed in results/baselines/quick.csv.
 std::string quick_sweep(const std::filesystem::path& out, const std::filesystem::path& cache) {

@@ -25,6 +25,7 @@ if(SSAOBENCH_BUILD_TESTS)
     test_compare.cpp)
   target_link_libraries(ssao_metrics_tests PRIVATE ssao_metrics ssao_scene GTest::gtest_main
                                                    ssaobench_warnings)
+  target_include_directories(ssao_metrics_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(ssao_metrics_tests PRIVATE
     SSAOBENCH_BINARY="$<TARGET_FILE:ssaobench>"
     SSAOBENCH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -12,30 +12,15 @@
 
 #include "compare.h"
 #include "image.h"
+#include "run_ssaobench.h"
 #include "test_util_metrics.h"
 
 namespace ssao::metrics {
 namespace {
 
+using ssao::test::CommandResult;
+using ssao::test::ssaobench;
 using test::TempDir;
-
-struct CommandResult {
-    int exit_code;
-    std::string output; // stdout and stderr
-};
-
-CommandResult ssaobench(const std::string& args) {
-    const std::string cmd = std::string(SSAOBENCH_BINARY) + " " + args + " 2>&1";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    CommandResult r{-1, ""};
-    std::array<char, 512> buf{};
-    while (pipe && std::fgets(buf.data(), buf.size(), pipe)) {
-        r.output += buf.data();
-    }
-    const int status = pipe ? pclose(pipe) : -1;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
 
 // A reference-like EXR: AO with its SE and a mask (a disc), and a test with
 // a small error.
