@@ -6,7 +6,8 @@ if(SSAOBENCH_RENDERER_ONLY)
   target_link_libraries(ssaobench PRIVATE ssao_renderer ssao_scene CLI11::CLI11 ssaobench_warnings)
 else()
   add_executable(ssaobench main.cpp progress.cpp cmd_scenes.cpp cmd_reference.cpp cmd_render.cpp
-                           render_outputs.cpp cmd_compare.cpp cmd_sweep.cpp)
+                           render_outputs.cpp reference_source.cpp cmd_compare.cpp
+                           cmd_sweep.cpp)
   target_link_libraries(ssaobench PRIVATE ssao_reference ssao_renderer ssao_metrics ssao_scene
                                           CLI11::CLI11 ssaobench_warnings)
   add_subdirectory(metrics)

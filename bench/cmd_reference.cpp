@@ -13,6 +13,7 @@
 #include "error.h"
 #include "progress.h"
 #include "reference_cache.h"
+#include "reference_source.h"
 #include "scene_library.h"
 #include "system_info.h"
 
@@ -37,44 +38,6 @@ struct ReferenceOptions {
     std::string cards_dir = default_cards_dir().string();
 };
 
-nlohmann::json view_json(const View& v) {
-    return {{"name", v.name},
-            {"eye", {v.eye.x, v.eye.y, v.eye.z}},
-            {"target", {v.target.x, v.target.y, v.target.z}},
-            {"up", {v.up.x, v.up.y, v.up.z}},
-            {"fov_y_deg", v.fov_y_deg},
-            {"near", v.near},
-            {"far", v.far}};
-}
-
-void annotate(ImageChannels& image, const SceneCard& card, const Scene& scene, const View& view,
-              const ReferenceSettings& s, const ReferenceStats& stats, int threads,
-              const std::string& key) {
-    auto& a = image.attributes;
-    a["ssaobench.kind"] = "reference";
-    a["ssaobench.version"] = code_version();
-    a["ssaobench.reference_version"] = std::to_string(kReferenceAlgorithmVersion);
-    a["ssaobench.cache_key"] = key;
-    a["scene.name"] = scene.name;
-    a["scene.card"] = card.json.dump();
-    a["scene.triangles"] = std::to_string(scene.triangles.size());
-    a["scene.dropped_degenerate"] = std::to_string(scene.stats.dropped_degenerate);
-    a["view"] = view_json(view).dump();
-    a["reference.ao_radius"] = std::to_string(s.ao_radius_world);
-    a["reference.rays"] = std::to_string(s.rays) + " per pixel per definition (cosine, uniform)";
-    a["reference.batches"] = std::to_string(s.batches);
-    a["reference.seed"] = std::to_string(s.seed);
-    a["reference.definitions"] =
-        "AO: cosine-weighted (1/pi) int V cos; AO_uniform: uniform (1/2pi) int V (paper Eq. 8)" +
-        std::string(s.obscurance ? "; obscurance(_uniform): 1 - mean W(t), W = 1 - t^2/R^2" : "");
-    a["reference.seconds"] = std::to_string(stats.seconds);
-    a["reference.rays_per_second"] = std::to_string(stats.rays_per_second());
-    a["reference.threads"] = threads > 0 ? std::to_string(threads) : "all";
-    a["embree.version"] = embree_version();
-    a["cpu.model"] = cpu_model();
-    a["cpu.isa"] = cpu_instruction_set();
-}
-
 void copy_file_atomically(const std::filesystem::path& from, const std::filesystem::path& to) {
     write_atomically(to, [&](const std::filesystem::path& tmp) {
         std::filesystem::copy_file(from, tmp, std::filesystem::copy_options::overwrite_existing);
@@ -86,56 +49,38 @@ class ReferenceJob {
   public:
     ReferenceJob(const ReferenceOptions& o, const SceneCard& card, const Scene& scene,
                  const ReferenceSettings& s)
-        : o_(o), card_(card), scene_(scene), settings_(s) {}
+        : source_(card, scene, s,
+                  o.no_cache ? std::filesystem::path() : std::filesystem::path(o.cache_dir),
+                  o.threads),
+          scene_(scene), settings_(s) {}
 
     void run(const View& view, const std::filesystem::path& out) {
-        const std::string key = reference_cache_key(scene_, view, settings_);
-        const std::filesystem::path cached = reference_cache_path(o_.cache_dir, scene_, view, key);
-        if (!o_.no_cache && std::filesystem::exists(cached)) {
-            const ImageChannels image = read_exr(cached); // a damaged entry is an error, not a hit
-            copy_file_atomically(cached, out);
-            write_preview(image, out);
+        const ReferenceSource::Result r = source_.get(view);
+        if (r.cached.empty()) {
+            write_exr(r.image, out);
+        } else {
+            copy_file_atomically(r.cached, out);
+        }
+        std::filesystem::path png = out;
+        write_png_grey(png.replace_extension(".png"), r.image.channel("AO"), r.image.width,
+                       r.image.height, &r.image.channel("mask"));
+        if (r.cache_hit) {
             std::cout << "reference " << scene_.name << " view " << view.name << ": cache hit "
-                      << cached.string() << "\nwrote " << out.string() << "\n";
+                      << r.cached.string() << "\nwrote " << out.string() << "\n";
             return;
         }
-        if (!embree_) {
-            embree_ = std::make_unique<EmbreeScene>(scene_, o_.threads);
-        }
-        ReferenceStats stats;
-        ProgressBar bar("reference " + scene_.name + " view " + view.name);
-        ImageChannels image =
-            render_reference(*embree_, view, settings_, stats, [&](double f) { bar.update(f); });
-        bar.finish();
-        annotate(image, card_, scene_, view, settings_, stats, o_.threads, key);
-        if (!o_.no_cache) {
-            std::filesystem::create_directories(cached.parent_path());
-            write_exr(image, cached);
-            copy_file_atomically(cached, out);
-        } else {
-            write_exr(image, out);
-        }
-        write_preview(image, out);
         std::printf("reference %s view %s: %zu triangles, %dx%d, %d rays/pixel/definition, "
                     "%.2f s, %.1f M rays/s, mean AO %.4f, mean AO_uniform %.4f\nwrote %s\n",
                     scene_.name.c_str(), view.name.c_str(), scene_.triangles.size(),
-                    settings_.width, settings_.height, settings_.rays, stats.seconds,
-                    stats.rays_per_second() / 1e6, image.covered_mean("AO"),
-                    image.covered_mean("AO_uniform"), out.string().c_str());
+                    settings_.width, settings_.height, settings_.rays, r.stats.seconds,
+                    r.stats.rays_per_second() / 1e6, r.image.covered_mean("AO"),
+                    r.image.covered_mean("AO_uniform"), out.string().c_str());
     }
 
   private:
-    static void write_preview(const ImageChannels& image, const std::filesystem::path& out) {
-        std::filesystem::path png = out;
-        write_png_grey(png.replace_extension(".png"), image.channel("AO"), image.width,
-                       image.height, &image.channel("mask"));
-    }
-
-    const ReferenceOptions& o_;
-    const SceneCard& card_;
+    ReferenceSource source_;
     const Scene& scene_;
     ReferenceSettings settings_;
-    std::unique_ptr<EmbreeScene> embree_;
 };
 
 void run_reference(const ReferenceOptions& o) {

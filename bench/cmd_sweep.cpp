@@ -19,6 +19,7 @@
 #include "error.h"
 #include "progress.h"
 #include "reference_cache.h"
+#include "reference_source.h"
 #include "render_outputs.h"
 #include "scene_library.h"
 #include "ssao/registry.h"
@@ -236,31 +237,6 @@ std::vector<const SsaoMethod*> selected_methods(const std::vector<std::string>& 
     return out;
 }
 
-// The reference of one view, from the cache or rendered into it.
-ImageChannels reference_for(const Scene& scene, const View& view, const ReferenceSettings& s,
-                            const std::filesystem::path& cache_dir) {
-    const std::string key = reference_cache_key(scene, view, s);
-    const std::filesystem::path cached = reference_cache_path(cache_dir, scene, view, key);
-    if (std::filesystem::exists(cached)) {
-        return read_exr(cached);
-    }
-    const EmbreeScene embree(scene, 0);
-    ReferenceStats stats;
-    ProgressBar bar("reference " + scene.name + " view " + view.name);
-    ImageChannels image =
-        render_reference(embree, view, s, stats, [&](double f) { bar.update(f); });
-    bar.finish();
-    image.attributes["ssaobench.kind"] = "reference";
-    image.attributes["ssaobench.version"] = code_version();
-    image.attributes["ssaobench.cache_key"] = key;
-    image.attributes["reference.seconds"] = std::to_string(stats.seconds);
-    image.attributes["reference.rays"] = std::to_string(s.rays);
-    image.attributes["embree.version"] = embree_version();
-    std::filesystem::create_directories(cached.parent_path());
-    write_exr(image, cached);
-    return image;
-}
-
 struct RowScores {
     metrics::CompareResult ao;
     metrics::Interval ao_interval; // 95%, block bootstrap (bootstrap.h)
@@ -462,6 +438,7 @@ void run_sweep(const SweepOptions& o) {
             return m->reference_channel.rfind("obscurance", 0) == 0;
         });
         validate(rs);
+        ReferenceSource references(card, scene, rs, o.cache_dir, 0);
         const int views = std::min<int>(o.views, static_cast<int>(scene.views.size()));
         for (int vi = 0; vi < views; ++vi) {
             const View& view = scene.views[static_cast<std::size_t>(vi)];
@@ -494,7 +471,7 @@ void run_sweep(const SweepOptions& o) {
                             return;
                         }
                         if (!reference) {
-                            reference = reference_for(scene, view, rs, o.cache_dir);
+                            reference = references.get(view).image;
                         }
                         const RenderOutput r = renderer.render(view, s, &reference->channel("AO"));
                         const std::string own = estimated_channel(*m, r.params);

@@ -1,0 +1,39 @@
+// The reference of a view: taken from the cache (reference_cache.h), or
+// rendered (with a progress bar on a terminal), annotated with what produced
+// it (card, view, rays, seed, Embree, CPU, code version) and stored in the
+// cache. Shared by `reference` and `sweep`; the BVH is built once per scene.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+
+#include "ao_reference.h"
+#include "scene_card.h"
+
+namespace ssao {
+
+class ReferenceSource {
+  public:
+    // An empty cache_dir neither reads nor writes the cache.
+    ReferenceSource(const SceneCard& card, const Scene& scene, const ReferenceSettings& settings,
+                    std::filesystem::path cache_dir, int threads);
+    ~ReferenceSource();
+
+    struct Result {
+        ImageChannels image;
+        std::filesystem::path cached; // the cache file, or empty without a cache
+        bool cache_hit = false;
+        ReferenceStats stats; // zero on a cache hit
+    };
+    Result get(const View& view);
+
+  private:
+    const SceneCard& card_;
+    const Scene& scene_;
+    ReferenceSettings settings_;
+    std::filesystem::path cache_dir_;
+    int threads_;
+    std::unique_ptr<EmbreeScene> embree_;
+};
+
+} // namespace ssao
