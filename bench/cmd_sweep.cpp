@@ -426,6 +426,19 @@ void run_sweep(const SweepOptions& o) {
     std::set<std::string> done = prepare_csv(csv);
     const auto context = GLContext::create(parse_gl_backend(o.gl));
     int new_rows = 0;
+    // Rows to do, for the progress bar and its estimate of the time left.
+    std::size_t planned = 0;
+    for (const SceneCard& card : cards) {
+        const std::size_t views =
+            std::min<std::size_t>(static_cast<std::size_t>(o.views), card.views.size());
+        for (const SsaoMethod* m : methods) {
+            for (int n : o.samples) {
+                planned += n >= m->min_samples ? views * static_cast<std::size_t>(o.seeds) : 0;
+            }
+        }
+    }
+    planned = planned > done.size() ? planned - done.size() : 0;
+    ProgressBar bar("sweep");
     for (const SceneCard& card : cards) {
         const Scene scene = load_scene(card);
         Renderer renderer(*context, scene);
@@ -486,6 +499,9 @@ void run_sweep(const SweepOptions& o) {
                             csv, csv_row(scene, view, *m, s, r, *context, o.ref_rays, scores, own));
                         done.insert(key);
                         ++new_rows;
+                        bar.update(planned ? std::min(1.0, static_cast<double>(new_rows) /
+                                                               static_cast<double>(planned))
+                                           : 1.0);
                         std::printf("%-16s %-6s %-16s N=%-4d seed %d: RMSE %.5f (blurred %s), "
                                     "frame %.1f ms\n",
                                     scene.name.c_str(), view.name.c_str(), m->name.c_str(), n, seed,
