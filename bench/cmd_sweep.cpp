@@ -3,6 +3,7 @@
 // (scene, view, method, samples, seed) as soon as it is done; the same
 // command resumes an interrupted sweep. `ssaobench check` compares a sweep's
 // RMSE figures with a committed baseline and exits 1 on a regression.
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -117,8 +118,8 @@ Table read_csv(const std::filesystem::path& path) {
     return t;
 }
 
-const std::vector<std::string> kKeyColumns = {"scene",  "view",    "method",
-                                              "params", "samples", "seed"};
+const std::vector<std::string> kKeyColumns = {"scene",   "view", "method",      "params",
+                                              "samples", "seed", "radius_scale"};
 
 std::string row_key(const Table& t, const std::vector<std::string>& row) {
     std::string key;
@@ -138,6 +139,7 @@ struct SweepOptions {
     std::vector<std::string> scenes;
     std::vector<std::string> methods{"all"};
     std::vector<int> samples{16, 24, 32, 64, 128, 256};
+    std::vector<double> radius_scales{1.0};
     int ref_rays = 256;
     int views = 1;
     int seeds = 1;
@@ -160,6 +162,7 @@ const std::vector<std::string> kColumns = {"scene",
                                            "samples",
                                            "fetches",
                                            "seed",
+                                           "radius_scale",
                                            "width",
                                            "height",
                                            "ao_radius",
@@ -299,9 +302,10 @@ std::vector<std::string> csv_row(const Scene& scene, const View& view, const Ssa
     v["samples"] = std::to_string(rs.samples);
     v["fetches"] = std::to_string(r.layout.fetches);
     v["seed"] = std::to_string(rs.seed);
+    v["radius_scale"] = number(rs.radius_scale);
     v["width"] = std::to_string(rs.width);
     v["height"] = std::to_string(rs.height);
-    v["ao_radius"] = number(scene.ao_radius_world);
+    v["ao_radius"] = number(scene.ao_radius_world * rs.radius_scale);
     v["ref_rays"] = std::to_string(ref_rays);
     for (const char* pass : {"gbuffer", "ssao", "blur", "shading"}) {
         const auto it = r.passes.find(pass);
@@ -411,6 +415,11 @@ void run_sweep(const SweepOptions& o) {
             }
         }
     }
+    for (double k : o.radius_scales) {
+        if (!(k > 0) || !std::isfinite(k)) {
+            throw InputError("--radius-scale " + number(k) + ": expected positive scales");
+        }
+    }
     if (o.views < 1 || o.seeds < 1 || o.frames < 1) {
         throw InputError("--views, --seeds and --frames must be at least 1");
     }
@@ -433,7 +442,9 @@ void run_sweep(const SweepOptions& o) {
             std::min<std::size_t>(static_cast<std::size_t>(o.views), card.views.size());
         for (const SsaoMethod* m : methods) {
             for (int n : o.samples) {
-                planned += n >= m->min_samples ? views * static_cast<std::size_t>(o.seeds) : 0;
+                planned += n >= m->min_samples
+                               ? views * static_cast<std::size_t>(o.seeds) * o.radius_scales.size()
+                               : 0;
             }
         }
     }
@@ -442,74 +453,80 @@ void run_sweep(const SweepOptions& o) {
     for (const SceneCard& card : cards) {
         const Scene scene = load_scene(card);
         Renderer renderer(*context, scene);
-        ReferenceSettings rs;
-        rs.width = o.width.value_or(card.resolution.x);
-        rs.height = o.height.value_or(card.resolution.y);
-        rs.rays = o.ref_rays;
-        rs.ao_radius_world = scene.ao_radius_world;
-        rs.obscurance = std::any_of(methods.begin(), methods.end(), [](const SsaoMethod* m) {
-            return m->reference_channel.rfind("obscurance", 0) == 0;
-        });
-        validate(rs);
-        ReferenceSource references(card, scene, rs, o.cache_dir, 0);
-        const int views = std::min<int>(o.views, static_cast<int>(scene.views.size()));
-        for (int vi = 0; vi < views; ++vi) {
-            const View& view = scene.views[static_cast<std::size_t>(vi)];
-            std::optional<ImageChannels> reference;
-            for (const SsaoMethod* m : methods) {
-                for (int n : o.samples) {
-                    if (n < m->min_samples) {
-                        continue;
-                    }
-                    for (int seed = 0; seed < o.seeds; ++seed) {
-                        RenderSettings s;
-                        s.width = rs.width;
-                        s.height = rs.height;
-                        s.method = m->name;
-                        s.samples = n;
-                        s.seed = static_cast<std::uint32_t>(seed);
-                        s.params = params.count(m->name) ? params.at(m->name)
-                                                         : std::map<std::string, std::string>{};
-                        s.timed_frames = o.frames;
-                        const std::string key = scene.name + "|" + view.name + "|" + m->name + "|" +
-                                                params_text(resolve_params(*m, n, s.params)) + "|" +
-                                                std::to_string(n) + "|" + std::to_string(seed) +
-                                                "|";
-                        if (done.count(key)) {
+        for (const double radius_scale : o.radius_scales) {
+            ReferenceSettings rs;
+            rs.width = o.width.value_or(card.resolution.x);
+            rs.height = o.height.value_or(card.resolution.y);
+            rs.rays = o.ref_rays;
+            rs.ao_radius_world = scene.ao_radius_world * radius_scale;
+            rs.obscurance = std::any_of(methods.begin(), methods.end(), [](const SsaoMethod* m) {
+                return m->reference_channel.rfind("obscurance", 0) == 0;
+            });
+            validate(rs);
+            ReferenceSource references(card, scene, rs, o.cache_dir, 0);
+            const int views = std::min<int>(o.views, static_cast<int>(scene.views.size()));
+            for (int vi = 0; vi < views; ++vi) {
+                const View& view = scene.views[static_cast<std::size_t>(vi)];
+                std::optional<ImageChannels> reference;
+                for (const SsaoMethod* m : methods) {
+                    for (int n : o.samples) {
+                        if (n < m->min_samples) {
                             continue;
                         }
-                        if (o.max_rows >= 0 && new_rows >= o.max_rows) {
-                            std::cout << "sweep: stopped after " << new_rows
-                                      << " new rows (--max-rows)\n";
-                            return;
+                        for (int seed = 0; seed < o.seeds; ++seed) {
+                            RenderSettings s;
+                            s.width = rs.width;
+                            s.height = rs.height;
+                            s.method = m->name;
+                            s.samples = n;
+                            s.seed = static_cast<std::uint32_t>(seed);
+                            s.params = params.count(m->name) ? params.at(m->name)
+                                                             : std::map<std::string, std::string>{};
+                            s.timed_frames = o.frames;
+                            s.radius_scale = radius_scale;
+                            const std::string key =
+                                scene.name + "|" + view.name + "|" + m->name + "|" +
+                                params_text(resolve_params(*m, n, s.params)) + "|" +
+                                std::to_string(n) + "|" + std::to_string(seed) + "|" +
+                                number(radius_scale) + "|";
+                            if (done.count(key)) {
+                                continue;
+                            }
+                            if (o.max_rows >= 0 && new_rows >= o.max_rows) {
+                                std::cout << "sweep: stopped after " << new_rows
+                                          << " new rows (--max-rows)\n";
+                                return;
+                            }
+                            if (!reference) {
+                                reference = references.get(view).image;
+                            }
+                            const RenderOutput r =
+                                renderer.render(view, s, &reference->channel("AO"));
+                            const std::string own = estimated_channel(*m, r.params);
+                            const RowScores scores = score_row(*reference, r.image, o.metrics, own);
+                            const std::string dir_name = scene.name + "-" + view.name + "-" +
+                                                         m->name + "-N" + std::to_string(n) + "-s" +
+                                                         std::to_string(seed) + "-r" +
+                                                         number(radius_scale);
+                            write_render_outputs(
+                                out / "rows" / dir_name, r,
+                                describe_render(s, r, *context, *m, scene, view, "cache"));
+                            append_row(csv, csv_row(scene, view, *m, s, r, *context, o.ref_rays,
+                                                    scores, own));
+                            done.insert(key);
+                            ++new_rows;
+                            bar.update(planned ? std::min(1.0, static_cast<double>(new_rows) /
+                                                                   static_cast<double>(planned))
+                                               : 1.0);
+                            std::printf("%-16s %-6s %-16s N=%-4d seed %d: RMSE %.5f (blurred %s), "
+                                        "frame %.1f ms\n",
+                                        scene.name.c_str(), view.name.c_str(), m->name.c_str(), n,
+                                        seed, scores.ao.rmse->rmse,
+                                        scores.ao_blurred ? number(scores.ao_blurred->rmse).c_str()
+                                                          : "-",
+                                        r.frame.median_ms);
+                            std::fflush(stdout);
                         }
-                        if (!reference) {
-                            reference = references.get(view).image;
-                        }
-                        const RenderOutput r = renderer.render(view, s, &reference->channel("AO"));
-                        const std::string own = estimated_channel(*m, r.params);
-                        const RowScores scores = score_row(*reference, r.image, o.metrics, own);
-                        const std::string dir_name = scene.name + "-" + view.name + "-" + m->name +
-                                                     "-N" + std::to_string(n) + "-s" +
-                                                     std::to_string(seed);
-                        write_render_outputs(
-                            out / "rows" / dir_name, r,
-                            describe_render(s, r, *context, *m, scene, view, "cache"));
-                        append_row(
-                            csv, csv_row(scene, view, *m, s, r, *context, o.ref_rays, scores, own));
-                        done.insert(key);
-                        ++new_rows;
-                        bar.update(planned ? std::min(1.0, static_cast<double>(new_rows) /
-                                                               static_cast<double>(planned))
-                                           : 1.0);
-                        std::printf("%-16s %-6s %-16s N=%-4d seed %d: RMSE %.5f (blurred %s), "
-                                    "frame %.1f ms\n",
-                                    scene.name.c_str(), view.name.c_str(), m->name.c_str(), n, seed,
-                                    scores.ao.rmse->rmse,
-                                    scores.ao_blurred ? number(scores.ao_blurred->rmse).c_str()
-                                                      : "-",
-                                    r.frame.median_ms);
-                        std::fflush(stdout);
                     }
                 }
             }
@@ -615,6 +632,10 @@ Subcommand add_sweep_command(CLI::App& app) {
         ->delimiter(',')
         ->capture_default_str();
     sub->add_option("--ref-rays", o->ref_rays, "Reference rays per pixel")->capture_default_str();
+    sub->add_option("--radius-scale", o->radius_scales,
+                    "AO radius scales (times each card's radius): sensitivity to the radius")
+        ->delimiter(',')
+        ->capture_default_str();
     sub->add_option("--views", o->views, "Views per scene (the first K)")->capture_default_str();
     sub->add_option("--seeds", o->seeds, "Seeds per (method, samples)")->capture_default_str();
     sub->add_option("--width", o->width, "Image width (default: each card's)");

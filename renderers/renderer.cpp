@@ -246,7 +246,7 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
     set(sp, "u_size", size);
     set(sp, "u_tan_half_fov_y", static_cast<float>(tan_half));
     set(sp, "u_aspect", static_cast<float>(s.width) / static_cast<float>(s.height));
-    set(sp, "u_radius", static_cast<float>(scene.ao_radius_world));
+    set(sp, "u_radius", static_cast<float>(scene.ao_radius_world * s.radius_scale));
     set(sp, "u_proj_scale", static_cast<float>(s.height / (2.0 * tan_half)));
     set(sp, "u_samples", s.samples);
     set(sp, "u_outer", out.layout.outer);

@@ -34,7 +34,8 @@ struct RenderSettings {
     int timed_frames = 5;
     BlurSettings blur_settings;
     float ambient = 0.4f;
-    bool clamp_ao = true; // false: the raw estimate (tests of an estimator's mean)
+    bool clamp_ao = true;      // false: the raw estimate (tests of an estimator's mean)
+    double radius_scale = 1.0; // the AO radius is the scene's times this
     // When set, used instead of looking `method` up in the registry (the
     // benchmarks' bare fetch loop, which is not an SSAO method).
     const SsaoMethod* method_definition = nullptr;

@@ -96,7 +96,7 @@ TEST(Sweep, InterruptedAndResumedGivesTheSameCsv) {
     EXPECT_NE(rest.output.find("5 new rows"), std::string::npos) << rest.output;
     EXPECT_EQ(without_timings(dir / "a" / "sweep.csv"), without_timings(dir / "b" / "sweep.csv"));
     EXPECT_TRUE(
-        std::filesystem::exists(dir / "b" / "rows" / "corner-0-hbao-N16-s0" / "render.exr"));
+        std::filesystem::exists(dir / "b" / "rows" / "corner-0-hbao-N16-s0-r1" / "render.exr"));
 }
 
 TEST(Sweep, CheckCatchesARegressionAndPassesAnIdenticalRun) {
