@@ -11,32 +11,9 @@
 
 #include "ao_reference.h"
 #include "builtin/mesh_builder.h"
+#include "temp_dir.h"
 
 namespace ssao::test {
-
-// A fresh folder under the system's temporary folder, removed afterwards.
-class TempDir {
-  public:
-    TempDir() {
-        std::random_device rd;
-        path_ = std::filesystem::temp_directory_path() /
-                ("ssaobench-test-" + std::to_string(rd()) + std::to_string(rd()));
-        std::filesystem::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    const std::filesystem::path& path() const { return path_; }
-    std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
-  private:
-    std::filesystem::path path_;
-};
-
-inline void write_text(const std::filesystem::path& path, const std::string& text) {
-    std::ofstream(path) << text;
-}
 
 inline ImageChannels render(const Scene& scene, const View& view, ReferenceSettings s,
                             int threads = 0) {

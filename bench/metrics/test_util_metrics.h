@@ -2,6 +2,8 @@
 // temporary folder.
 #pragma once
 
+#include "temp_dir.h"
+
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -53,26 +55,6 @@ inline std::filesystem::path shared_dir() {
         }                                                                                          \
     } while (0)
 
-// A fresh folder under the system's temporary folder, removed afterwards.
-class TempDir {
-  public:
-    TempDir() {
-        std::random_device rd;
-        path_ = std::filesystem::temp_directory_path() /
-                ("ssaobench-metrics-" + std::to_string(rd()) + std::to_string(rd()));
-        std::filesystem::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-    const std::filesystem::path& path() const { return path_; }
-
-  private:
-    std::filesystem::path path_;
-};
+using ::ssao::test::TempDir;
 
 } // namespace ssao::metrics::test
