@@ -15,7 +15,7 @@ namespace {
 
 void print_row(const std::string& name, const std::string& kind, const std::string& triangles,
                const std::string& views, const std::string& radius, const std::string& note) {
-    std::cout << std::left << std::setw(22) << name << std::setw(10) << kind << std::right
+    std::cout << std::left << std::setw(26) << name << " " << std::setw(10) << kind << std::right
               << std::setw(10) << triangles << std::setw(7) << views << std::setw(10) << radius
               << "  " << note << "\n";
 }

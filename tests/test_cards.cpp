@@ -96,7 +96,8 @@ TEST(SceneCard, EveryBuiltinSceneLoadsThroughItsCard) {
         const Scene s = load_scene(resolve_scene_card(b.name, "."));
         EXPECT_EQ(s.name, b.name);
         EXPECT_GT(s.triangles.size(), 0u);
-        EXPECT_EQ(s.stats.dropped_degenerate, 0u) << b.name;
+        // hard-degenerate mixes in 2 degenerate triangles on purpose.
+        EXPECT_EQ(s.stats.dropped_degenerate, b.name == "hard-degenerate" ? 2u : 0u) << b.name;
         EXPECT_FALSE(s.views.empty());
     }
 }

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <functional>
 
+#include "builtin/builtin_scenes.h"
 #include "builtin/mesh_builder.h"
 #include "error.h"
 #include "gl/gl_context.h"
@@ -234,9 +235,9 @@ TEST(Renderer, UnoccludedPlane) {
 
 TEST(Renderer, EveryMethodIsFiniteInRangeAndDeterministic) {
     REQUIRE_GL();
-    for (const char* name : {"plane", "sphere-on-plane", "corner", "cornell-like", "stairs",
-                             "colonnade", "closed-box"}) {
-        const Scene scene = builtin(name);
+    for (const BuiltinScene& entry : builtin_scenes()) { // the hard cases included
+        const char* name = entry.name.c_str();
+        const Scene scene = builtin(entry.name);
         for (const SsaoMethod& m : ssao_methods()) {
             const RenderOutput a = render(scene, scene.views[0], m.name, 16, 48);
             for (const auto& [channel, values] : a.image.channels) {

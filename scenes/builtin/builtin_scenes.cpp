@@ -1,5 +1,6 @@
 #include "builtin_scenes.h"
 
+#include "hard_cases.h"
 #include "mesh_builder.h"
 
 namespace ssao {
@@ -130,7 +131,13 @@ std::vector<BuiltinScene> make_catalogue() {
 } // namespace
 
 const std::vector<BuiltinScene>& builtin_scenes() {
-    static const std::vector<BuiltinScene> catalogue = make_catalogue();
+    static const std::vector<BuiltinScene> catalogue = [] {
+        std::vector<BuiltinScene> all = make_catalogue();
+        for (BuiltinScene& h : hard_case_scenes()) {
+            all.push_back(std::move(h));
+        }
+        return all;
+    }();
     return catalogue;
 }
 
