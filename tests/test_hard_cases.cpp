@@ -7,9 +7,11 @@
 
 #include "builtin/builtin_scenes.h"
 #include "camera.h"
+#include "error.h"
 #include "gl/gl_context.h"
 #include "renderer.h"
 #include "scene_library.h"
+#include "ssao/registry.h"
 #include "test_util.h"
 
 namespace ssao {
@@ -102,6 +104,93 @@ TEST(HardCases, DepthReconstructionStaysWithinOnePercentOfTheRadius) {
         }
         ASSERT_GT(interior, 100u) << entry.name;
         EXPECT_GE(within, 0.99 * interior) << entry.name << ": " << within << " of " << interior;
+    }
+}
+
+} // namespace
+} // namespace ssao
+
+namespace ssao {
+namespace {
+
+std::unique_ptr<GLContext> try_context() {
+    try {
+        return GLContext::create(GLBackend::Auto);
+    } catch (const std::exception&) {
+        return nullptr;
+    }
+}
+
+ImageChannels render_with(GLContext& context, const Scene& scene, const std::string& method,
+                          int samples, int size, std::uint32_t seed = 0) {
+    Renderer renderer(context, scene);
+    RenderSettings s;
+    s.width = s.height = size;
+    s.method = method;
+    s.samples = samples;
+    s.seed = seed;
+    s.warmup_frames = 0;
+    s.timed_frames = 1;
+    return renderer.render(scene.views[0], s).image;
+}
+
+void expect_finite_in_range(const ImageChannels& img, const std::string& what) {
+    for (float v : img.channel("AO")) {
+        ASSERT_TRUE(std::isfinite(v) && v >= 0.0f && v <= 1.0f) << what << ": " << v;
+    }
+}
+
+// Each method at its smallest N, at a prime (a non-square: its loops split
+// unevenly) and at the maximum; below its smallest N is a clear error.
+TEST(HardCases, EveryMethodAtItsSampleLimits) {
+    const auto context = try_context();
+    if (!context) {
+        GTEST_SKIP() << "no OpenGL 4.5 context here";
+    }
+    const Scene scene = builtin("hard-crease-10");
+    for (const SsaoMethod& m : ssao_methods()) {
+        for (const int n : {m.min_samples, 23, kMaxSamples}) {
+            expect_finite_in_range(render_with(*context, scene, m.name, n, 16),
+                                   m.name + " N=" + std::to_string(n));
+            EXPECT_LE(m.layout(n).fetches, n) << m.name;
+            EXPECT_GE(m.layout(n).fetches, 1) << m.name;
+        }
+        EXPECT_THROW(resolve_params(m, m.min_samples - 1, {}), InputError) << m.name;
+    }
+}
+
+// Units: the corner at 1e-3 and 1e4 units (radius scaled alike) gives every
+// method the same mean AO as at unit scale, within 4 standard deviations of
+// that mean over 4 seeds at unit scale (plus 1e-3 for methods whose seeds
+// agree exactly).
+TEST(HardCases, EveryMethodIgnoresTheScenesUnits) {
+    const auto context = try_context();
+    if (!context) {
+        GTEST_SKIP() << "no OpenGL 4.5 context here";
+    }
+    const Scene unit = builtin("corner");
+    const Scene tiny = builtin("hard-tiny");
+    const Scene huge = builtin("hard-huge");
+    for (const SsaoMethod& m : ssao_methods()) {
+        std::vector<double> means;
+        for (std::uint32_t seed = 0; seed < 4; ++seed) {
+            means.push_back(render_with(*context, unit, m.name, 16, 48, seed).covered_mean("AO"));
+        }
+        double mean = 0;
+        for (double v : means) {
+            mean += v / 4;
+        }
+        double var = 0;
+        for (double v : means) {
+            var += (v - mean) * (v - mean) / 3;
+        }
+        const double tolerance = 4 * std::sqrt(var) + 1e-3;
+        EXPECT_NEAR(render_with(*context, tiny, m.name, 16, 48).covered_mean("AO"), means[0],
+                    tolerance)
+            << m.name;
+        EXPECT_NEAR(render_with(*context, huge, m.name, 16, 48).covered_mean("AO"), means[0],
+                    tolerance)
+            << m.name;
     }
 }
 
