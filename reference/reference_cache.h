@@ -15,7 +15,7 @@
 namespace ssao {
 
 // Bumped whenever a change to the reference would change its pixels.
-inline constexpr int kReferenceAlgorithmVersion = 1;
+inline constexpr int kReferenceAlgorithmVersion = 2; // 2: uniform sin(theta) without cancellation
 
 std::filesystem::path default_cache_dir();
 

@@ -104,7 +104,8 @@ inline void hemisphere_direction(std::uint32_t a, std::uint32_t turn, float& x, 
                                  float& z) {
     const float u0 = to_unit_float(a); // in [0, 1)
     const float height = Cosine ? std::sqrt(1.0f - u0) : 1.0f - u0;
-    const float r = Cosine ? std::sqrt(u0) : std::sqrt(std::max(0.0f, 1.0f - height * height));
+    // Uniform: 1 - height^2 = u0 (2 - u0), without cancellation near the pole.
+    const float r = Cosine ? std::sqrt(u0) : std::sqrt(std::max(0.0f, u0 * (2.0f - u0)));
     float c;
     float s;
     cos_sin_turn(turn, c, s);

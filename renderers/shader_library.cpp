@@ -58,6 +58,11 @@ std::string method_source(const SsaoMethod& method,
 
 } // namespace
 
+std::string ssao_method_source(const SsaoMethod& method,
+                               const std::map<std::string, std::string>& params) {
+    return method_source(method, params);
+}
+
 std::string ssao_fragment_source(const SsaoMethod& method,
                                  const std::map<std::string, std::string>& params) {
     return method_source(method, params) + shader_text("ssao_main.glsl");

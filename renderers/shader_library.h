@@ -18,6 +18,10 @@ const std::string& shader_text(const std::string& file);
 std::string ssao_fragment_source(const SsaoMethod& method,
                                  const std::map<std::string, std::string>& params);
 
+// The method without an entry point (tests add their own compute entry).
+std::string ssao_method_source(const SsaoMethod& method,
+                               const std::map<std::string, std::string>& params);
+
 // The same method under a compute entry that writes its tangent-space kernel
 // directions (methods that define `vec3 kernel_direction(int i, vec4 tile)`).
 std::string kernel_dump_source(const SsaoMethod& method,

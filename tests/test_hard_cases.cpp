@@ -9,8 +9,10 @@
 #include "camera.h"
 #include "error.h"
 #include "gl/gl_context.h"
+#include "gl/gl_util.h"
 #include "renderer.h"
 #include "scene_library.h"
+#include "shader_library.h"
 #include "ssao/registry.h"
 #include "test_util.h"
 
@@ -192,6 +194,109 @@ TEST(HardCases, EveryMethodIgnoresTheScenesUnits) {
                     tolerance)
             << m.name;
     }
+}
+
+} // namespace
+} // namespace ssao
+
+namespace ssao {
+namespace {
+
+// Runs `body` (GLSL statements over xi[i], writing out[i]) for each input,
+// in a compute shader built on a method's own GLSL.
+std::vector<glm::vec4> run_glsl(const std::string& method, const std::vector<glm::vec2>& xi,
+                                const std::string& body, std::uint32_t* zero_weights = nullptr) {
+    const SsaoMethod& m = find_ssao_method(method);
+    const std::string source = ssao_method_source(m, resolve_params(m, 24, {})) + R"(
+layout(local_size_x = 1) in;
+layout(std430, binding = 5) readonly buffer Inputs { vec2 xi[]; };
+layout(std430, binding = 6) writeonly buffer Outputs { vec4 out_value[]; };
+void main() {
+    int i = int(gl_GlobalInvocationID.x);
+    )" + body + "\n}\n";
+    gl::Program program = gl::link_compute_program(source);
+    gl::Buffer in = gl::make_buffer(xi.data(), xi.size() * sizeof(glm::vec2));
+    gl::Buffer out = gl::make_buffer(nullptr, xi.size() * sizeof(glm::vec4));
+    const std::uint32_t zero = 0;
+    gl::Buffer counters = gl::make_buffer(&zero, 16, GL_DYNAMIC_STORAGE_BIT);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, counters.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, in.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, out.id());
+    glUseProgram(program.id());
+    glDispatchCompute(static_cast<GLuint>(xi.size()), 1, 1);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::vector<glm::vec4> result(xi.size());
+    glGetNamedBufferSubData(out.id(), 0, static_cast<GLsizeiptr>(result.size() * sizeof(glm::vec4)),
+                            result.data());
+    if (zero_weights) {
+        glGetNamedBufferSubData(counters.id(), 0, sizeof *zero_weights, zero_weights);
+    }
+    gl::check("sampler test");
+    return result;
+}
+
+// The samplers at their limits (xi = 0, xi -> 1; theta = 0 and pi/2, where
+// the paper's per-(theta, phi) densities vanish): finite unit directions in
+// the hemisphere, the same as double-precision evaluations of their inverse
+// CDFs to float accuracy (the largest relative error is printed), finite
+// balance-heuristic weights, and mis-paper's guarded 0/0 counted.
+TEST(HardCases, SamplersAtTheirLimits) {
+    const auto context = try_context();
+    if (!context) {
+        GTEST_SKIP() << "no OpenGL 4.5 context here";
+    }
+    const float below_one = 1.0f - 0x1p-24f;
+    std::vector<glm::vec2> xi;
+    for (float a : {0.0f, 1e-7f, 0.25f, 0.5f, 0.999f, below_one}) {
+        for (float b : {0.0f, 0.5f, below_one}) {
+            xi.push_back({a, b});
+        }
+    }
+    for (const bool cosine : {true, false}) {
+        const auto dirs = run_glsl("mis", xi,
+                                   cosine ? "out_value[i] = vec4(cosine_direction(xi[i]), 0.0);"
+                                          : "out_value[i] = vec4(uniform_direction(xi[i]), 0.0);");
+        double worst = 0;
+        for (std::size_t i = 0; i < xi.size(); ++i) {
+            const glm::vec3 d(dirs[i]);
+            ASSERT_TRUE(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z));
+            EXPECT_NEAR(glm::length(d), 1.0f, 2e-6f);
+            EXPECT_GE(d.z, 0.0f);
+            // The inverse CDFs in double: cos theta = sqrt(1 - xi1) (cosine) or 1 - xi1.
+            const double x1 = xi[i].x;
+            const double phi = 2 * M_PI * xi[i].y;
+            const double z = cosine ? std::sqrt(1 - x1) : 1 - x1;
+            const double r = std::sqrt(std::max(0.0, 1 - z * z));
+            const glm::dvec3 exact(r * std::cos(phi), r * std::sin(phi), z);
+            worst = std::max(worst, glm::length(glm::dvec3(d) - exact));
+        }
+        EXPECT_LT(worst, 1e-6) << (cosine ? "cosine" : "uniform");
+        std::printf("%s mapping: largest float32 vs float64 error %.3g\n",
+                    cosine ? "cosine" : "uniform", worst);
+    }
+    // mis's balance-heuristic weights 4c/(1+2c) and 2/(1+2c) at c in [0, 1].
+    const auto weights = run_glsl("mis", xi, R"(vec3 d = uniform_direction(xi[i]);
+    out_value[i] = vec4(4.0 * d.z / (1.0 + 2.0 * d.z), 2.0 / (1.0 + 2.0 * d.z), d.z, 0.0);)");
+    for (const glm::vec4& w : weights) {
+        EXPECT_TRUE(std::isfinite(w.x) && std::isfinite(w.y));
+        EXPECT_LE(w.x, 4.0f / 3.0f + 1e-6f);
+        EXPECT_LE(w.y, 2.0f + 1e-6f);
+    }
+    // mis-paper's printed weights: pdf1 = cos sin / pi at theta_a = asin(xi),
+    // pdf2 = sin / (2 pi) at theta_b = acos(1 - xi'): 0/0 when both xi are 0.
+    std::uint32_t zero_weights = 0;
+    const auto paper = run_glsl("mis-paper", xi, R"(float sin_a = xi[i].x;
+    float cos_a = sqrt(max(0.0, 1.0 - sin_a * sin_a));
+    float cos_b = 1.0 - xi[i].x;
+    float sin_b = sqrt(max(0.0, 1.0 - cos_b * cos_b));
+    out_value[i] = vec4(balance(cos_a * sin_a / PI, sin_b / (2.0 * PI)), 0.0, 0.0, 0.0);)",
+                                &zero_weights);
+    std::size_t expected_zero = 0;
+    for (std::size_t i = 0; i < xi.size(); ++i) {
+        EXPECT_TRUE(std::isfinite(paper[i].x) && paper[i].x >= 0.0f && paper[i].x <= 1.0f);
+        expected_zero += xi[i].x == 0.0f;
+    }
+    EXPECT_EQ(zero_weights, expected_zero); // xi = 0: the guarded 0/0, counted
 }
 
 } // namespace

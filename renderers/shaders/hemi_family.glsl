@@ -40,7 +40,7 @@ vec2 grid_point(int cell, int count, int salt) {
 // Directions in the tangent frame (+z = n), from unit-square points.
 vec3 uniform_direction(vec2 xi) {
     float c = 1.0 - xi.x;
-    float s = sqrt(max(0.0, 1.0 - c * c));
+    float s = sqrt(max(0.0, xi.x * (2.0 - xi.x))); // 1 - c^2, without cancellation near the pole
     return vec3(s * cos(2.0 * PI * xi.y), s * sin(2.0 * PI * xi.y), c);
 }
 vec3 cosine_direction(vec2 xi) {

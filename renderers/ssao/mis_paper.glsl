@@ -26,7 +26,7 @@ float balance(float a, float b) {
 // uniform) or of Alg. 6 (technique 1: uniform), turned per pixel by the tile.
 vec3 paper_direction(int technique, int j, vec4 tile) {
     vec2 xi = fract(grid_point(j, u_outer, technique * u_outer) + tile.yx);
-    float sin_t = technique == 0 ? xi.x : sqrt(max(0.0, 1.0 - (1.0 - xi.x) * (1.0 - xi.x)));
+    float sin_t = technique == 0 ? xi.x : sqrt(max(0.0, xi.x * (2.0 - xi.x))); // 1 - (1 - xi)^2
     float cos_t = technique == 0 ? sqrt(max(0.0, 1.0 - xi.x * xi.x)) : 1.0 - xi.x;
     return vec3(sin_t * cos(2.0 * PI * xi.y), sin_t * sin(2.0 * PI * xi.y), cos_t);
 }
@@ -45,9 +45,9 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
         // Alg. 5: pdf1 at a, pdf2 at the fetch-free theta_b = acos(1 - xi3).
         vec3 da = paper_direction(0, j, r);
         float sin_a = length(da.xy);
-        float cos_b = 1.0 - kernel_random(j, 3);
+        float xi3 = kernel_random(j, 3);
         float pdf1 = da.z * sin_a / PI;
-        float pdf2 = sqrt(max(0.0, 1.0 - cos_b * cos_b)) / (2.0 * PI);
+        float pdf2 = sqrt(max(0.0, xi3 * (2.0 - xi3))) / (2.0 * PI); // sin(acos(1 - xi3))
         float va = hemi_visibility(p, da.x * t + da.y * b + da.z * n, sample_distance(2 * j, 2 * strata));
         sum += balance(pdf1, pdf2) * va;
         // Alg. 6: pdf3 at c, pdf4 at the fetch-free theta_d = asin(xi6).
