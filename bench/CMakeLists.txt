@@ -10,6 +10,7 @@ else()
                            cmd_sweep.cpp)
   target_link_libraries(ssaobench PRIVATE ssao_reference ssao_renderer ssao_metrics ssao_scene
                                           CLI11::CLI11 ssaobench_warnings)
+  target_compile_definitions(ssaobench PRIVATE SSAOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_subdirectory(metrics)
 endif()
 

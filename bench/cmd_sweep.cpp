@@ -5,6 +5,7 @@
 // RMSE figures with a committed baseline and exits 1 on a regression.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "ao_reference.h"
 #include "atomic_file.h"
 #include "bootstrap.h"
+#include "builtin/builtin_scenes.h"
 #include "commands.h"
 #include "compare.h"
 #include "error.h"
@@ -201,6 +203,11 @@ const std::vector<std::string> kColumns = {"scene",
                                            "own_channel",
                                            "rmse_own",
                                            "zero_weight_samples",
+                                           "worst_error",
+                                           "worst_x",
+                                           "worst_y",
+                                           "share_over_0_1",
+                                           "nonfinite",
                                            "code_version",
                                            "cpu",
                                            "isa",
@@ -240,7 +247,44 @@ std::vector<const SsaoMethod*> selected_methods(const std::vector<std::string>& 
     return out;
 }
 
+// Where the raw AO is furthest from the reference (covered pixels), the
+// share of pixels off by more than 0.1, and NaN/Inf pixels (the hard-case
+// table's figures).
+struct WorstPixel {
+    double error = 0;
+    int x = 0;
+    int y = 0;
+    double share_over_0_1 = 0;
+    std::size_t nonfinite = 0;
+};
+
+WorstPixel worst_pixel(const ImageChannels& ref, const ImageChannels& img) {
+    WorstPixel w;
+    const auto& mask = ref.channel("mask");
+    const auto& a = ref.channel("AO");
+    const auto& b = img.channel("AO");
+    std::size_t covered = 0;
+    std::size_t over = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (mask[i] <= 0) {
+            continue;
+        }
+        ++covered;
+        const double e = std::isfinite(b[i]) ? std::abs(double(b[i]) - a[i]) : 1.0;
+        w.nonfinite += std::isfinite(b[i]) ? 0 : 1;
+        over += e > 0.1;
+        if (e > w.error) {
+            w.error = e;
+            w.x = static_cast<int>(i % static_cast<std::size_t>(ref.width));
+            w.y = static_cast<int>(i / static_cast<std::size_t>(ref.width));
+        }
+    }
+    w.share_over_0_1 = covered ? static_cast<double>(over) / static_cast<double>(covered) : 0.0;
+    return w;
+}
+
 struct RowScores {
+    WorstPixel worst;
     metrics::CompareResult ao;
     metrics::Interval ao_interval; // 95%, block bootstrap (bootstrap.h)
     std::optional<metrics::ErrorStats> ao_blurred, shaded, shaded_blurred, own;
@@ -264,6 +308,7 @@ RowScores score_row(const ImageChannels& ref, const ImageChannels& img,
     metrics::parse_metric_list(metric_list, o);
     o.rmse = true;
     o.channel = "AO";
+    s.worst = worst_pixel(ref, img);
     const metrics::LoadedPair loaded =
         metrics::pair_from_images(ref, img, o, "reference", "render");
     s.ao = metrics::score(loaded.pair, o);
@@ -337,6 +382,11 @@ std::vector<std::string> csv_row(const Scene& scene, const View& view, const Ssa
     v["own_channel"] = own_channel;
     v["rmse_own"] = s.own ? number(s.own->rmse) : "";
     v["zero_weight_samples"] = std::to_string(r.zero_weight_samples);
+    v["worst_error"] = number(s.worst.error);
+    v["worst_x"] = std::to_string(s.worst.x);
+    v["worst_y"] = std::to_string(s.worst.y);
+    v["share_over_0_1"] = number(s.worst.share_over_0_1);
+    v["nonfinite"] = std::to_string(s.worst.nonfinite);
     v["code_version"] = code_version();
     v["cpu"] = cpu_model();
     v["isa"] = cpu_instruction_set();
@@ -499,6 +549,13 @@ void run_sweep(const SweepOptions& o) {
                             }
                             if (!reference) {
                                 reference = references.get(view).image;
+                                // The reference's picture, for the report.
+                                std::filesystem::create_directories(out / "references");
+                                write_png_grey(out / "references" /
+                                                   (scene.name + "-" + view.name + "-r" +
+                                                    number(radius_scale) + ".png"),
+                                               reference->channel("AO"), reference->width,
+                                               reference->height, &reference->channel("mask"));
                             }
                             const RenderOutput r =
                                 renderer.render(view, s, &reference->channel("AO"));
@@ -534,6 +591,63 @@ void run_sweep(const SweepOptions& o) {
     }
     std::cout << "sweep: " << new_rows << " new rows, " << done.size() << " in " << csv.string()
               << "\n";
+}
+
+// ---- Reproduce ----
+
+struct ReproduceOptions {
+    bool quick = false;
+    std::vector<std::string> scenes; // default: the built-ins, and the cards whose models exist
+    std::vector<int> samples;        // default: 16 to 256 (quick: 16, 24, 32)
+    std::optional<int> size;         // default: the cards' (quick: 256)
+    std::string gl = "auto";
+    std::string cache_dir = default_cache_dir().string();
+    std::string out;
+};
+
+#ifndef SSAOBENCH_SOURCE_DIR
+#define SSAOBENCH_SOURCE_DIR "."
+#endif
+
+void run_reproduce(const ReproduceOptions& o) {
+    SweepOptions s;
+    s.out = o.out;
+    s.gl = o.gl;
+    s.cache_dir = o.cache_dir;
+    s.scenes = o.scenes;
+    if (s.scenes.empty()) {
+        for (const BuiltinScene& b : builtin_scenes()) {
+            s.scenes.push_back(b.name);
+        }
+        if (!o.quick) {
+            for (const auto& path : list_cards(s.cards_dir)) {
+                const SceneCard card = read_scene_card(path);
+                if (!card.model || std::filesystem::exists(*card.model)) {
+                    s.scenes.push_back(path.string());
+                } else {
+                    std::cout << "reproduce: skipping " << card.name << " (" << card.model->string()
+                              << " is absent)\n";
+                }
+            }
+        }
+    }
+    s.samples = !o.samples.empty() ? o.samples
+                : o.quick          ? std::vector<int>{16, 24, 32}
+                                   : std::vector<int>{16, 24, 32, 64, 128, 256};
+    if (o.size || o.quick) {
+        s.width = s.height = o.size.value_or(256);
+    }
+    s.frames = o.quick ? 3 : 5;
+    run_sweep(s);
+    const std::filesystem::path scripts = std::filesystem::path(SSAOBENCH_SOURCE_DIR) / "scripts";
+    const std::string report = "MPLBACKEND=Agg /usr/bin/python3 '" +
+                               (scripts / "report.py").string() + "' '" + o.out + "' --samples 24";
+    std::cout.flush();
+    if (std::system(report.c_str()) != 0) {
+        throw std::runtime_error("the report failed; it needs Debian's python3-matplotlib. Run: " +
+                                 report);
+    }
+    std::cout << "reproduce: " << (std::filesystem::path(o.out) / "report.html").string() << "\n";
 }
 
 // ---- Check ----
@@ -649,6 +763,23 @@ Subcommand add_sweep_command(CLI::App& app) {
     sub->add_option("--max-rows", o->max_rows, "Stop after this many new rows (tests)");
     sub->add_option("--out", o->out, "Output folder (sweep.csv, rows/)")->required();
     return {sub, [o] { run_sweep(*o); }};
+}
+
+Subcommand add_reproduce_command(CLI::App& app) {
+    auto o = std::make_shared<ReproduceOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "reproduce", "Sweep every method over the scenes it can find and write DIR/report.html and "
+                     "DIR/report.md with the paper's figures (the parts done so far)");
+    sub->add_flag("--quick", o->quick,
+                  "Built-in scenes only, 16/24/32 samples at 256 x 256 (a few minutes)");
+    sub->add_option("--scenes", o->scenes, "Scenes (default: built-ins and the present cards)")
+        ->delimiter(',');
+    sub->add_option("--samples", o->samples, "Sample counts (default by mode)")->delimiter(',');
+    sub->add_option("--size", o->size, "Image width and height (default by mode)");
+    sub->add_option("--gl", o->gl, "GL platform: auto, egl or osmesa")->capture_default_str();
+    sub->add_option("--cache", o->cache_dir, "Reference cache folder")->capture_default_str();
+    sub->add_option("--out", o->out, "Output folder")->required();
+    return {sub, [o] { run_reproduce(*o); }};
 }
 
 Subcommand add_check_command(CLI::App& app) {

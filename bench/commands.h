@@ -19,6 +19,7 @@ Subcommand add_reference_command(CLI::App& app);
 Subcommand add_compare_command(CLI::App& app);
 Subcommand add_sweep_command(CLI::App& app);
 Subcommand add_check_command(CLI::App& app);
+Subcommand add_reproduce_command(CLI::App& app);
 Subcommand add_render_command(CLI::App& app);
 Subcommand add_methods_command(CLI::App& app);
 

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     commands.push_back(ssao::add_compare_command(app));
     commands.push_back(ssao::add_sweep_command(app));
     commands.push_back(ssao::add_check_command(app));
+    commands.push_back(ssao::add_reproduce_command(app));
 #endif
     try {
         app.parse(argc, argv);

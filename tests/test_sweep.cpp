@@ -158,6 +158,31 @@ TEST(Sweep, QuickSweepHoldsItsCommittedBaseline) {
     EXPECT_EQ(check.exit_code, 0) << check.output;
 }
 
+// reproduce: the report holds the paper's figures done so far, and every
+// image it links exists.
+TEST(Sweep, ReproduceWritesAReportWhoseImagesExist) {
+    TempDir dir;
+    const Result r =
+        ssaobench("reproduce --quick --scenes corner,hard-foliage --samples 16,24 --size 32 "
+                  "--cache " +
+                  (dir / "cache").string() + " --out " + (dir / "rep").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(dir / "rep" / "report.md");
+    const std::string md((std::istreambuf_iterator<char>(in)), {});
+    for (const char* section : {"Fig. 5 columns", "Fig. 7 columns", "Fig. 8", "speed against error",
+                                "RMSE and speed", "Hard cases at 24 samples", "hard-foliage"}) {
+        EXPECT_NE(md.find(section), std::string::npos) << section;
+    }
+    std::size_t links = 0;
+    for (std::size_t at = md.find("]("); at != std::string::npos; at = md.find("](", at + 2)) {
+        const std::string path = md.substr(at + 2, md.find(')', at) - at - 2);
+        EXPECT_TRUE(std::filesystem::exists(dir / "rep" / path)) << path;
+        ++links;
+    }
+    EXPECT_GE(links, 2u * (4 + 4 + 2)); // two scenes: Fig. 5, Fig. 7 and the two plots
+    EXPECT_TRUE(std::filesystem::exists(dir / "rep" / "report.html"));
+}
+
 TEST(Sweep, BadInput) {
     TempDir dir;
     const std::string out = " --out " + (dir / "x").string();
