@@ -283,6 +283,27 @@ WorstPixel worst_pixel(const ImageChannels& ref, const ImageChannels& img) {
     return w;
 }
 
+// One line per reference used (the paper's Table 1: triangles, time and
+// rays per second, as recorded when the reference was rendered).
+void record_reference(const std::filesystem::path& csv, const Scene& scene, const View& view,
+                      const ImageChannels& ref) {
+    const bool fresh = !std::filesystem::exists(csv);
+    std::ofstream out(csv, std::ios::app);
+    if (fresh) {
+        out << "scene,view,triangles,width,height,rays,seconds,rays_per_second,embree_version,"
+               "cpu\n";
+    }
+    const auto attr = [&](const char* key) {
+        const auto it = ref.attributes.find(key);
+        return it == ref.attributes.end() ? std::string() : it->second;
+    };
+    const std::string rays = attr("reference.rays");
+    out << scene.name << "," << view.name << "," << scene.triangles.size() << "," << ref.width
+        << "," << ref.height << "," << rays.substr(0, rays.find(' ')) << ","
+        << attr("reference.seconds") << "," << attr("reference.rays_per_second") << ","
+        << attr("embree.version") << "," << csv_field(attr("cpu.model")) << "\n";
+}
+
 struct RowScores {
     WorstPixel worst;
     metrics::CompareResult ao;
@@ -549,6 +570,7 @@ void run_sweep(const SweepOptions& o) {
                             }
                             if (!reference) {
                                 reference = references.get(view).image;
+                                record_reference(out / "references.csv", scene, view, *reference);
                                 // The reference's picture, for the report.
                                 std::filesystem::create_directories(out / "references");
                                 write_png_grey(out / "references" /

@@ -95,6 +95,18 @@ def main():
              f"timing: {first['timing_mode']}; CPU {first['cpu']} ({first['isa']}), Embree {first['embree_version']}; "
              f"references with {first['ref_rays']} rays per pixel. RMSE is of the raw AO against the "
              "cosine-weighted path-traced reference, over covered pixels, with 95% block-bootstrap intervals.")
+    refs_csv = os.path.join(args.dir, "references.csv")
+    if os.path.exists(refs_csv):
+        with open(refs_csv, newline="") as f:
+            refs = {(r["scene"], r["view"], r["width"]): r for r in csv.DictReader(f)}
+        rep.heading("Table 1: scenes and reference times")
+        rep.table(["scene", "view", "triangles", "size", "rays per pixel (each definition)", "seconds",
+                   "M rays/s"],
+                  [[r["scene"], r["view"], r["triangles"], f"{r['width']}x{r['height']}", r["rays"],
+                    f"{float(r['seconds'] or 0):.2f}", f"{float(r['rays_per_second'] or 0) / 1e6:.1f}"]
+                   for _, r in sorted(refs.items())])
+        rep.text("Each reference traces its rays twice (cosine-weighted and uniform AO); the time is that "
+                 f"of the run that filled the cache ({first['cpu']}).")
     scenes = sorted({(r["scene"], r["view"]) for r in rows if r["seed"] == "0" and r["radius_scale"] == "1"})
     summary = []
     for scene, view in scenes:
@@ -133,7 +145,7 @@ def main():
                     f"({r['worst_x']}, {r['worst_y']})", r["nonfinite"], f"{float(r['share_over_0_1']):.3f}"]
                    for r in sorted(hard, key=lambda r: (r["scene"], r["method"])) if int(r["samples"]) == n])
     rep.heading("Not yet in this report")
-    rep.text("Table 1 (reference times), Table 2 (mis at 16 against mittring at 128), Fig. 6 (shading with "
+    rep.text("Table 2 (mis at 16 against mittring at 128), Fig. 6 (shading with "
              "FPS), Fig. 9 (VDP-style maps), the paper's own numbers beside ours, the paired significance "
              "tests and the bias/variance split are not produced yet.")
     rep.write()

@@ -169,8 +169,9 @@ TEST(Sweep, ReproduceWritesAReportWhoseImagesExist) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     std::ifstream in(dir / "rep" / "report.md");
     const std::string md((std::istreambuf_iterator<char>(in)), {});
-    for (const char* section : {"Fig. 5 columns", "Fig. 7 columns", "Fig. 8", "speed against error",
-                                "RMSE and speed", "Hard cases at 24 samples", "hard-foliage"}) {
+    for (const char* section :
+         {"Table 1", "Fig. 5 columns", "Fig. 7 columns", "Fig. 8", "speed against error",
+          "RMSE and speed", "Hard cases at 24 samples", "hard-foliage"}) {
         EXPECT_NE(md.find(section), std::string::npos) << section;
     }
     std::size_t links = 0;
