@@ -224,7 +224,7 @@ std::vector<BuiltinScene> hard_case_scenes() {
         {"hard-offscreen-occluders",
          card(
              "hard-offscreen-occluders", "hard-offscreen-occluders",
-             "a tall wall just outside the frame over the visible floor", 1.0,
+             "a low wall just outside a top-down view of the floor it occludes", 1.0,
              R"({"name": "0", "eye": [0, 4, 0], "target": [0, 0, 0], "up": [0, 0, -1], "fov_y_deg": 45, "near": 0.05, "far": 100})"),
          offscreen_occluders},
         {"hard-foliage",
