@@ -50,9 +50,7 @@ if(SSAOBENCH_BUILD_TESTS)
 endif()
 
 add_subdirectory(scenes)
-if(NOT SSAOBENCH_RENDERER_ONLY)
-  add_subdirectory(reference)
-endif()
+add_subdirectory(reference)
 add_subdirectory(renderers)
 add_subdirectory(bench)
 

@@ -18,6 +18,8 @@ Subcommand add_scenes_command(CLI::App& app);
 Subcommand add_reference_command(CLI::App& app);
 Subcommand add_compare_command(CLI::App& app);
 Subcommand add_sweep_command(CLI::App& app);
+Subcommand add_score_command(CLI::App& app);
+Subcommand add_analyze_command(CLI::App& app);
 Subcommand add_check_command(CLI::App& app);
 Subcommand add_reproduce_command(CLI::App& app);
 Subcommand add_render_command(CLI::App& app);

@@ -18,10 +18,12 @@ int main(int argc, char** argv) {
 #endif
     commands.push_back(ssao::add_render_command(app));
     commands.push_back(ssao::add_methods_command(app));
-#ifndef SSAOBENCH_RENDERER_ONLY
-    commands.push_back(ssao::add_compare_command(app));
     commands.push_back(ssao::add_sweep_command(app));
+#ifndef SSAOBENCH_RENDERER_ONLY
+    commands.push_back(ssao::add_score_command(app));
+    commands.push_back(ssao::add_compare_command(app));
     commands.push_back(ssao::add_check_command(app));
+    commands.push_back(ssao::add_analyze_command(app));
     commands.push_back(ssao::add_reproduce_command(app));
 #endif
     try {

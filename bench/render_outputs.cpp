@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "atomic_file.h"
+#include "system_info.h"
 
 namespace ssao {
 
@@ -34,7 +35,8 @@ nlohmann::json describe_render(const RenderSettings& s, const RenderOutput& r, c
             {"seed", s.seed},
             {"width", s.width},
             {"height", s.height},
-            {"ao_radius", scene.ao_radius_world},
+            {"ao_radius", scene.ao_radius_world * s.radius_scale},
+            {"radius_scale", s.radius_scale},
             {"ssao_normal", s.ssao_shading_normal ? "shading" : "geometric"},
             {"blur", s.blur ? nlohmann::json{{"radius_px", s.blur_settings.radius_px},
                                              {"sigma_px", s.blur_settings.sigma_px},
@@ -50,6 +52,9 @@ nlohmann::json describe_render(const RenderSettings& s, const RenderOutput& r, c
             {"gl_renderer", ctx.renderer()},
             {"gl_version", ctx.version()},
             {"gl_platform", ctx.platform()},
+            {"cpu", cpu_model()},
+            {"isa", cpu_instruction_set()},
+            {"code_version", code_version()},
             {"zero_weight_samples", r.zero_weight_samples},
             {"reference", reference}};
 }

@@ -1,11 +1,20 @@
-# The Embree path tracer that renders ambient-occlusion references.
-add_library(ssao_reference STATIC
-  ao_reference.cpp embree_scene.cpp reference_cache.cpp system_info.cpp)
+# The Embree path tracer that renders ambient-occlusion references, and the
+# part of it that needs no Embree (settings, cache keys, machine facts),
+# which the renderer-only build uses to find references made elsewhere.
+add_library(ssao_reference_files STATIC reference_settings.cpp reference_cache.cpp system_info.cpp)
+target_include_directories(ssao_reference_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(ssao_reference_files ssaobench_version)
+target_include_directories(ssao_reference_files PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(ssao_reference_files PUBLIC ssao_scene
+                                           PRIVATE ssaobench_warnings PkgConfig::XXHASH)
+if(SSAOBENCH_RENDERER_ONLY)
+  return()
+endif()
+
+add_library(ssao_reference STATIC ao_reference.cpp embree_scene.cpp embree_version.cpp)
 target_include_directories(ssao_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # No errno from sqrt: lets the direction loops vectorize (results are unchanged).
 target_compile_options(ssao_reference PRIVATE -fno-math-errno)
-add_dependencies(ssao_reference ssaobench_version)
-target_include_directories(ssao_reference PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(ssao_reference
-  PUBLIC ssao_scene embree TBB::tbb
+  PUBLIC ssao_reference_files ssao_scene embree TBB::tbb
   PRIVATE ssaobench_warnings PkgConfig::XXHASH)

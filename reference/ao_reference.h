@@ -25,27 +25,15 @@
 
 #include "embree_scene.h"
 #include "image.h"
+#include "reference_settings.h"
 
 namespace ssao {
-
-struct ReferenceSettings {
-    int width = 512;
-    int height = 512;
-    double ao_radius_world = 1.0;
-    int rays = 256;   // per pixel and per definition (cosine, uniform)
-    int batches = 16; // independently scrambled batches for the standard error
-    std::uint64_t seed = 0;
-    bool obscurance = false;
-};
 
 struct ReferenceStats {
     double seconds = 0;        // primary hits and AO rays, not the BVH build
     std::uint64_t ao_rays = 0; // hemisphere rays traced
     double rays_per_second() const { return seconds > 0 ? ao_rays / seconds : 0; }
 };
-
-// Throws InputError when the settings are out of range (names the setting).
-void validate(const ReferenceSettings& settings);
 
 // `progress` is called with the fraction done, from worker threads.
 ImageChannels render_reference(const EmbreeScene& scene, const View& view,

@@ -10,7 +10,8 @@
 #include <filesystem>
 #include <string>
 
-#include "ao_reference.h"
+#include "reference_settings.h"
+#include "scene.h"
 
 namespace ssao {
 

@@ -2,8 +2,6 @@
 
 #include <fstream>
 
-#include <embree3/rtcore.h>
-
 #include "version.h" // generated at build time
 
 namespace ssao {
@@ -35,16 +33,6 @@ std::string cpu_instruction_set() {
         return "SSE4.2";
     }
     return "SSE2";
-}
-
-std::string embree_version() {
-    RTCDevice device = rtcNewDevice("verbose=0");
-    const long long v = device ? rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_VERSION) : 0;
-    if (device) {
-        rtcReleaseDevice(device);
-    }
-    return std::to_string(v / 10000) + "." + std::to_string((v / 100) % 100) + "." +
-           std::to_string(v % 100);
 }
 
 std::string code_version() {

@@ -85,4 +85,99 @@ Interval paired_difference_interval(const BlockErrors& a, const BlockErrors& b,
                      [&](const auto& drawn) { return rmse_of(a, drawn) - rmse_of(b, drawn); });
 }
 
+namespace {
+
+// A drawn (view, block) list per resample.
+using Draw = std::vector<std::pair<std::size_t, std::size_t>>;
+
+template <typename Stat>
+Interval bootstrap_views(const std::vector<BlockErrors>& views, const BootstrapOptions& o,
+                         Stat stat) {
+    std::mt19937_64 rng(o.seed);
+    std::uniform_int_distribution<std::size_t> pick_view(0, views.size() - 1);
+    std::vector<double> values;
+    Draw drawn;
+    for (int r = 0; r < o.resamples; ++r) {
+        drawn.clear();
+        for (std::size_t v = 0; v < views.size(); ++v) {
+            const std::size_t view = pick_view(rng);
+            const std::size_t blocks = views[view].squared.size();
+            std::uniform_int_distribution<std::size_t> pick_block(0, blocks - 1);
+            for (std::size_t b = 0; b < blocks; ++b) {
+                drawn.emplace_back(view, pick_block(rng));
+            }
+        }
+        values.push_back(stat(drawn));
+    }
+    std::sort(values.begin(), values.end());
+    const auto at = [&](double q) {
+        return values[std::min(values.size() - 1,
+                               static_cast<std::size_t>(q * static_cast<double>(values.size())))];
+    };
+    return {at(0.025), at(0.975)};
+}
+
+double rmse_of(const std::vector<BlockErrors>& views, const Draw& drawn) {
+    double sq = 0;
+    double n = 0;
+    for (const auto& [v, b] : drawn) {
+        sq += views[v].squared[b];
+        n += views[v].pixels[b];
+    }
+    return n > 0 ? std::sqrt(sq / n) : 0.0;
+}
+
+void check_views(const std::vector<BlockErrors>& views) {
+    for (const BlockErrors& v : views) {
+        if (v.squared.empty()) {
+            throw std::invalid_argument("bootstrap over views: a view has no blocks");
+        }
+    }
+}
+
+} // namespace
+
+Interval rmse_interval(const std::vector<BlockErrors>& views, const BootstrapOptions& o) {
+    if (views.size() == 1) {
+        return rmse_interval(views[0], o);
+    }
+    if (views.empty()) {
+        return {};
+    }
+    check_views(views);
+    return bootstrap_views(views, o, [&](const Draw& d) { return rmse_of(views, d); });
+}
+
+Interval paired_difference_interval(const std::vector<BlockErrors>& a,
+                                    const std::vector<BlockErrors>& b, const BootstrapOptions& o) {
+    if (a.size() != b.size()) {
+        throw std::invalid_argument("paired bootstrap over different numbers of views");
+    }
+    if (a.size() == 1) {
+        return paired_difference_interval(a[0], b[0], o);
+    }
+    if (a.empty()) {
+        return {};
+    }
+    check_views(a);
+    for (std::size_t v = 0; v < a.size(); ++v) {
+        if (a[v].squared.size() != b[v].squared.size()) {
+            throw std::invalid_argument("paired bootstrap of images with different blocks");
+        }
+    }
+    return bootstrap_views(a, o, [&](const Draw& d) { return rmse_of(a, d) - rmse_of(b, d); });
+}
+
+double pooled_rmse(const std::vector<BlockErrors>& views) {
+    double sq = 0;
+    double n = 0;
+    for (const BlockErrors& v : views) {
+        for (std::size_t b = 0; b < v.squared.size(); ++b) {
+            sq += v.squared[b];
+            n += v.pixels[b];
+        }
+    }
+    return n > 0 ? std::sqrt(sq / n) : 0.0;
+}
+
 } // namespace ssao::metrics

@@ -5,6 +5,7 @@
 // errors; the 2.5% and 97.5% quantiles of 1000 resamples (fixed seed) give
 // the 95% interval. The paired form draws the same blocks for two tests
 // against one reference and bootstraps the difference of their RMSEs.
+// Over several views of a scene, views are drawn first (see below).
 #pragma once
 
 #include <cstdint>
@@ -39,5 +40,17 @@ Interval rmse_interval(const BlockErrors& e, const BootstrapOptions& o = {});
 // the difference is significant at 5% when the interval excludes 0.
 Interval paired_difference_interval(const BlockErrors& a, const BlockErrors& b,
                                     const BootstrapOptions& o = {});
+
+// Several views of one scene: a two-stage bootstrap draws views with
+// replacement, then blocks within each drawn view, and pools the drawn
+// blocks into one RMSE, so that the interval covers the spread between views
+// as well as within them. With one view these equal the functions above.
+Interval rmse_interval(const std::vector<BlockErrors>& views, const BootstrapOptions& o = {});
+Interval paired_difference_interval(const std::vector<BlockErrors>& a,
+                                    const std::vector<BlockErrors>& b,
+                                    const BootstrapOptions& o = {});
+
+// The RMSE pooled over every block of every view.
+double pooled_rmse(const std::vector<BlockErrors>& views);
 
 } // namespace ssao::metrics

@@ -367,7 +367,7 @@ std::string to_table(const LoadedPair& loaded, const CompareResult& r, const Com
 
 std::vector<std::filesystem::path> write_maps(const LoadedPair& loaded, const CompareResult& r,
                                               const std::filesystem::path& dir,
-                                              std::vector<std::string>& notes) {
+                                              std::vector<std::string>& notes, bool with_exr) {
     const Pair& p = loaded.pair;
     std::filesystem::create_directories(dir);
     std::vector<std::filesystem::path> written;
@@ -429,9 +429,11 @@ std::vector<std::filesystem::path> write_maps(const LoadedPair& loaded, const Co
         written.push_back(png);
         exr.channels["VDP_style_P"] = r.vdp->probability;
     }
-    const std::filesystem::path exr_path = dir / "maps.exr";
-    write_exr(exr, exr_path);
-    written.push_back(exr_path);
+    if (with_exr) {
+        const std::filesystem::path exr_path = dir / "maps.exr";
+        write_exr(exr, exr_path);
+        written.push_back(exr_path);
+    }
     return written;
 }
 

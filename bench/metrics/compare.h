@@ -70,9 +70,12 @@ std::string to_table(const LoadedPair& loaded, const CompareResult& result,
 // Writes into `dir` (created): flip.png (magma; grey when the table is
 // absent), flip_exposure.png (HDR-FLIP, viridis), ssim.png, vdp_style.png
 // (the picture with its legend) and maps.exr (FLIP, FLIP_exposure, SSIM,
-// VDP_style_P, abs_error). Returns the files written; `notes` gets warnings.
+// VDP_style_P, abs_error; unless `with_exr` is false: the sweep keeps only
+// the pictures of its many rows). Returns the files written; `notes` gets
+// warnings.
 std::vector<std::filesystem::path> write_maps(const LoadedPair& loaded, const CompareResult& result,
                                               const std::filesystem::path& dir,
-                                              std::vector<std::string>& notes);
+                                              std::vector<std::string>& notes,
+                                              bool with_exr = true);
 
 } // namespace ssao::metrics

@@ -1,3 +1,5 @@
+#include <cmath>
+#include <numeric>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -39,6 +41,59 @@ TEST(Bootstrap, PairedDifferenceSeparatesDifferentErrorsOnly) {
     const BlockErrors b = block_errors(noisy_pair(0.12, 2), 16);
     const Interval ab = paired_difference_interval(a, b);
     EXPECT_LT(ab.high, 0.0); // a is better, significantly
+    const Interval aa = paired_difference_interval(a, a);
+    EXPECT_EQ(aa.low, 0.0);
+    EXPECT_EQ(aa.high, 0.0);
+}
+
+std::vector<BlockErrors> views_with_sigmas(const std::vector<double>& sigmas, std::uint64_t seed) {
+    std::vector<BlockErrors> views;
+    for (double sigma : sigmas) {
+        views.push_back(block_errors(noisy_pair(sigma, seed++), 16));
+    }
+    return views;
+}
+
+// The blocks of all views as one image's (the bootstrap that ignores views).
+BlockErrors concatenated(const std::vector<BlockErrors>& views) {
+    BlockErrors all;
+    for (const BlockErrors& v : views) {
+        all.squared.insert(all.squared.end(), v.squared.begin(), v.squared.end());
+        all.pixels.insert(all.pixels.end(), v.pixels.begin(), v.pixels.end());
+    }
+    return all;
+}
+
+double width(const Interval& i) {
+    return i.high - i.low;
+}
+
+TEST(Bootstrap, OneViewIsTheBlockBootstrap) {
+    const std::vector<BlockErrors> one = views_with_sigmas({0.1}, 7);
+    const Interval a = rmse_interval(one);
+    const Interval b = rmse_interval(one[0]);
+    EXPECT_EQ(a.low, b.low);
+    EXPECT_EQ(a.high, b.high);
+    EXPECT_DOUBLE_EQ(pooled_rmse(one), std::sqrt(std::accumulate(one[0].squared.begin(),
+                                                                 one[0].squared.end(), 0.0) /
+                                                 (128.0 * 128.0)));
+}
+
+// Views that differ widen the interval well beyond the within-view spread;
+// alike views leave it about as wide as the blocks alone make it.
+TEST(Bootstrap, ViewsAddTheirSpread) {
+    const std::vector<BlockErrors> unlike = views_with_sigmas({0.05, 0.10, 0.15, 0.20}, 11);
+    EXPECT_GT(width(rmse_interval(unlike)), 2.0 * width(rmse_interval(concatenated(unlike))));
+    const std::vector<BlockErrors> alike = views_with_sigmas({0.1, 0.1, 0.1, 0.1}, 21);
+    const double ratio = width(rmse_interval(alike)) / width(rmse_interval(concatenated(alike)));
+    EXPECT_GT(ratio, 0.67);
+    EXPECT_LT(ratio, 1.5);
+}
+
+TEST(Bootstrap, PairedDifferenceOverViews) {
+    const std::vector<BlockErrors> a = views_with_sigmas({0.10, 0.05, 0.20}, 31);
+    const std::vector<BlockErrors> b = views_with_sigmas({0.12, 0.06, 0.24}, 41);
+    EXPECT_LT(paired_difference_interval(a, b).high, 0.0);
     const Interval aa = paired_difference_interval(a, a);
     EXPECT_EQ(aa.low, 0.0);
     EXPECT_EQ(aa.high, 0.0);

@@ -1,0 +1,276 @@
+#include "analyze.h"
+
+#include <cstdint>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "bootstrap.h"
+#include "compare.h"
+#include "error.h"
+#include "sweep_csv.h"
+#include "sweep_render.h"
+
+namespace ssao {
+
+namespace {
+
+// The pairs the report tests (first against second, at equal samples): mis
+// against the same kernel with uniform and cosine directions and with
+// stratified directions, against the paper's printed algorithm, and
+// against the paper's baseline.
+const std::vector<std::pair<std::string, std::string>> kComparisons = {
+    {"mis", "hemi-uniform"}, {"mis", "hemi-cosine"}, {"mis", "hemi-stratified"},
+    {"mis", "mis-paper"},    {"mis", "mittring"},    {"hemi-cosine", "hemi-uniform"}};
+
+struct SweepRows {
+    CsvTable table;
+    std::filesystem::path dir;
+    const std::string& at(std::size_t row, const std::string& column) const {
+        return table.at(table.rows[row], column);
+    }
+};
+
+// Rows of one (scene, method, params, samples, seed, radius scale), by view.
+std::string group_key(const SweepRows& s, std::size_t r, const std::string& method) {
+    return s.at(r, "scene") + "|" + method + "|" + s.at(r, "samples") + "|" + s.at(r, "seed") +
+           "|" + s.at(r, "radius_scale");
+}
+
+std::filesystem::path row_dir(const SweepRows& s, std::size_t r) {
+    return s.dir / "rows" /
+           (s.at(r, "scene") + "-" + s.at(r, "view") + "-" + s.at(r, "method") + "-N" +
+            s.at(r, "samples") + "-s" + s.at(r, "seed") + "-r" + s.at(r, "radius_scale"));
+}
+
+std::filesystem::path reference_path(const SweepRows& s, std::size_t r) {
+    return s.dir / "references" /
+           (s.at(r, "scene") + "-" + s.at(r, "view") + "-r" + s.at(r, "radius_scale") + ".exr");
+}
+
+// Raw AO block errors against the reference, one per row.
+class BlockCache {
+  public:
+    explicit BlockCache(const SweepRows& s) : s_(s) {}
+    const metrics::BlockErrors& get(std::size_t r) {
+        auto it = blocks_.find(r);
+        if (it == blocks_.end()) {
+            const std::filesystem::path ref = reference_path(s_, r);
+            if (ref != loaded_) {
+                reference_ = read_exr(ref);
+                loaded_ = ref;
+            }
+            metrics::CompareOptions o;
+            o.ssim = o.flip = o.vdp = false;
+            const ImageChannels img = read_exr(row_dir(s_, r) / "render.exr");
+            const metrics::LoadedPair p =
+                metrics::pair_from_images(reference_, img, o, ref.string(), "render");
+            it = blocks_.emplace(r, metrics::block_errors(p.pair, 16)).first;
+        }
+        return it->second;
+    }
+
+  private:
+    const SweepRows& s_;
+    std::map<std::size_t, metrics::BlockErrors> blocks_;
+    ImageChannels reference_;
+    std::filesystem::path loaded_;
+};
+
+std::map<std::string, std::vector<std::size_t>> groups_by_view(const SweepRows& s) {
+    std::map<std::string, std::vector<std::size_t>> groups;
+    for (std::size_t r = 0; r < s.table.rows.size(); ++r) {
+        groups[group_key(s, r, s.at(r, "method")) + "|" + s.at(r, "params")].push_back(r);
+    }
+    return groups;
+}
+
+std::vector<metrics::BlockErrors> blocks_of(BlockCache& cache, const std::vector<std::size_t>& rows) {
+    std::vector<metrics::BlockErrors> out;
+    for (std::size_t r : rows) {
+        out.push_back(cache.get(r));
+    }
+    return out;
+}
+
+std::string views_of(const SweepRows& s, const std::vector<std::size_t>& rows) {
+    std::string v;
+    for (std::size_t r : rows) {
+        v += (v.empty() ? "" : ";") + s.at(r, "view");
+    }
+    return v;
+}
+
+void write_scene_rmse(const SweepRows& s, BlockCache& cache, const std::filesystem::path& out) {
+    CsvTable t{{"scene", "method", "params", "samples", "seed", "radius_scale", "views",
+                "rmse_ao", "ci_low", "ci_high"},
+               {}};
+    for (const auto& [key, rows] : groups_by_view(s)) {
+        const std::vector<metrics::BlockErrors> views = blocks_of(cache, rows);
+        const metrics::Interval i = metrics::rmse_interval(views);
+        const std::size_t r = rows[0];
+        t.rows.push_back({s.at(r, "scene"), s.at(r, "method"), s.at(r, "params"),
+                          s.at(r, "samples"), s.at(r, "seed"), s.at(r, "radius_scale"),
+                          views_of(s, rows), csv_number(metrics::pooled_rmse(views)),
+                          csv_number(i.low), csv_number(i.high)});
+    }
+    write_csv(out / "scene_rmse.csv", t);
+}
+
+// Rows of `method` by (scene, samples, seed, radius scale); where a folder
+// holds several parameter sets of it, the first one seen.
+std::map<std::string, std::vector<std::size_t>> rows_of_method(const SweepRows& s,
+                                                               const std::string& method) {
+    std::map<std::string, std::vector<std::size_t>> out;
+    std::map<std::string, std::string> first_params;
+    for (std::size_t r = 0; r < s.table.rows.size(); ++r) {
+        if (s.at(r, "method") != method) {
+            continue;
+        }
+        const std::string k = group_key(s, r, "");
+        const auto it = first_params.emplace(k, s.at(r, "params")).first;
+        if (it->second == s.at(r, "params")) {
+            out[k].push_back(r);
+        }
+    }
+    return out;
+}
+
+// The views two groups share, in the same order.
+void common_views(const SweepRows& s, std::vector<std::size_t>& a, std::vector<std::size_t>& b) {
+    std::map<std::string, std::size_t> bv;
+    for (std::size_t r : b) {
+        bv[s.at(r, "view")] = r;
+    }
+    std::vector<std::size_t> a2, b2;
+    for (std::size_t r : a) {
+        const auto it = bv.find(s.at(r, "view"));
+        if (it != bv.end()) {
+            a2.push_back(r);
+            b2.push_back(it->second);
+        }
+    }
+    a = a2;
+    b = b2;
+}
+
+void write_significance(const SweepRows& s, BlockCache& cache, const std::filesystem::path& out) {
+    CsvTable t{{"scene", "samples", "seed", "radius_scale", "method_a", "method_b", "views",
+                "rmse_a", "rmse_b", "difference", "ci_low", "ci_high", "significant", "better"},
+               {}};
+    for (const auto& [ma, mb] : kComparisons) {
+        const auto groups_b = rows_of_method(s, mb);
+        for (auto [key, rows_a] : rows_of_method(s, ma)) {
+            const auto it = groups_b.find(key);
+            if (it == groups_b.end()) {
+                continue;
+            }
+            std::vector<std::size_t> rows_b = it->second;
+            common_views(s, rows_a, rows_b);
+            if (rows_a.empty()) {
+                continue;
+            }
+            const auto a = blocks_of(cache, rows_a);
+            const auto b = blocks_of(cache, rows_b);
+            const metrics::Interval i = metrics::paired_difference_interval(a, b);
+            const double ra = metrics::pooled_rmse(a);
+            const double rb = metrics::pooled_rmse(b);
+            const bool significant = i.low > 0 || i.high < 0;
+            const std::size_t r = rows_a[0];
+            t.rows.push_back({s.at(r, "scene"), s.at(r, "samples"), s.at(r, "seed"),
+                              s.at(r, "radius_scale"), ma, mb, views_of(s, rows_a), csv_number(ra),
+                              csv_number(rb), csv_number(ra - rb), csv_number(i.low),
+                              csv_number(i.high), significant ? "yes" : "no",
+                              !significant ? "neither" : (ra < rb ? ma : mb)});
+        }
+    }
+    write_csv(out / "significance.csv", t);
+}
+
+struct Table2Scores {
+    metrics::ErrorStats rmse;
+    metrics::VdpResult vdp;
+};
+
+// `test` against `target` (a render or the reference), channel by channel,
+// with the VDP-style map written into `maps` when given.
+Table2Scores score_against(const ImageChannels& target, const std::string& target_channel,
+                           const ImageChannels& test, const std::string& test_channel,
+                           const std::filesystem::path& maps) {
+    metrics::CompareOptions o;
+    o.channel = target_channel;
+    o.test_channel = test_channel;
+    o.ssim = o.flip = false;
+    o.vdp = !maps.empty();
+    const metrics::LoadedPair p = metrics::pair_from_images(target, test, o, "target", "test");
+    const metrics::CompareResult r = metrics::score(p.pair, o);
+    if (!maps.empty()) {
+        std::vector<std::string> notes;
+        metrics::write_maps(p, r, maps, notes, false);
+    }
+    return {*r.rmse, r.vdp.value_or(metrics::VdpResult{})};
+}
+
+// The paper's Table 2 and Fig. 9, per view (seed 0, radius scale 1).
+void write_table2(const SweepRows& s, const std::filesystem::path& out) {
+    CsvTable t{{"scene", "view", "fps_mittring128", "fps_mis16", "speedup",
+                "rmse_vs_mittring128", "rmse_vs_mittring128_raw", "rmse_vs_reference",
+                "rmse_vs_reference_raw", "mittring128_rmse_vs_reference",
+                "vdp_share_075_vs_mittring128", "vdp_share_075_vs_reference", "timing_mode",
+                "gl_renderer"},
+               {}};
+    std::map<std::string, std::pair<std::size_t, std::size_t>> found; // scene|view: mis, mittring
+    for (std::size_t r = 0; r < s.table.rows.size(); ++r) {
+        if (s.at(r, "seed") != "0" || s.at(r, "radius_scale") != "1") {
+            continue;
+        }
+        const std::string k = s.at(r, "scene") + "|" + s.at(r, "view");
+        auto& [mis, mittring] = found.try_emplace(k, SIZE_MAX, SIZE_MAX).first->second;
+        if (s.at(r, "method") == "mis" && s.at(r, "samples") == "16") {
+            mis = r;
+        } else if (s.at(r, "method") == "mittring" && s.at(r, "samples") == "128") {
+            mittring = r;
+        }
+    }
+    for (const auto& [k, rows] : found) {
+        const auto [mis, mittring] = rows;
+        if (mis == SIZE_MAX || mittring == SIZE_MAX) {
+            continue;
+        }
+        const ImageChannels a = read_exr(row_dir(s, mis) / "render.exr");
+        const ImageChannels b = read_exr(row_dir(s, mittring) / "render.exr");
+        const ImageChannels ref = read_exr(reference_path(s, mis));
+        const std::string name = s.at(mis, "scene") + "-" + s.at(mis, "view");
+        const Table2Scores vs_b =
+            score_against(b, "AO_blurred", a, "AO_blurred", out / "fig9" / (name + "-vs-mittring128"));
+        const Table2Scores vs_b_raw = score_against(b, "AO", a, "AO", {});
+        const Table2Scores vs_ref =
+            score_against(ref, "AO", a, "AO_blurred", out / "fig9" / (name + "-vs-reference"));
+        const double fps_a = std::stod(s.at(mis, "fps"));
+        const double fps_b = std::stod(s.at(mittring, "fps"));
+        t.rows.push_back({s.at(mis, "scene"), s.at(mis, "view"), csv_number(fps_b),
+                          csv_number(fps_a), csv_number(fps_b > 0 ? fps_a / fps_b : 0),
+                          csv_number(vs_b.rmse.rmse), csv_number(vs_b_raw.rmse.rmse),
+                          csv_number(vs_ref.rmse.rmse), s.at(mis, "rmse_ao"),
+                          s.at(mittring, "rmse_ao_blurred"), csv_number(vs_b.vdp.share_075),
+                          csv_number(vs_ref.vdp.share_075), s.at(mis, "timing_mode"),
+                          s.at(mis, "gl_renderer")});
+    }
+    write_csv(out / "table2.csv", t);
+}
+
+} // namespace
+
+void analyze_sweep(const std::filesystem::path& dir) {
+    SweepRows s{read_csv(dir / "sweep.csv"), dir};
+    const std::filesystem::path out = dir / "analysis";
+    std::filesystem::create_directories(out);
+    BlockCache cache(s);
+    write_scene_rmse(s, cache, out);
+    write_significance(s, cache, out);
+    write_table2(s, out);
+    std::cout << "analyze: " << (out / "scene_rmse.csv").string() << ", significance.csv, "
+              << "table2.csv, fig9/\n";
+}
+
+} // namespace ssao

@@ -1,0 +1,123 @@
+// `ssaobench check --baseline results/baselines/NAME.csv DIR` compares a
+// sweep's RMSE figures with a committed baseline: exit 1 with a table of the
+// rows worse by more than max(abs, rel x baseline) or missing on either side,
+// 0 otherwise; `--update` rewrites the baseline, atomically, only when asked.
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "atomic_file.h"
+#include "commands.h"
+#include "error.h"
+#include "sweep_csv.h"
+#include "sweep_render.h"
+
+namespace ssao {
+
+namespace {
+
+struct CheckOptions {
+    std::string baseline;
+    std::string dir;
+    double abs_tolerance = 1e-4;
+    double rel_tolerance = 0.01;
+    bool allow_missing = false;
+    bool update = false;
+};
+
+const std::vector<std::string> kCheckedColumns = {"rmse_ao", "rmse_ao_blurred", "rmse_shaded",
+                                                  "rmse_shaded_blurred"};
+
+int run_check(const CheckOptions& o) {
+    const std::filesystem::path current_csv = std::filesystem::path(o.dir) / "sweep.csv";
+    const CsvTable current = read_csv(current_csv);
+    if (o.update) {
+        write_atomically(o.baseline, [&](const std::filesystem::path& tmp) {
+            std::filesystem::copy_file(current_csv, tmp,
+                                       std::filesystem::copy_options::overwrite_existing);
+        });
+        std::cout << "check: baseline " << o.baseline << " rewritten from " << current_csv.string()
+                  << " (" << current.rows.size() << " rows)\n";
+        return 0;
+    }
+    const CsvTable base = read_csv(o.baseline);
+    std::map<std::string, const std::vector<std::string>*> base_rows;
+    for (const auto& row : base.rows) {
+        base_rows[sweep_row_key(base, row)] = &row;
+    }
+    int worse = 0;
+    int missing = 0;
+    std::set<std::string> seen;
+    std::printf("%-60s %-20s %12s %12s %10s\n", "row (scene|view|method|params|samples|seed)",
+                "column", "baseline", "now", "tolerance");
+    for (const auto& row : current.rows) {
+        const std::string key = sweep_row_key(current, row);
+        seen.insert(key);
+        const auto it = base_rows.find(key);
+        if (it == base_rows.end()) {
+            std::printf("%-60s %-20s\n", key.c_str(), "missing in baseline");
+            ++missing;
+            continue;
+        }
+        for (const std::string& c : kCheckedColumns) {
+            const int bi = base.column(c);
+            const int ci = current.column(c);
+            if (bi < 0 || ci < 0) {
+                throw InputError("column '" + c + "' is missing from a CSV");
+            }
+            const std::string& b = (*it->second)[static_cast<std::size_t>(bi)];
+            const std::string& n = row[static_cast<std::size_t>(ci)];
+            if (b.empty() && n.empty()) {
+                continue;
+            }
+            const double bv = b.empty() ? 0 : std::stod(b);
+            const double nv = n.empty() ? 1e30 : std::stod(n);
+            const double tol = std::max(o.abs_tolerance, o.rel_tolerance * bv);
+            if (!(nv <= bv + tol)) {
+                std::printf("%-60s %-20s %12.6g %12.6g %10.3g\n", key.c_str(), c.c_str(), bv, nv,
+                            tol);
+                ++worse;
+            }
+        }
+    }
+    for (const auto& [key, row] : base_rows) {
+        if (!seen.count(key)) {
+            std::printf("%-60s %-20s\n", key.c_str(), "missing in this run");
+            ++missing;
+        }
+    }
+    std::printf("check: %zu rows, %d worse than the baseline by more than max(%g, %g x baseline), "
+                "%d missing%s\n",
+                current.rows.size(), worse, o.abs_tolerance, o.rel_tolerance, missing,
+                o.allow_missing ? " (allowed)" : "");
+    return worse > 0 || (missing > 0 && !o.allow_missing) ? 1 : 0;
+}
+
+} // namespace
+
+Subcommand add_check_command(CLI::App& app) {
+    auto o = std::make_shared<CheckOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "check", "Compare a sweep's RMSE figures with a baseline CSV; exit 1 when any is worse by "
+                 "more than max(abs, rel x baseline) or a row is missing");
+    sub->add_option("--baseline", o->baseline, "Baseline CSV (results/baselines/NAME.csv)")
+        ->required();
+    sub->add_option("dir", o->dir, "Sweep folder (holding sweep.csv)")->required();
+    sub->add_option("--abs-tolerance", o->abs_tolerance, "Absolute RMSE tolerance")
+        ->capture_default_str();
+    sub->add_option("--rel-tolerance", o->rel_tolerance, "Relative RMSE tolerance")
+        ->capture_default_str();
+    sub->add_flag("--allow-missing", o->allow_missing, "Rows missing on either side do not fail");
+    sub->add_flag("--update", o->update, "Rewrite the baseline from this sweep (atomically)");
+    return {sub, [o] {
+                const int rc = run_check(*o);
+                if (rc != 0) {
+                    std::exit(rc);
+                }
+            }};
+}
+
+} // namespace ssao

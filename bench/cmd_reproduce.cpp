@@ -1,0 +1,116 @@
+// `ssaobench reproduce` runs the paper's experiments on the scenes it can
+// find (the built-ins always, the shared scenes' cards when their models are
+// present): one sweep of every method, one of mittring at 128 samples for
+// Table 2, the analysis (analyze.h) and scripts/report.py, which writes
+// DIR/report.md and DIR/report.html. `ssaobench analyze DIR` runs the
+// analysis alone.
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "analyze.h"
+#include "builtin/builtin_scenes.h"
+#include "commands.h"
+#include "reference_cache.h"
+#include "scene_library.h"
+#include "sweep_render.h"
+
+namespace ssao {
+
+namespace {
+
+struct ReproduceOptions {
+    bool quick = false;
+    std::vector<std::string> scenes; // default: the built-ins, and the cards whose models exist
+    std::vector<int> samples;        // default: 16 to 256 (quick: 16, 24, 32)
+    std::optional<int> size;         // default: the cards' (quick: 256)
+    std::string gl = "auto";
+    std::string cache_dir = default_cache_dir().string();
+    std::string cards_dir = default_cards_dir().string();
+    std::string out;
+};
+
+#ifndef SSAOBENCH_SOURCE_DIR
+#define SSAOBENCH_SOURCE_DIR "."
+#endif
+
+void run_reproduce(const ReproduceOptions& o) {
+    SweepOptions s;
+    s.out = o.out;
+    s.gl = o.gl;
+    s.cache_dir = o.cache_dir;
+    s.cards_dir = o.cards_dir;
+    s.scenes = o.scenes;
+    if (s.scenes.empty()) {
+        for (const BuiltinScene& b : builtin_scenes()) {
+            s.scenes.push_back(b.name);
+        }
+        if (!o.quick) {
+            for (const auto& path : list_cards(s.cards_dir)) {
+                const SceneCard card = read_scene_card(path);
+                if (!card.model || std::filesystem::exists(*card.model)) {
+                    s.scenes.push_back(path.string());
+                } else {
+                    std::cout << "reproduce: skipping " << card.name << " (" << card.model->string()
+                              << " is absent)\n";
+                }
+            }
+        }
+    }
+    s.samples = !o.samples.empty() ? o.samples
+                : o.quick          ? std::vector<int>{16, 24, 32}
+                                   : std::vector<int>{16, 24, 32, 64, 128, 256};
+    if (o.size || o.quick) {
+        s.width = s.height = o.size.value_or(256);
+    }
+    s.frames = o.quick ? 3 : 5;
+    s.views = o.quick ? 1 : 8; // the full run: every view the cards have (at most 8)
+    run_sweep(s);
+    // Table 2 and Fig. 9 compare mis at 16 samples with mittring at 128.
+    s.methods = {"mittring"};
+    s.samples = {128};
+    run_sweep(s);
+    analyze_sweep(o.out);
+    const std::filesystem::path scripts = std::filesystem::path(SSAOBENCH_SOURCE_DIR) / "scripts";
+    const std::string report = "MPLBACKEND=Agg /usr/bin/python3 '" +
+                               (scripts / "report.py").string() + "' '" + o.out + "' --samples 24";
+    std::cout.flush();
+    if (std::system(report.c_str()) != 0) {
+        throw std::runtime_error("the report failed; it needs Debian's python3-matplotlib. Run: " +
+                                 report);
+    }
+    std::cout << "reproduce: " << (std::filesystem::path(o.out) / "report.html").string() << "\n";
+}
+
+} // namespace
+
+Subcommand add_reproduce_command(CLI::App& app) {
+    auto o = std::make_shared<ReproduceOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "reproduce", "Sweep every method over the scenes it can find and write DIR/report.html and "
+                     "DIR/report.md with the paper's figures and tables");
+    sub->add_flag("--quick", o->quick,
+                  "Built-in scenes only, 16/24/32 samples at 256 x 256 (a few minutes)");
+    sub->add_option("--scenes", o->scenes, "Scenes (default: built-ins and the present cards)")
+        ->delimiter(',');
+    sub->add_option("--samples", o->samples, "Sample counts (default by mode)")->delimiter(',');
+    sub->add_option("--size", o->size, "Image width and height (default by mode)");
+    sub->add_option("--gl", o->gl, "GL platform: auto, egl or osmesa")->capture_default_str();
+    sub->add_option("--cache", o->cache_dir, "Reference cache folder")->capture_default_str();
+    sub->add_option("--cards", o->cards_dir, "Folder of scene cards")->capture_default_str();
+    sub->add_option("--out", o->out, "Output folder")->required();
+    return {sub, [o] { run_reproduce(*o); }};
+}
+
+
+Subcommand add_analyze_command(CLI::App& app) {
+    auto dir = std::make_shared<std::string>();
+    CLI::App* sub = app.add_subcommand(
+        "analyze", "Write DIR/analysis/ from a scored sweep: RMSE over views, paired significance "
+                   "tests, the paper's Table 2 and Fig. 9 maps");
+    sub->add_option("dir", *dir, "Sweep folder (holding sweep.csv)")->required();
+    return {sub, [dir] { analyze_sweep(*dir); }};
+}
+
+} // namespace ssao

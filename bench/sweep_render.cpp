@@ -1,0 +1,395 @@
+#include "sweep_render.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "error.h"
+#include "gl/gl_context.h"
+#include "progress.h"
+#include "reference_cache.h"
+#include "render_outputs.h"
+#include "renderer.h"
+#include "scene_library.h"
+#include "ssao/registry.h"
+
+namespace ssao {
+
+namespace {
+
+using Params = std::map<std::string, std::string>;
+
+std::map<std::string, Params> method_params(const std::vector<std::string>& items) {
+    std::map<std::string, Params> out;
+    for (const std::string& item : items) {
+        const auto dot = item.find('.');
+        const auto eq = item.find('=');
+        if (dot == std::string::npos || eq == std::string::npos || eq < dot) {
+            throw InputError("--param " + item + ": expected METHOD.KEY=VALUE");
+        }
+        out[item.substr(0, dot)][item.substr(dot + 1, eq - dot - 1)] = item.substr(eq + 1);
+    }
+    return out;
+}
+
+std::vector<const SsaoMethod*> selected_methods(const std::vector<std::string>& names) {
+    std::vector<const SsaoMethod*> out;
+    if (names.size() == 1 && names[0] == "all") {
+        for (const SsaoMethod& m : ssao_methods()) {
+            out.push_back(&m);
+        }
+        return out;
+    }
+    for (const std::string& n : names) {
+        out.push_back(&find_ssao_method(n));
+    }
+    return out;
+}
+
+std::string params_text(const Params& p) {
+    std::string out;
+    for (const auto& [k, v] : p) {
+        out += (out.empty() ? "" : ";") + k + "=" + v;
+    }
+    return out;
+}
+
+// A file-name-safe form of the parameters ("" without any).
+std::string params_tag(const Params& given) {
+    std::string tag;
+    for (char c : params_text(given)) {
+        tag += std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' ? c : '_';
+    }
+    return tag.empty() ? "" : "-" + tag;
+}
+
+void validate_options(const SweepOptions& o, const std::vector<const SsaoMethod*>& methods,
+                      const std::map<std::string, Params>& params) {
+    if (o.scenes.empty()) {
+        throw InputError("--scenes: at least one scene");
+    }
+    for (const auto& [name, p] : params) {
+        find_ssao_method(name);
+    }
+    for (int n : o.samples) {
+        if (n < 1 || n > kMaxSamples) {
+            throw InputError("--samples " + std::to_string(n) + ": expected 1 to " +
+                             std::to_string(kMaxSamples) + " depth fetches per pixel");
+        }
+    }
+    if (o.limit_samples != 0 && (o.limit_samples < 1 || o.limit_samples > kMaxSamples)) {
+        throw InputError("--limit-samples " + std::to_string(o.limit_samples) + ": expected 0 or 1 to " +
+                         std::to_string(kMaxSamples));
+    }
+    for (const SsaoMethod* m : methods) {
+        const Params given = params.count(m->name) ? params.at(m->name) : Params{};
+        for (int n : o.samples) {
+            if (n >= m->min_samples) {
+                resolve_params(*m, n, given);
+            }
+        }
+        if (o.limit_samples > 0) {
+            resolve_params(*m, std::max(o.limit_samples, m->min_samples), given);
+        }
+    }
+    for (double k : o.radius_scales) {
+        if (!(k > 0) || !std::isfinite(k)) {
+            throw InputError("--radius-scale " + csv_number(k) + ": expected positive scales");
+        }
+    }
+    if (o.views < 1 || o.seeds < 1 || o.frames < 1) {
+        throw InputError("--views, --seeds and --frames must be at least 1");
+    }
+}
+
+// One line per reference first used (the paper's Table 1: triangles, time
+// and rays per second, as recorded when the reference was rendered).
+const std::vector<std::string> kReferenceColumns = {
+    "scene", "paper_scene", "view", "radius_scale", "triangles",      "width", "height",
+    "rays",  "seconds",     "rays_per_second",      "embree_version", "cpu",   "file"};
+
+void record_reference(const std::filesystem::path& out, const SceneCard& card, const Scene& scene,
+                      const View& view, double radius_scale, const ImageChannels& ref,
+                      const std::string& file) {
+    const auto attr = [&](const char* key) {
+        const auto it = ref.attributes.find(key);
+        return it == ref.attributes.end() ? std::string() : it->second;
+    };
+    const std::string rays = attr("reference.rays");
+    const std::filesystem::path csv = out / "references.csv";
+    open_csv(csv, kReferenceColumns);
+    append_csv_row(csv, {scene.name, card.paper_scene, view.name, csv_number(radius_scale),
+                         std::to_string(scene.triangles.size()), std::to_string(ref.width),
+                         std::to_string(ref.height), rays.substr(0, rays.find(' ')),
+                         attr("reference.seconds"), attr("reference.rays_per_second"),
+                         attr("embree.version"), attr("cpu.model"), file});
+}
+
+// The reference of a view inside DIR (references/<scene>-<view>-r<k>.exr and
+// its picture): taken from there when its cache key matches these settings,
+// else from the provider and copied in.
+class DirReferences {
+  public:
+    DirReferences(std::filesystem::path out, ReferenceProvider& provider)
+        : out_(std::move(out)), provider_(provider) {}
+
+    const ImageChannels& get(const SceneCard& card, const Scene& scene,
+                             const ReferenceSettings& settings, const View& view,
+                             double radius_scale) {
+        const std::string name = scene.name + "-" + view.name + "-r" + csv_number(radius_scale);
+        file_ = "references/" + name + ".exr";
+        if (file_ == loaded_file_) {
+            return image_;
+        }
+        const std::string key = reference_cache_key(scene, view, settings);
+        const std::filesystem::path path = out_ / file_;
+        if (std::filesystem::exists(path)) {
+            image_ = read_exr(path);
+            // A reference with obscurance also serves a sweep without it.
+            ReferenceSettings with_obscurance = settings;
+            with_obscurance.obscurance = true;
+            const auto it = image_.attributes.find("ssaobench.cache_key");
+            if (it == image_.attributes.end() ||
+                (it->second != key &&
+                 it->second != reference_cache_key(scene, view, with_obscurance))) {
+                throw InputError(path.string() + " was made with other reference settings (rays, "
+                                                 "size, radius or definitions); sweep into a new folder");
+            }
+        } else {
+            image_ = provider_.get(settings, view);
+            std::filesystem::create_directories(path.parent_path());
+            write_exr(image_, path);
+            write_png_grey(out_ / "references" / (name + ".png"), image_.channel("AO"),
+                           image_.width, image_.height, &image_.channel("mask"));
+            record_reference(out_, card, scene, view, radius_scale, image_, file_);
+        }
+        loaded_file_ = file_;
+        return image_;
+    }
+    const std::string& file() const { return file_; }
+
+  private:
+    std::filesystem::path out_;
+    ReferenceProvider& provider_;
+    ImageChannels image_;
+    std::string file_;
+    std::string loaded_file_;
+};
+
+struct SweepContext {
+    const SweepOptions& options;
+    std::vector<const SsaoMethod*> methods;
+    std::map<std::string, Params> params;
+    std::filesystem::path out;
+    std::set<std::string> done; // keys in renders.csv
+    std::size_t planned = 0;
+    int new_rows = 0;
+};
+
+std::size_t planned_rows(const SweepContext& c, const std::vector<SceneCard>& cards) {
+    std::size_t planned = 0;
+    for (const SceneCard& card : cards) {
+        const std::size_t views = std::min<std::size_t>(
+            static_cast<std::size_t>(c.options.views), card.views.size());
+        for (const SsaoMethod* m : c.methods) {
+            for (int n : c.options.samples) {
+                planned += n >= m->min_samples ? views * static_cast<std::size_t>(c.options.seeds) *
+                                                     c.options.radius_scales.size()
+                                               : 0;
+            }
+        }
+    }
+    return planned > c.done.size() ? planned - c.done.size() : 0;
+}
+
+// The method at the limit count, AO only, rendered once per (view, method,
+// parameters, radius scale); returns its path relative to DIR.
+std::string ensure_limit(const SweepContext& c, Renderer& renderer, const Scene& scene,
+                         const View& view, const SsaoMethod& m, const Params& given,
+                         const RenderSettings& row) {
+    const std::string file = "limits/" + scene.name + "-" + view.name + "-" + m.name +
+                             params_tag(given) + "-N" + std::to_string(c.options.limit_samples) +
+                             "-r" + csv_number(row.radius_scale) + ".exr";
+    if (std::filesystem::exists(c.out / file)) {
+        return file;
+    }
+    RenderSettings s = row;
+    s.samples = std::max(c.options.limit_samples, m.min_samples);
+    s.seed = kLimitSeed;
+    s.warmup_frames = 0;
+    s.timed_frames = 1;
+    const RenderOutput r = renderer.render(view, s);
+    ImageChannels limit(r.image.width, r.image.height);
+    limit.channels["AO"] = r.image.channel("AO");
+    limit.channels["mask"] = r.image.channel("mask");
+    limit.attributes["ssaobench.kind"] = "limit";
+    limit.attributes["ssaobench.limit_samples"] = std::to_string(s.samples);
+    limit.attributes["ssaobench.limit"] = m.name + " at " + std::to_string(s.samples) +
+                                          " samples, seed " + std::to_string(kLimitSeed) + ", " +
+                                          params_text(r.params);
+    std::filesystem::create_directories((c.out / file).parent_path());
+    write_exr(limit, c.out / file);
+    return file;
+}
+
+} // namespace
+
+const std::vector<std::string>& sweep_key_columns() {
+    static const std::vector<std::string> k = {"scene",   "view", "method",      "params",
+                                               "samples", "seed", "radius_scale"};
+    return k;
+}
+
+const std::vector<std::string>& renders_columns() {
+    static const std::vector<std::string> k = [] {
+        std::vector<std::string> c = sweep_key_columns();
+        c.insert(c.end(), {"row_dir", "reference", "limit"});
+        return c;
+    }();
+    return k;
+}
+
+std::string sweep_row_key(const CsvTable& t, const std::vector<std::string>& row) {
+    std::string key;
+    for (const std::string& c : sweep_key_columns()) {
+        key += t.at(row, c) + "|";
+    }
+    return key;
+}
+
+ImageChannels CachedReferences::get(const ReferenceSettings& settings, const View& view) {
+    const std::filesystem::path path = reference_cache_path(
+        cache_dir_, *scene_, view, reference_cache_key(*scene_, view, settings));
+    if (!std::filesystem::exists(path)) {
+        throw InputError("the reference of " + scene_->name + " view " + view.name +
+                         " is in neither DIR/references nor the cache (" + path.string() +
+                         "); make it with the full build first: ssaobench sweep "
+                         "--references-only with the same options, or ssaobench reference");
+    }
+    return read_exr(path);
+}
+
+void validate_sweep(const SweepOptions& o) {
+    validate_options(o, selected_methods(o.methods), method_params(o.params));
+    for (const std::string& scene_name : o.scenes) {
+        resolve_scene_card(scene_name, o.cards_dir);
+    }
+}
+
+void render_sweep(const SweepOptions& o, ReferenceProvider& provider,
+                  const std::function<void(const std::vector<std::string>&)>& on_rendered) {
+    SweepContext c{o, selected_methods(o.methods), method_params(o.params), o.out, {}, 0, 0};
+    validate_options(o, c.methods, c.params);
+    std::vector<SceneCard> cards; // all resolved before anything is written
+    for (const std::string& scene_name : o.scenes) {
+        cards.push_back(resolve_scene_card(scene_name, o.cards_dir));
+    }
+    std::filesystem::create_directories(c.out / "rows");
+    const std::filesystem::path renders_csv = c.out / "renders.csv";
+    const CsvTable renders = open_csv(renders_csv, renders_columns());
+    for (const auto& row : renders.rows) {
+        c.done.insert(sweep_row_key(renders, row));
+    }
+    const auto context =
+        o.references_only ? nullptr : GLContext::create(parse_gl_backend(o.gl));
+    c.planned = planned_rows(c, cards);
+    DirReferences references(c.out, provider);
+    ProgressBar bar(o.references_only ? "references" : "sweep");
+    for (const SceneCard& card : cards) {
+        const Scene scene = load_scene(card);
+        provider.begin_scene(card, scene);
+        std::unique_ptr<Renderer> renderer =
+            context ? std::make_unique<Renderer>(*context, scene) : nullptr;
+        for (const double radius_scale : o.radius_scales) {
+            ReferenceSettings rs;
+            rs.width = o.width.value_or(card.resolution.x);
+            rs.height = o.height.value_or(card.resolution.y);
+            rs.rays = o.ref_rays;
+            rs.ao_radius_world = scene.ao_radius_world * radius_scale;
+            rs.obscurance = std::any_of(c.methods.begin(), c.methods.end(), [](const SsaoMethod* m) {
+                return m->reference_channel.rfind("obscurance", 0) == 0;
+            });
+            validate(rs);
+            const int views = std::min<int>(o.views, static_cast<int>(scene.views.size()));
+            for (int vi = 0; vi < views; ++vi) {
+                const View& view = scene.views[static_cast<std::size_t>(vi)];
+                if (o.references_only) {
+                    references.get(card, scene, rs, view, radius_scale);
+                    continue;
+                }
+                for (const SsaoMethod* m : c.methods) {
+                    const Params given = c.params.count(m->name) ? c.params.at(m->name) : Params{};
+                    for (int n : o.samples) {
+                        if (n < m->min_samples) {
+                            continue;
+                        }
+                        for (int seed = 0; seed < o.seeds; ++seed) {
+                            RenderSettings s;
+                            s.width = rs.width;
+                            s.height = rs.height;
+                            s.method = m->name;
+                            s.samples = n;
+                            s.seed = static_cast<std::uint32_t>(seed);
+                            s.params = given;
+                            s.timed_frames = o.frames;
+                            s.radius_scale = radius_scale;
+                            const std::vector<std::string> key_fields = {
+                                scene.name,         view.name,
+                                m->name,            params_text(resolve_params(*m, n, given)),
+                                std::to_string(n),  std::to_string(seed),
+                                csv_number(radius_scale)};
+                            std::string key;
+                            for (const std::string& f : key_fields) {
+                                key += f + "|";
+                            }
+                            if (c.done.count(key)) {
+                                continue;
+                            }
+                            if (o.max_rows >= 0 && c.new_rows >= o.max_rows) {
+                                std::cout << "sweep: stopped after " << c.new_rows
+                                          << " new rows (--max-rows)\n";
+                                return;
+                            }
+                            const ImageChannels& reference =
+                                references.get(card, scene, rs, view, radius_scale);
+                            const std::string limit =
+                                o.limit_samples > 0
+                                    ? ensure_limit(c, *renderer, scene, view, *m, given, s)
+                                    : std::string();
+                            const RenderOutput r =
+                                renderer->render(view, s, &reference.channel("AO"));
+                            const std::string row_dir =
+                                "rows/" + scene.name + "-" + view.name + "-" + m->name + "-N" +
+                                std::to_string(n) + "-s" + std::to_string(seed) + "-r" +
+                                csv_number(radius_scale);
+                            write_render_outputs(
+                                c.out / row_dir, r,
+                                describe_render(s, r, *context, *m, scene, view, references.file()));
+                            std::vector<std::string> row = key_fields;
+                            row.insert(row.end(), {row_dir, references.file(), limit});
+                            append_csv_row(renders_csv, row);
+                            c.done.insert(key);
+                            ++c.new_rows;
+                            bar.update(c.planned ? std::min(1.0, c.new_rows / double(c.planned)) : 1.0);
+                            if (on_rendered) {
+                                on_rendered(row);
+                            } else {
+                                std::printf("%-16s %-6s %-16s N=%-4d seed %d: frame %.2f ms\n",
+                                            scene.name.c_str(), view.name.c_str(),
+                                            m->name.c_str(), n, seed, r.frame.median_ms);
+                                std::fflush(stdout);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    std::cout << "sweep: " << c.new_rows << " new renders, " << c.done.size() << " in "
+              << renders_csv.string() << "\n";
+}
+
+} // namespace ssao

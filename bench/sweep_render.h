@@ -1,0 +1,95 @@
+// The sweep's first part, render and time: for every (scene, view, method,
+// samples, seed, radius scale) not yet in DIR/renders.csv it renders the
+// variant, writes DIR/rows/<row>/ (render.exr, render.json, pictures) and
+// appends a line to renders.csv; it copies each reference it uses into
+// DIR/references/ and renders each variant's converged limit (the same
+// method at --limit-samples) into DIR/limits/ for the bias/variance split.
+// It needs only the renderer-only build and the reference files, so it can
+// run where a GPU is; the scoring part (sweep_score.h) reads what it wrote.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "image.h"
+#include "reference_settings.h"
+#include "scene.h"
+#include "scene_card.h"
+#include "sweep_csv.h"
+
+namespace ssao {
+
+struct SweepOptions {
+    std::vector<std::string> scenes;
+    std::vector<std::string> methods{"all"};
+    std::vector<int> samples{16, 24, 32, 64, 128, 256};
+    std::vector<double> radius_scales{1.0};
+    int ref_rays = 256;
+    int views = 1;
+    int seeds = 1;
+    std::optional<int> width;
+    std::optional<int> height;
+    std::vector<std::string> params; // METHOD.KEY=VALUE
+    std::string gl = "auto";
+    int frames = 3;
+    int limit_samples = 1024; // 0: no limit renders, no bias/variance split
+    std::string metrics = "rmse,ssim,flip,vdp";
+    std::string cache_dir;
+    std::string cards_dir;
+    int max_rows = -1; // stop after this many new rows (tests of resuming)
+    bool render_only = false;
+    bool references_only = false;
+    std::string out;
+};
+
+// The columns that name a row, in sweep.csv and renders.csv.
+const std::vector<std::string>& sweep_key_columns();
+std::string sweep_row_key(const CsvTable& table, const std::vector<std::string>& row);
+
+// renders.csv: the key columns, then the row's folder, its reference and its
+// limit (paths relative to DIR; the limit is empty without one).
+const std::vector<std::string>& renders_columns();
+
+// The limit's seed: apart from the sweep's seeds 0..K-1, so that a row and
+// its limit draw independent kernels.
+inline constexpr std::uint32_t kLimitSeed = 1000003;
+
+// Where a reference that DIR/references/ does not hold yet comes from: the
+// tracer (the full build) or the cache (either build). One scene at a time:
+// begin_scene is called before the views of each scene.
+class ReferenceProvider {
+  public:
+    virtual ~ReferenceProvider() = default;
+    virtual void begin_scene(const SceneCard& card, const Scene& scene) = 0;
+    virtual ImageChannels get(const ReferenceSettings& settings, const View& view) = 0;
+};
+
+// References from the cache only (throws InputError saying how to make one).
+class CachedReferences : public ReferenceProvider {
+  public:
+    explicit CachedReferences(std::filesystem::path cache_dir) : cache_dir_(std::move(cache_dir)) {}
+    void begin_scene(const SceneCard&, const Scene& scene) override { scene_ = &scene; }
+    ImageChannels get(const ReferenceSettings& settings, const View& view) override;
+
+  private:
+    std::filesystem::path cache_dir_;
+    const Scene* scene_ = nullptr;
+};
+
+// Throws InputError naming the option, value or scene card that is wrong;
+// writes nothing.
+void validate_sweep(const SweepOptions& options);
+
+// Validates the options before anything is written; then renders.
+// `on_rendered` gets each new renders.csv row.
+void render_sweep(const SweepOptions& options, ReferenceProvider& references,
+                  const std::function<void(const std::vector<std::string>&)>& on_rendered);
+
+// The whole sweep of `ssaobench sweep` (cmd_sweep.cpp): render, or with
+// --render-only / --references-only only that part, and score.
+void run_sweep(SweepOptions options);
+
+} // namespace ssao

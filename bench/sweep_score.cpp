@@ -1,0 +1,307 @@
+#include "sweep_score.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "bias_variance.h"
+#include "bootstrap.h"
+#include "compare.h"
+#include "error.h"
+#include "image.h"
+#include "sweep_render.h"
+
+namespace ssao {
+
+namespace {
+
+const std::vector<std::string> kColumns = {
+    "scene", "view", "method", "params", "samples", "fetches", "seed", "radius_scale", "width",
+    "height", "ao_radius", "ref_rays", "gbuffer_ms", "gbuffer_min_ms", "gbuffer_max_ms", "ssao_ms",
+    "ssao_min_ms", "ssao_max_ms", "blur_ms", "blur_min_ms", "blur_max_ms", "shading_ms",
+    "shading_min_ms", "shading_max_ms", "frame_ms", "fps", "timing_mode", "gl_renderer",
+    "gl_version", "rmse_ao", "rmse_ao_ci_low", "rmse_ao_ci_high", "rmse_ao_blurred", "rmse_shaded",
+    "rmse_shaded_blurred", "noise_floor", "rmse_ao_corrected", "mae_ao", "psnr_ao", "ssim_ao",
+    "flip_ao", "vdp_mean", "vdp_share_075", "own_channel", "rmse_own", "limit_samples", "bias_ao",
+    "stddev_ao", "variance_share", "bias_ao_direct", "zero_weight_samples", "worst_error",
+    "worst_x", "worst_y", "share_over_0_1", "nonfinite", "code_version", "cpu", "isa",
+    "embree_version"};
+
+// Where the raw AO is furthest from the reference (covered pixels), the
+// share of pixels off by more than 0.1, and NaN/Inf pixels (the hard-case
+// table's figures).
+struct WorstPixel {
+    double error = 0;
+    int x = 0;
+    int y = 0;
+    double share_over_0_1 = 0;
+    std::size_t nonfinite = 0;
+};
+
+WorstPixel worst_pixel(const ImageChannels& ref, const ImageChannels& img) {
+    WorstPixel w;
+    const auto& mask = ref.channel("mask");
+    const auto& a = ref.channel("AO");
+    const auto& b = img.channel("AO");
+    std::size_t covered = 0;
+    std::size_t over = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (mask[i] <= 0) {
+            continue;
+        }
+        ++covered;
+        const double e = std::isfinite(b[i]) ? std::abs(double(b[i]) - a[i]) : 1.0;
+        w.nonfinite += std::isfinite(b[i]) ? 0 : 1;
+        over += e > 0.1;
+        if (e > w.error) {
+            w.error = e;
+            w.x = static_cast<int>(i % static_cast<std::size_t>(ref.width));
+            w.y = static_cast<int>(i / static_cast<std::size_t>(ref.width));
+        }
+    }
+    w.share_over_0_1 = covered ? static_cast<double>(over) / static_cast<double>(covered) : 0.0;
+    return w;
+}
+
+struct RowScores {
+    WorstPixel worst;
+    metrics::CompareResult ao;
+    metrics::Interval ao_interval; // 95%, block bootstrap (bootstrap.h)
+    std::optional<metrics::ErrorStats> ao_blurred, shaded, shaded_blurred, own;
+    std::optional<metrics::BiasVariance> split;
+    int limit_samples = 0;
+};
+
+std::optional<metrics::ErrorStats> rmse_only(const ImageChannels& ref, const ImageChannels& test,
+                                             const std::string& channel,
+                                             const std::string& test_channel) {
+    metrics::CompareOptions o;
+    o.channel = channel;
+    o.test_channel = test_channel;
+    o.ssim = o.flip = o.vdp = false;
+    return metrics::score(metrics::pair_from_images(ref, test, o, "reference", "render").pair, o)
+        .rmse;
+}
+
+// Bias and variance of the raw AO against the cosine reference, with the
+// variant's limit render (bias_variance.h).
+metrics::BiasVariance split_against_limit(const ImageChannels& ref, const ImageChannels& img,
+                                          int samples, const ImageChannels& limit,
+                                          int limit_samples) {
+    const std::vector<float>& se = ref.channel("AO_se");
+    std::vector<float> variance(se.size());
+    std::vector<std::uint8_t> covered(se.size());
+    for (std::size_t i = 0; i < se.size(); ++i) {
+        variance[i] = se[i] * se[i];
+        covered[i] = ref.channel("mask")[i] > 0 ? 1 : 0;
+    }
+    metrics::BiasVarianceInput in;
+    in.renders = {&img.channel("AO")};
+    in.samples = samples;
+    in.limit = &limit.channel("AO");
+    in.limit_samples = limit_samples;
+    in.reference = &ref.channel("AO");
+    in.reference_variance = &variance;
+    in.covered = &covered;
+    return metrics::split_bias_variance(in);
+}
+
+RowScores score_images(const ImageChannels& ref, const ImageChannels& img,
+                       const std::string& metric_list, const std::string& own_channel,
+                       const std::filesystem::path& maps_dir) {
+    RowScores s;
+    metrics::CompareOptions o;
+    metrics::parse_metric_list(metric_list, o);
+    o.rmse = true;
+    o.channel = "AO";
+    s.worst = worst_pixel(ref, img);
+    const metrics::LoadedPair loaded =
+        metrics::pair_from_images(ref, img, o, "reference", "render");
+    s.ao = metrics::score(loaded.pair, o);
+    s.ao_interval = metrics::rmse_interval(metrics::block_errors(loaded.pair, 16));
+    std::vector<std::string> notes;
+    metrics::write_maps(loaded, s.ao, maps_dir, notes, false);
+    if (img.channels.count("AO_blurred")) {
+        s.ao_blurred = rmse_only(ref, img, "AO", "AO_blurred");
+    }
+    // Shaded: the render's own shading of the reference AO is the reference.
+    s.shaded = rmse_only(img, img, "shaded_reference", "shaded");
+    if (img.channels.count("shaded_blurred.R")) {
+        s.shaded_blurred = rmse_only(img, img, "shaded_reference", "shaded_blurred");
+    }
+    if (!own_channel.empty() && own_channel != "AO" && ref.channels.count(own_channel)) {
+        s.own = rmse_only(ref, img, own_channel, "AO");
+    }
+    return s;
+}
+
+std::string attribute(const ImageChannels& image, const std::string& key) {
+    const auto it = image.attributes.find(key);
+    return it == image.attributes.end() ? std::string() : it->second;
+}
+
+std::string optional_number(const std::optional<metrics::ErrorStats>& e) {
+    return e ? csv_number(e->rmse) : "";
+}
+
+// Render facts (from render.json) and the key columns.
+void render_fields(std::map<std::string, std::string>& v, const nlohmann::json& info) {
+    v["fetches"] = std::to_string(info.at("fetches").get<int>());
+    v["width"] = std::to_string(info.at("width").get<int>());
+    v["height"] = std::to_string(info.at("height").get<int>());
+    v["ao_radius"] = csv_number(info.at("ao_radius").get<double>());
+    for (const char* pass : {"gbuffer", "ssao", "blur", "shading"}) {
+        const nlohmann::json t = info.at("passes").value(pass, nlohmann::json::object());
+        v[std::string(pass) + "_ms"] = csv_number(t.value("median_ms", 0.0));
+        v[std::string(pass) + "_min_ms"] = csv_number(t.value("min_ms", 0.0));
+        v[std::string(pass) + "_max_ms"] = csv_number(t.value("max_ms", 0.0));
+    }
+    v["frame_ms"] = csv_number(info.at("frame").at("median_ms").get<double>());
+    v["fps"] = csv_number(info.at("fps").get<double>());
+    for (const char* key : {"timing_mode", "gl_renderer", "gl_version", "cpu", "isa",
+                            "code_version"}) {
+        v[key] = info.at(key).get<std::string>();
+    }
+    v["own_channel"] = info.at("reference_channel").get<std::string>();
+    v["zero_weight_samples"] = std::to_string(info.at("zero_weight_samples").get<std::uint32_t>());
+}
+
+void score_fields(std::map<std::string, std::string>& v, const RowScores& s) {
+    const metrics::ErrorStats& e = *s.ao.rmse;
+    v["rmse_ao"] = csv_number(e.rmse);
+    v["rmse_ao_ci_low"] = csv_number(s.ao_interval.low);
+    v["rmse_ao_ci_high"] = csv_number(s.ao_interval.high);
+    v["rmse_ao_blurred"] = optional_number(s.ao_blurred);
+    v["rmse_shaded"] = optional_number(s.shaded);
+    v["rmse_shaded_blurred"] = optional_number(s.shaded_blurred);
+    v["noise_floor"] = csv_number(e.noise_floor);
+    v["rmse_ao_corrected"] = csv_number(e.corrected_rmse);
+    v["mae_ao"] = csv_number(e.mae);
+    v["psnr_ao"] = csv_number(e.psnr_db);
+    v["ssim_ao"] = s.ao.ssim && s.ao.ssim->computed ? csv_number(s.ao.ssim->mean) : "";
+    v["flip_ao"] = s.ao.flip ? csv_number(s.ao.flip->stats.mean) : "";
+    v["vdp_mean"] = s.ao.vdp ? csv_number(s.ao.vdp->mean) : "";
+    v["vdp_share_075"] = s.ao.vdp ? csv_number(s.ao.vdp->share_075) : "";
+    v["rmse_own"] = optional_number(s.own);
+    if (s.split) {
+        v["limit_samples"] = std::to_string(s.limit_samples);
+        v["bias_ao"] = csv_number(std::sqrt(s.split->bias2));
+        v["stddev_ao"] = csv_number(std::sqrt(s.split->variance));
+        v["variance_share"] = csv_number(s.split->variance_share);
+        v["bias_ao_direct"] = csv_number(std::sqrt(std::max(0.0, s.split->bias2_direct)));
+    }
+    v["worst_error"] = csv_number(s.worst.error);
+    v["worst_x"] = std::to_string(s.worst.x);
+    v["worst_y"] = std::to_string(s.worst.y);
+    v["share_over_0_1"] = csv_number(s.worst.share_over_0_1);
+    v["nonfinite"] = std::to_string(s.worst.nonfinite);
+}
+
+nlohmann::json read_json(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    if (!in) {
+        throw InputError(path.string() + ": missing (the render part did not finish this row)");
+    }
+    try {
+        return nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(path.string() + ": not valid JSON (" + e.what() + ")");
+    }
+}
+
+} // namespace
+
+const std::vector<std::string>& sweep_columns() {
+    return kColumns;
+}
+
+// The last reference and limit read (rows come grouped by view and method).
+struct SweepScorer::Cache {
+    std::string reference_file, limit_file;
+    ImageChannels reference, limit;
+    const ImageChannels& get(const std::filesystem::path& out, const std::string& file,
+                             std::string& loaded, ImageChannels& image) {
+        if (loaded != file) {
+            image = read_exr(out / file);
+            loaded = file;
+        }
+        return image;
+    }
+};
+
+SweepScorer::SweepScorer(std::filesystem::path out, std::string metrics)
+    : out_(std::move(out)), metrics_(std::move(metrics)), cache_(std::make_unique<Cache>()) {
+    metrics::CompareOptions check;
+    metrics::parse_metric_list(metrics_, check);
+    const CsvTable t = open_csv(out_ / "sweep.csv", kColumns);
+    for (const auto& row : t.rows) {
+        done_.insert(sweep_row_key(t, row));
+    }
+}
+
+SweepScorer::~SweepScorer() = default;
+
+void SweepScorer::score(const std::vector<std::string>& renders_row) {
+    CsvTable renders{renders_columns(), {}};
+    const std::string key = sweep_row_key(renders, renders_row);
+    if (done_.count(key)) {
+        return;
+    }
+    const auto field = [&](const std::string& c) { return renders.at(renders_row, c); };
+    const std::filesystem::path row_dir = out_ / field("row_dir");
+    const nlohmann::json info = read_json(row_dir / "render.json");
+    const ImageChannels image = read_exr(row_dir / "render.exr");
+    const ImageChannels& ref =
+        cache_->get(out_, field("reference"), cache_->reference_file, cache_->reference);
+    RowScores s = score_images(ref, image, metrics_, info.at("reference_channel"), row_dir / "maps");
+    if (!field("limit").empty()) {
+        const ImageChannels& limit =
+            cache_->get(out_, field("limit"), cache_->limit_file, cache_->limit);
+        s.limit_samples = std::stoi(attribute(limit, "ssaobench.limit_samples"));
+        s.split = split_against_limit(ref, image, std::stoi(field("samples")), limit,
+                                      s.limit_samples);
+    }
+    std::map<std::string, std::string> v;
+    for (const std::string& c : sweep_key_columns()) {
+        v[c] = field(c);
+    }
+    render_fields(v, info);
+    score_fields(v, s);
+    const std::string rays = attribute(ref, "reference.rays");
+    v["ref_rays"] = rays.substr(0, rays.find(' '));
+    v["embree_version"] = attribute(ref, "embree.version");
+    std::vector<std::string> row;
+    for (const std::string& c : kColumns) {
+        row.push_back(v[c]);
+    }
+    append_csv_row(out_ / "sweep.csv", row);
+    done_.insert(key);
+    ++new_rows_;
+    std::printf("%-16s %-6s %-16s N=%-4s seed %s: RMSE %.5f (blurred %s), frame %s ms\n",
+                v["scene"].c_str(), v["view"].c_str(), v["method"].c_str(), v["samples"].c_str(),
+                v["seed"].c_str(), s.ao.rmse->rmse, v["rmse_ao_blurred"].c_str(),
+                v["frame_ms"].c_str());
+    std::fflush(stdout);
+}
+
+void SweepScorer::score_pending() {
+    const std::filesystem::path csv = out_ / "renders.csv";
+    if (!std::filesystem::exists(csv)) {
+        throw InputError(csv.string() + ": missing; run `ssaobench sweep` (or its --render-only "
+                                        "part) into this folder first");
+    }
+    const CsvTable renders = read_csv(csv);
+    if (renders.header != renders_columns()) {
+        throw InputError(csv.string() + ": its columns differ from this version's");
+    }
+    for (const auto& row : renders.rows) {
+        score(row);
+    }
+}
+
+} // namespace ssao

@@ -1,0 +1,25 @@
+// What a reference is rendered with: resolution, AO radius, rays and their
+// batches, seed, and whether obscurance is traced too. Kept apart from the
+// Embree tracer so that the renderer-only build can find references (by
+// their cache key) without linking Embree.
+#pragma once
+
+#include <cstdint>
+
+namespace ssao {
+
+struct ReferenceSettings {
+    int width = 512;
+    int height = 512;
+    double ao_radius_world = 1.0;
+    int rays = 256;   // per pixel and per definition (cosine, uniform)
+    int batches = 16; // independently scrambled batches for the standard error
+    std::uint64_t seed = 0;
+    bool obscurance = false;
+    bool operator==(const ReferenceSettings&) const = default;
+};
+
+// Throws InputError when the settings are out of range (names the setting).
+void validate(const ReferenceSettings& settings);
+
+} // namespace ssao
