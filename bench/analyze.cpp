@@ -85,7 +85,8 @@ std::map<std::string, std::vector<std::size_t>> groups_by_view(const SweepRows& 
     return groups;
 }
 
-std::vector<metrics::BlockErrors> blocks_of(BlockCache& cache, const std::vector<std::size_t>& rows) {
+std::vector<metrics::BlockErrors> blocks_of(BlockCache& cache,
+                                            const std::vector<std::size_t>& rows) {
     std::vector<metrics::BlockErrors> out;
     for (std::size_t r : rows) {
         out.push_back(cache.get(r));
@@ -102,8 +103,8 @@ std::string views_of(const SweepRows& s, const std::vector<std::size_t>& rows) {
 }
 
 void write_scene_rmse(const SweepRows& s, BlockCache& cache, const std::filesystem::path& out) {
-    CsvTable t{{"scene", "method", "params", "samples", "seed", "radius_scale", "views",
-                "rmse_ao", "ci_low", "ci_high"},
+    CsvTable t{{"scene", "method", "params", "samples", "seed", "radius_scale", "views", "rmse_ao",
+                "ci_low", "ci_high"},
                {}};
     for (const auto& [key, rows] : groups_by_view(s)) {
         const std::vector<metrics::BlockErrors> views = blocks_of(cache, rows);
@@ -213,11 +214,10 @@ Table2Scores score_against(const ImageChannels& target, const std::string& targe
 
 // The paper's Table 2 and Fig. 9, per view (seed 0, radius scale 1).
 void write_table2(const SweepRows& s, const std::filesystem::path& out) {
-    CsvTable t{{"scene", "view", "fps_mittring128", "fps_mis16", "speedup",
-                "rmse_vs_mittring128", "rmse_vs_mittring128_raw", "rmse_vs_reference",
-                "rmse_vs_reference_raw", "mittring128_rmse_vs_reference",
-                "vdp_share_075_vs_mittring128", "vdp_share_075_vs_reference", "timing_mode",
-                "gl_renderer"},
+    CsvTable t{{"scene", "view", "fps_mittring128", "fps_mis16", "speedup", "rmse_vs_mittring128",
+                "rmse_vs_mittring128_raw", "rmse_vs_reference", "rmse_vs_reference_raw",
+                "mittring128_rmse_vs_reference", "vdp_share_075_vs_mittring128",
+                "vdp_share_075_vs_reference", "timing_mode", "gl_renderer"},
                {}};
     std::map<std::string, std::pair<std::size_t, std::size_t>> found; // scene|view: mis, mittring
     for (std::size_t r = 0; r < s.table.rows.size(); ++r) {
@@ -241,20 +241,19 @@ void write_table2(const SweepRows& s, const std::filesystem::path& out) {
         const ImageChannels b = read_exr(row_dir(s, mittring) / "render.exr");
         const ImageChannels ref = read_exr(reference_path(s, mis));
         const std::string name = s.at(mis, "scene") + "-" + s.at(mis, "view");
-        const Table2Scores vs_b =
-            score_against(b, "AO_blurred", a, "AO_blurred", out / "fig9" / (name + "-vs-mittring128"));
+        const Table2Scores vs_b = score_against(b, "AO_blurred", a, "AO_blurred",
+                                                out / "fig9" / (name + "-vs-mittring128"));
         const Table2Scores vs_b_raw = score_against(b, "AO", a, "AO", {});
         const Table2Scores vs_ref =
             score_against(ref, "AO", a, "AO_blurred", out / "fig9" / (name + "-vs-reference"));
         const double fps_a = std::stod(s.at(mis, "fps"));
         const double fps_b = std::stod(s.at(mittring, "fps"));
-        t.rows.push_back({s.at(mis, "scene"), s.at(mis, "view"), csv_number(fps_b),
-                          csv_number(fps_a), csv_number(fps_b > 0 ? fps_a / fps_b : 0),
-                          csv_number(vs_b.rmse.rmse), csv_number(vs_b_raw.rmse.rmse),
-                          csv_number(vs_ref.rmse.rmse), s.at(mis, "rmse_ao"),
-                          s.at(mittring, "rmse_ao_blurred"), csv_number(vs_b.vdp.share_075),
-                          csv_number(vs_ref.vdp.share_075), s.at(mis, "timing_mode"),
-                          s.at(mis, "gl_renderer")});
+        t.rows.push_back(
+            {s.at(mis, "scene"), s.at(mis, "view"), csv_number(fps_b), csv_number(fps_a),
+             csv_number(fps_b > 0 ? fps_a / fps_b : 0), csv_number(vs_b.rmse.rmse),
+             csv_number(vs_b_raw.rmse.rmse), csv_number(vs_ref.rmse.rmse), s.at(mis, "rmse_ao"),
+             s.at(mittring, "rmse_ao_blurred"), csv_number(vs_b.vdp.share_075),
+             csv_number(vs_ref.vdp.share_075), s.at(mis, "timing_mode"), s.at(mis, "gl_renderer")});
     }
     write_csv(out / "table2.csv", t);
 }

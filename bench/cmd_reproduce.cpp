@@ -103,7 +103,6 @@ Subcommand add_reproduce_command(CLI::App& app) {
     return {sub, [o] { run_reproduce(*o); }};
 }
 
-
 Subcommand add_analyze_command(CLI::App& app) {
     auto dir = std::make_shared<std::string>();
     CLI::App* sub = app.add_subcommand(

@@ -134,6 +134,12 @@ Subcommand add_score_command(CLI::App& app) {
     sub->add_option("dir", *dir, "Sweep folder (holding renders.csv)")->required();
     sub->add_option("--metrics", *metrics, "Metrics on the AO term")->capture_default_str();
     return {sub, [dir, metrics] {
+                const std::filesystem::path renders = std::filesystem::path(*dir) / "renders.csv";
+                if (!std::filesystem::exists(renders)) {
+                    throw InputError(renders.string() +
+                                     ": missing; run `ssaobench sweep` (or its "
+                                     "--render-only part) into this folder first");
+                }
                 SweepScorer scorer(*dir, *metrics);
                 scorer.score_pending();
                 std::cout << "score: " << scorer.new_rows() << " new rows, " << scorer.rows()

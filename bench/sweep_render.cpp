@@ -81,8 +81,8 @@ void validate_options(const SweepOptions& o, const std::vector<const SsaoMethod*
         }
     }
     if (o.limit_samples != 0 && (o.limit_samples < 1 || o.limit_samples > kMaxSamples)) {
-        throw InputError("--limit-samples " + std::to_string(o.limit_samples) + ": expected 0 or 1 to " +
-                         std::to_string(kMaxSamples));
+        throw InputError("--limit-samples " + std::to_string(o.limit_samples) +
+                         ": expected 0 or 1 to " + std::to_string(kMaxSamples));
     }
     for (const SsaoMethod* m : methods) {
         const Params given = params.count(m->name) ? params.at(m->name) : Params{};
@@ -108,8 +108,9 @@ void validate_options(const SweepOptions& o, const std::vector<const SsaoMethod*
 // One line per reference first used (the paper's Table 1: triangles, time
 // and rays per second, as recorded when the reference was rendered).
 const std::vector<std::string> kReferenceColumns = {
-    "scene", "paper_scene", "view", "radius_scale", "triangles",      "width", "height",
-    "rays",  "seconds",     "rays_per_second",      "embree_version", "cpu",   "file"};
+    "scene",          "paper_scene", "view", "radius_scale", "triangles",
+    "width",          "height",      "rays", "seconds",      "rays_per_second",
+    "embree_version", "cpu",         "file"};
 
 void record_reference(const std::filesystem::path& out, const SceneCard& card, const Scene& scene,
                       const View& view, double radius_scale, const ImageChannels& ref,
@@ -155,8 +156,9 @@ class DirReferences {
             if (it == image_.attributes.end() ||
                 (it->second != key &&
                  it->second != reference_cache_key(scene, view, with_obscurance))) {
-                throw InputError(path.string() + " was made with other reference settings (rays, "
-                                                 "size, radius or definitions); sweep into a new folder");
+                throw InputError(path.string() +
+                                 " was made with other reference settings (rays, "
+                                 "size, radius or definitions); sweep into a new folder");
             }
         } else {
             image_ = provider_.get(settings, view);
@@ -192,8 +194,8 @@ struct SweepContext {
 std::size_t planned_rows(const SweepContext& c, const std::vector<SceneCard>& cards) {
     std::size_t planned = 0;
     for (const SceneCard& card : cards) {
-        const std::size_t views = std::min<std::size_t>(
-            static_cast<std::size_t>(c.options.views), card.views.size());
+        const std::size_t views =
+            std::min<std::size_t>(static_cast<std::size_t>(c.options.views), card.views.size());
         for (const SsaoMethod* m : c.methods) {
             for (int n : c.options.samples) {
                 planned += n >= m->min_samples ? views * static_cast<std::size_t>(c.options.seeds) *
@@ -293,8 +295,7 @@ void render_sweep(const SweepOptions& o, ReferenceProvider& provider,
     for (const auto& row : renders.rows) {
         c.done.insert(sweep_row_key(renders, row));
     }
-    const auto context =
-        o.references_only ? nullptr : GLContext::create(parse_gl_backend(o.gl));
+    const auto context = o.references_only ? nullptr : GLContext::create(parse_gl_backend(o.gl));
     c.planned = planned_rows(c, cards);
     DirReferences references(c.out, provider);
     ProgressBar bar(o.references_only ? "references" : "sweep");
@@ -309,9 +310,10 @@ void render_sweep(const SweepOptions& o, ReferenceProvider& provider,
             rs.height = o.height.value_or(card.resolution.y);
             rs.rays = o.ref_rays;
             rs.ao_radius_world = scene.ao_radius_world * radius_scale;
-            rs.obscurance = std::any_of(c.methods.begin(), c.methods.end(), [](const SsaoMethod* m) {
-                return m->reference_channel.rfind("obscurance", 0) == 0;
-            });
+            rs.obscurance =
+                std::any_of(c.methods.begin(), c.methods.end(), [](const SsaoMethod* m) {
+                    return m->reference_channel.rfind("obscurance", 0) == 0;
+                });
             validate(rs);
             const int views = std::min<int>(o.views, static_cast<int>(scene.views.size()));
             for (int vi = 0; vi < views; ++vi) {
@@ -337,9 +339,12 @@ void render_sweep(const SweepOptions& o, ReferenceProvider& provider,
                             s.timed_frames = o.frames;
                             s.radius_scale = radius_scale;
                             const std::vector<std::string> key_fields = {
-                                scene.name,         view.name,
-                                m->name,            params_text(resolve_params(*m, n, given)),
-                                std::to_string(n),  std::to_string(seed),
+                                scene.name,
+                                view.name,
+                                m->name,
+                                params_text(resolve_params(*m, n, given)),
+                                std::to_string(n),
+                                std::to_string(seed),
                                 csv_number(radius_scale)};
                             std::string key;
                             for (const std::string& f : key_fields) {
@@ -361,25 +366,26 @@ void render_sweep(const SweepOptions& o, ReferenceProvider& provider,
                                     : std::string();
                             const RenderOutput r =
                                 renderer->render(view, s, &reference.channel("AO"));
-                            const std::string row_dir =
-                                "rows/" + scene.name + "-" + view.name + "-" + m->name + "-N" +
-                                std::to_string(n) + "-s" + std::to_string(seed) + "-r" +
-                                csv_number(radius_scale);
-                            write_render_outputs(
-                                c.out / row_dir, r,
-                                describe_render(s, r, *context, *m, scene, view, references.file()));
+                            const std::string row_dir = "rows/" + scene.name + "-" + view.name +
+                                                        "-" + m->name + "-N" + std::to_string(n) +
+                                                        "-s" + std::to_string(seed) + "-r" +
+                                                        csv_number(radius_scale);
+                            write_render_outputs(c.out / row_dir, r,
+                                                 describe_render(s, r, *context, *m, scene, view,
+                                                                 references.file()));
                             std::vector<std::string> row = key_fields;
                             row.insert(row.end(), {row_dir, references.file(), limit});
                             append_csv_row(renders_csv, row);
                             c.done.insert(key);
                             ++c.new_rows;
-                            bar.update(c.planned ? std::min(1.0, c.new_rows / double(c.planned)) : 1.0);
+                            bar.update(c.planned ? std::min(1.0, c.new_rows / double(c.planned))
+                                                 : 1.0);
                             if (on_rendered) {
                                 on_rendered(row);
                             } else {
                                 std::printf("%-16s %-6s %-16s N=%-4d seed %d: frame %.2f ms\n",
-                                            scene.name.c_str(), view.name.c_str(),
-                                            m->name.c_str(), n, seed, r.frame.median_ms);
+                                            scene.name.c_str(), view.name.c_str(), m->name.c_str(),
+                                            n, seed, r.frame.median_ms);
                                 std::fflush(stdout);
                             }
                         }

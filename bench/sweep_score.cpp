@@ -20,17 +20,66 @@ namespace ssao {
 
 namespace {
 
-const std::vector<std::string> kColumns = {
-    "scene", "view", "method", "params", "samples", "fetches", "seed", "radius_scale", "width",
-    "height", "ao_radius", "ref_rays", "gbuffer_ms", "gbuffer_min_ms", "gbuffer_max_ms", "ssao_ms",
-    "ssao_min_ms", "ssao_max_ms", "blur_ms", "blur_min_ms", "blur_max_ms", "shading_ms",
-    "shading_min_ms", "shading_max_ms", "frame_ms", "fps", "timing_mode", "gl_renderer",
-    "gl_version", "rmse_ao", "rmse_ao_ci_low", "rmse_ao_ci_high", "rmse_ao_blurred", "rmse_shaded",
-    "rmse_shaded_blurred", "noise_floor", "rmse_ao_corrected", "mae_ao", "psnr_ao", "ssim_ao",
-    "flip_ao", "vdp_mean", "vdp_share_075", "own_channel", "rmse_own", "limit_samples", "bias_ao",
-    "stddev_ao", "variance_share", "bias_ao_direct", "zero_weight_samples", "worst_error",
-    "worst_x", "worst_y", "share_over_0_1", "nonfinite", "code_version", "cpu", "isa",
-    "embree_version"};
+const std::vector<std::string> kColumns = {"scene",
+                                           "view",
+                                           "method",
+                                           "params",
+                                           "samples",
+                                           "fetches",
+                                           "seed",
+                                           "radius_scale",
+                                           "width",
+                                           "height",
+                                           "ao_radius",
+                                           "ref_rays",
+                                           "gbuffer_ms",
+                                           "gbuffer_min_ms",
+                                           "gbuffer_max_ms",
+                                           "ssao_ms",
+                                           "ssao_min_ms",
+                                           "ssao_max_ms",
+                                           "blur_ms",
+                                           "blur_min_ms",
+                                           "blur_max_ms",
+                                           "shading_ms",
+                                           "shading_min_ms",
+                                           "shading_max_ms",
+                                           "frame_ms",
+                                           "fps",
+                                           "timing_mode",
+                                           "gl_renderer",
+                                           "gl_version",
+                                           "rmse_ao",
+                                           "rmse_ao_ci_low",
+                                           "rmse_ao_ci_high",
+                                           "rmse_ao_blurred",
+                                           "rmse_shaded",
+                                           "rmse_shaded_blurred",
+                                           "noise_floor",
+                                           "rmse_ao_corrected",
+                                           "mae_ao",
+                                           "psnr_ao",
+                                           "ssim_ao",
+                                           "flip_ao",
+                                           "vdp_mean",
+                                           "vdp_share_075",
+                                           "own_channel",
+                                           "rmse_own",
+                                           "limit_samples",
+                                           "bias_ao",
+                                           "stddev_ao",
+                                           "variance_share",
+                                           "bias_ao_direct",
+                                           "zero_weight_samples",
+                                           "worst_error",
+                                           "worst_x",
+                                           "worst_y",
+                                           "share_over_0_1",
+                                           "nonfinite",
+                                           "code_version",
+                                           "cpu",
+                                           "isa",
+                                           "embree_version"};
 
 // Where the raw AO is furthest from the reference (covered pixels), the
 // share of pixels off by more than 0.1, and NaN/Inf pixels (the hard-case
@@ -163,8 +212,8 @@ void render_fields(std::map<std::string, std::string>& v, const nlohmann::json& 
     }
     v["frame_ms"] = csv_number(info.at("frame").at("median_ms").get<double>());
     v["fps"] = csv_number(info.at("fps").get<double>());
-    for (const char* key : {"timing_mode", "gl_renderer", "gl_version", "cpu", "isa",
-                            "code_version"}) {
+    for (const char* key :
+         {"timing_mode", "gl_renderer", "gl_version", "cpu", "isa", "code_version"}) {
         v[key] = info.at(key).get<std::string>();
     }
     v["own_channel"] = info.at("reference_channel").get<std::string>();
@@ -258,13 +307,14 @@ void SweepScorer::score(const std::vector<std::string>& renders_row) {
     const ImageChannels image = read_exr(row_dir / "render.exr");
     const ImageChannels& ref =
         cache_->get(out_, field("reference"), cache_->reference_file, cache_->reference);
-    RowScores s = score_images(ref, image, metrics_, info.at("reference_channel"), row_dir / "maps");
+    RowScores s =
+        score_images(ref, image, metrics_, info.at("reference_channel"), row_dir / "maps");
     if (!field("limit").empty()) {
         const ImageChannels& limit =
             cache_->get(out_, field("limit"), cache_->limit_file, cache_->limit);
         s.limit_samples = std::stoi(attribute(limit, "ssaobench.limit_samples"));
-        s.split = split_against_limit(ref, image, std::stoi(field("samples")), limit,
-                                      s.limit_samples);
+        s.split =
+            split_against_limit(ref, image, std::stoi(field("samples")), limit, s.limit_samples);
     }
     std::map<std::string, std::string> v;
     for (const std::string& c : sweep_key_columns()) {
@@ -291,10 +341,6 @@ void SweepScorer::score(const std::vector<std::string>& renders_row) {
 
 void SweepScorer::score_pending() {
     const std::filesystem::path csv = out_ / "renders.csv";
-    if (!std::filesystem::exists(csv)) {
-        throw InputError(csv.string() + ": missing; run `ssaobench sweep` (or its --render-only "
-                                        "part) into this folder first");
-    }
     const CsvTable renders = read_csv(csv);
     if (renders.header != renders_columns()) {
         throw InputError(csv.string() + ": its columns differ from this version's");

@@ -2,8 +2,9 @@
 """Pictures of a sweep (ssaobench sweep --out DIR): for each scene and view,
 speed against error (SSAO pass time on x, RMSE of the raw AO against the
 cosine-weighted reference on y, one curve per method over its sample counts,
-95% bootstrap intervals as error bars, the Pareto front marked), and a bar
-chart of every method's RMSE at one sample count.
+95% bootstrap intervals as error bars, the Pareto front marked), a bar
+chart of every method's RMSE at one sample count, and its bias/variance
+split at that count.
 
 Run with Debian's matplotlib: MPLBACKEND=Agg /usr/bin/python3 scripts/plot_sweep.py DIR
 Writes DIR/plots/*.png through temporary names."""
@@ -90,6 +91,29 @@ def bars(rows, scene, view, samples, out_dir):
     save(fig, os.path.join(out_dir, f"rmse_{scene}_{view}_N{samples}.png"))
 
 
+def bias_variance(rows, scene, view, samples, out_dir):
+    """Stacked bars: squared bias and variance of each method at one count
+    (their sum is the noise-corrected MSE against the reference)."""
+    mine = sorted((r for r in rows if r["samples"] == str(samples) and r.get("bias_ao")),
+                  key=lambda r: r["method"])
+    if not mine:
+        return None
+    fig, ax = plt.subplots(figsize=(7.5, 3.5))
+    names = [r["method"] for r in mine]
+    bias2 = [float(r["bias_ao"]) ** 2 for r in mine]
+    var = [float(r["stddev_ao"]) ** 2 for r in mine]
+    ax.bar(names, bias2, color="tab:red", label="bias$^2$ (more samples keep it)")
+    ax.bar(names, var, bottom=bias2, color="tab:cyan", label="variance (more samples remove it)")
+    ax.set_ylabel("MSE of raw AO (noise-corrected)")
+    ax.set_title(f"{scene} view {view}: bias and variance at {samples} samples "
+                 f"(limit: {mine[0]['limit_samples']} samples)", fontsize=9)
+    ax.tick_params(axis="x", rotation=45, labelsize=8)
+    ax.legend(fontsize=7)
+    name = f"bias_variance_{scene}_{view}_N{samples}.png"
+    save(fig, os.path.join(out_dir, name))
+    return name
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("dir", help="sweep folder holding sweep.csv")
@@ -104,7 +128,9 @@ def main():
         mine = [r for r in rows if r["scene"] == scene and r["view"] == view and r["seed"] == "0"]
         speed_error(mine, scene, view, out_dir)
         counts = sorted({int(r["samples"]) for r in mine})
-        bars(mine, scene, view, args.samples if args.samples in counts else counts[0], out_dir)
+        n = args.samples if args.samples in counts else counts[0]
+        bars(mine, scene, view, n, out_dir)
+        bias_variance(mine, scene, view, n, out_dir)
 
 
 if __name__ == "__main__":

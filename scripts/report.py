@@ -1,17 +1,21 @@
 #!/usr/bin/env python3
-"""The report of a sweep folder (ssaobench sweep/reproduce --out DIR):
-DIR/report.md and DIR/report.html, one self-contained folder (images are
-linked relative to DIR). Sections: the run's machine and timing mode; per
-scene the paper's Fig. 5 and Fig. 7 columns (reference, mittring,
-hemi-uniform, mis; mittring, alchemy, hbao, mis) at the figure's sample
-count; RMSE of every method per scene (Fig. 8) and speed against error
-(from scripts/plot_sweep.py); a table of RMSE with 95% intervals; and the
-hard-case table (RMSE, worst pixel and where, NaN/Inf, share off by > 0.1).
+"""The report of a sweep folder (ssaobench reproduce --out DIR, or a sweep
+followed by `ssaobench analyze DIR`): DIR/report.md and DIR/report.html,
+one self-contained folder (images are linked relative to DIR). Sections: the
+run's machine and timing mode; Table 1 (triangles and reference times);
+per scene and view the paper's Fig. 5, 6 and 7 columns at the figures'
+sample count, Fig. 8 (every method's RMSE), speed against error with the
+Pareto front, and the bias/variance split (scripts/plot_sweep.py); a table
+of RMSE with 95% intervals, bias and noise; Table 2 and Fig. 9 (mis at 16
+samples against mittring at 128); the paired significance tests; RMSE over
+several views; and the hard-case table. The paper's own numbers
+(scripts/paper_numbers.json) stand beside ours for the paper's scenes only.
 
 Run with Debian's Python: MPLBACKEND=Agg /usr/bin/python3 scripts/report.py DIR"""
 import argparse
 import csv
 import html
+import json
 import os
 import sys
 
@@ -78,41 +82,61 @@ class Report:
             print(f"wrote {path}")
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("dir", help="sweep folder holding sweep.csv")
-    parser.add_argument("--samples", type=int, default=24, help="the figures' sample count (the paper's 24)")
-    args = parser.parse_args()
-    rows = plot_sweep.rows_of(os.path.join(args.dir, "sweep.csv"))
-    if not rows:
-        sys.exit(f"report: {args.dir}/sweep.csv has no rows")
-    plots = os.path.join(args.dir, "plots")
-    os.makedirs(plots, exist_ok=True)
-    rep = Report(args.dir)
-    first = rows[0]
+def read_csv(path):
+    if not os.path.exists(path):
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def f4(text):
+    return f"{float(text):.4f}" if text not in ("", None) else "-"
+
+
+def f1(text):
+    return f"{float(text):.1f}" if text not in ("", None) else "-"
+
+
+def paper_name(paper, scene_names, scene):
+    """The paper's name for our scene, marked when it is an inference."""
+    name = scene_names.get(scene, "")
+    return name + (" (inferred)" if name in paper.get("inferred", {}) else "") if name else ""
+
+
+def header(rep, first):
     rep.heading("ssaobench report", 1)
     rep.text(f"code {first['code_version']}; {first['gl_renderer']}, {first['gl_version']}; "
              f"timing: {first['timing_mode']}; CPU {first['cpu']} ({first['isa']}), Embree {first['embree_version']}; "
              f"references with {first['ref_rays']} rays per pixel. RMSE is of the raw AO against the "
-             "cosine-weighted path-traced reference, over covered pixels, with 95% block-bootstrap intervals.")
-    refs_csv = os.path.join(args.dir, "references.csv")
-    if os.path.exists(refs_csv):
-        with open(refs_csv, newline="") as f:
-            refs = {(r["scene"], r["view"], r["width"]): r for r in csv.DictReader(f)}
-        rep.heading("Table 1: scenes and reference times")
-        rep.table(["scene", "view", "triangles", "size", "rays per pixel (each definition)", "seconds",
-                   "M rays/s"],
-                  [[r["scene"], r["view"], r["triangles"], f"{r['width']}x{r['height']}", r["rays"],
-                    f"{float(r['seconds'] or 0):.2f}", f"{float(r['rays_per_second'] or 0) / 1e6:.1f}"]
-                   for _, r in sorted(refs.items())])
-        rep.text("Each reference traces its rays twice (cosine-weighted and uniform AO); the time is that "
-                 f"of the run that filled the cache ({first['cpu']}).")
-    scenes = sorted({(r["scene"], r["view"]) for r in rows if r["seed"] == "0" and r["radius_scale"] == "1"})
+             "cosine-weighted path-traced reference, over covered pixels, with 95% block-bootstrap intervals. "
+             "The paper's numbers were measured on an NVIDIA GTX 1070: its FPS compare with ours only as ratios, "
+             "and only when ours come from a GPU.")
+
+
+def table1(rep, root, paper):
+    refs = {(r["scene"], r["view"], r["radius_scale"]): r for r in read_csv(os.path.join(root, "references.csv"))}
+    rep.heading("Table 1: scenes and reference times")
+    t1 = paper["table1"]
+    rows = []
+    for _, r in sorted(refs.items()):
+        p = t1.get(r["paper_scene"], {})
+        rows.append([r["scene"], r["view"], r["triangles"], f"{r['width']}x{r['height']}", r["rays"],
+                     f"{float(r['seconds'] or 0):.2f}", f"{float(r['rays_per_second'] or 0) / 1e6:.1f}",
+                     (r["paper_scene"] + (" (inferred)" if r["paper_scene"] in paper["inferred"] else ""))
+                     if p else "", str(p.get("triangles", "")), str(p.get("seconds", ""))])
+    rep.table(["scene", "view", "triangles", "size", "rays per pixel (each definition)", "seconds", "M rays/s",
+               "paper's scene", "paper: triangles", "paper: seconds (256 spp)"], rows)
+    rep.text("Each reference traces its rays twice (cosine-weighted and uniform AO); the time is that of the run "
+             "that filled the cache. The paper's times are for 256 spp at 512 x 512 on its machine.")
+    return {r["scene"]: r["paper_scene"] for r in refs.values()}
+
+
+def scene_sections(rep, rows, plots, wanted, paper):
     summary = []
-    for scene, view in scenes:
+    for scene, view in sorted({(r["scene"], r["view"]) for r in rows if r["seed"] == "0" and r["radius_scale"] == "1"}):
         mine = [r for r in rows if r["scene"] == scene and r["view"] == view and r["seed"] == "0"
                 and r["radius_scale"] == "1"]
-        n = nearest(sorted({int(r["samples"]) for r in mine}), args.samples)
+        n = nearest(sorted({int(r["samples"]) for r in mine}), wanted)
         at_n = {r["method"]: r for r in mine if int(r["samples"]) == n}
         rep.heading(f"{scene}, view {view}")
         ref_png = f"references/{scene}-{view}-r1.png"
@@ -124,30 +148,143 @@ def main():
                        row_dir(at_n[m]) + "/ao_blurred.png" if m in at_n else f"rows/missing-{m}")
                       for m in methods]
             rep.image_row(cells)
+        fig6(rep, at_n, n, paper)
         plot_sweep.speed_error(mine, scene, view, plots)
         plot_sweep.bars(mine, scene, view, n, plots)
-        rep.heading(f"Fig. 8: every method's RMSE at {n} samples; speed against error", 3)
-        rep.image_row([("RMSE", f"plots/rmse_{scene}_{view}_N{n}.png"),
-                       ("speed against error (Pareto front dashed)", f"plots/speed_error_{scene}_{view}.png")])
+        bv = plot_sweep.bias_variance(mine, scene, view, n, plots)
+        rep.heading(f"Fig. 8: every method's RMSE at {n} samples; speed against error; bias and variance", 3)
+        cells = [("RMSE", f"plots/rmse_{scene}_{view}_N{n}.png"),
+                 ("speed against error (Pareto front dashed)", f"plots/speed_error_{scene}_{view}.png")]
+        rep.image_row(cells + ([("bias and variance", f"plots/{bv}")] if bv else []))
         for m in sorted(at_n):
             r = at_n[m]
-            summary.append([scene, m, r["samples"], f"{float(r['rmse_ao']):.4f}",
-                            f"[{float(r['rmse_ao_ci_low']):.4f}, {float(r['rmse_ao_ci_high']):.4f}]",
-                            f"{float(r['rmse_ao_blurred']):.4f}", f"{float(r['ssao_ms']):.2f}", f"{float(r['fps']):.1f}"])
-    rep.heading("RMSE and speed at the figures' sample count")
-    rep.table(["scene", "method", "N", "RMSE", "95% interval", "RMSE blurred", "SSAO ms", "FPS"], summary)
+            summary.append([scene, view, m, r["samples"], f4(r["rmse_ao"]),
+                            f"[{f4(r['rmse_ao_ci_low'])}, {f4(r['rmse_ao_ci_high'])}]", f4(r["rmse_ao_blurred"]),
+                            f4(r["bias_ao"]), f4(r["stddev_ao"]), f4(r["noise_floor"]),
+                            f"{float(r['ssao_ms']):.2f}", f1(r["fps"])])
+    rep.heading(f"RMSE, bias and speed at the figures' sample count")
+    rep.table(["scene", "view", "method", "N", "RMSE", "95% interval", "RMSE blurred", "bias", "noise (sd)",
+               "reference noise floor", "SSAO ms", "FPS"], summary)
+    rep.text("bias and noise split the noise-corrected RMSE (bias^2 + sd^2 = RMSE^2 - floor^2) against each "
+             "variant's own limit at many samples (bias_variance.h): bias is what more samples cannot remove.")
+
+
+def fig6(rep, at_n, n, paper):
+    if "mis" not in at_n:
+        return
+    mis = at_n["mis"]
+    # Uniform ambient needs no SSAO pass: its frame is the G-buffer and shading passes.
+    uniform_ms = float(mis["gbuffer_ms"]) + float(mis["shading_ms"])
+    cells = [(f"uniform ambient ({1000 / uniform_ms:.1f} FPS)" if uniform_ms > 0 else "uniform ambient",
+              row_dir(mis) + "/shaded_uniform.png")]
+    for m in ("mittring", "mis"):
+        if m in at_n:
+            cells.append((f"{m} ({float(at_n[m]['fps']):.1f} FPS)", row_dir(at_n[m]) + "/shaded_blurred.png"))
+    rep.heading(f"Fig. 6: Phong shading at {n} samples with FPS", 3)
+    rep.image_row(cells)
+    p = paper["fig6"]
+    rep.text(f"The paper's Fig. 6 (one unnamed scene, GTX 1070): uniform {p['uniform']}, mittring {p['mittring']}, "
+             f"mis {p['mis']} FPS. Ours: {mis['timing_mode'].split(' (')[0]} on {mis['gl_renderer']}.")
+
+
+def table2(rep, root, paper, scene_names):
+    t2 = read_csv(os.path.join(root, "analysis", "table2.csv"))
+    rep.heading("Table 2: mis at 16 samples against mittring at 128")
+    if not t2:
+        rep.text("not in this sweep: it needs mis at 16 and mittring at 128 samples, and `ssaobench analyze`.")
+        return
+    rows = []
+    for r in t2:
+        name = scene_names.get(r["scene"], "")
+        p = paper["table2"].get(name, {})
+        rows.append([r["scene"], r["view"], f1(r["fps_mittring128"]), f1(r["fps_mis16"]), f"{float(r['speedup']):.2f}",
+                     f4(r["rmse_vs_mittring128"]), f4(r["rmse_vs_reference"]), f4(r["mittring128_rmse_vs_reference"]),
+                     paper_name(paper, scene_names, r["scene"]) if p else "",
+                     str(p.get("fps_mittring128", "")), str(p.get("fps_mis16", "")),
+                     str(p.get("rmse_vs_mittring128", ""))])
+    rep.table(["scene", "view", "FPS mittring@128", "FPS mis@16", "speed-up", "RMSE vs mittring@128 (paper's)",
+               "RMSE vs reference", "mittring@128 vs reference", "paper's scene", "paper: FPS mittring@128",
+               "paper: FPS mis@16", "paper: RMSE vs mittring@128"], rows)
+    rep.text("RMSE of the blurred AO (the images the paper shows) over covered pixels. The paper's definition "
+             "scores mis@16 against mittring@128; against the path-traced reference the two can rank differently.")
+    rep.heading("Fig. 9: VDP-style maps of mis at 16 samples", 2)
+    for r in t2:
+        name = f"{r['scene']}-{r['view']}"
+        rep.heading(f"{r['scene']}, view {r['view']}", 3)
+        rep.image_row([("reference", f"references/{name}-r1.png"),
+                       ("mittring@128", f"rows/{name}-mittring-N128-s0-r1/ao_blurred.png"),
+                       ("mis@16", f"rows/{name}-mis-N16-s0-r1/ao_blurred.png"),
+                       (f"vs mittring@128 (P>=0.75: {float(r['vdp_share_075_vs_mittring128']):.3f})",
+                        f"analysis/fig9/{name}-vs-mittring128/vdp_style.png"),
+                       (f"vs reference (P>=0.75: {float(r['vdp_share_075_vs_reference']):.3f})",
+                        f"analysis/fig9/{name}-vs-reference/vdp_style.png")])
+
+
+def significance(rep, root, wanted):
+    sig = read_csv(os.path.join(root, "analysis", "significance.csv"))
+    rep.heading("Is the difference significant? (paired bootstrap of the same blocks)")
+    if not sig:
+        rep.text("not in this sweep (run `ssaobench analyze DIR`).")
+        return
+    counts = {}
+    for r in sig:
+        c = counts.setdefault((r["method_a"], r["method_b"]), {"a": 0, "b": 0, "neither": 0})
+        c["a" if r["better"] == r["method_a"] else "b" if r["better"] == r["method_b"] else "neither"] += 1
+    rep.table(["A", "B", "A significantly better", "B significantly better", "not significant"],
+              [[a, b, str(c["a"]), str(c["b"]), str(c["neither"])] for (a, b), c in sorted(counts.items())])
+    n = nearest(sorted({int(r["samples"]) for r in sig}), wanted)
+    rep.text(f"Counted over every scene, sample count, seed and radius scale. At {n} samples, seed 0:")
+    rep.table(["scene", "N", "A", "B", "RMSE A", "RMSE B", "A - B", "95% interval", "significant", "better"],
+              [[r["scene"], r["samples"], r["method_a"], r["method_b"], f4(r["rmse_a"]), f4(r["rmse_b"]),
+                f"{float(r['difference']):+.4f}", f"[{float(r['ci_low']):+.4f}, {float(r['ci_high']):+.4f}]",
+                r["significant"], r["better"]]
+               for r in sig if int(r["samples"]) == n and r["seed"] == "0" and r["radius_scale"] == "1"])
+
+
+def over_views(rep, root):
+    multi = [r for r in read_csv(os.path.join(root, "analysis", "scene_rmse.csv")) if ";" in r["views"]]
+    if not multi:
+        return
+    rep.heading("RMSE over several views (bootstrap over views and blocks)")
+    rep.table(["scene", "method", "N", "views", "RMSE", "95% interval"],
+              [[r["scene"], r["method"], r["samples"], r["views"], f4(r["rmse_ao"]),
+                f"[{f4(r['ci_low'])}, {f4(r['ci_high'])}]"]
+               for r in sorted(multi, key=lambda r: (r["scene"], r["method"], int(r["samples"])))
+               if r["seed"] == "0" and r["radius_scale"] == "1"])
+
+
+def hard_cases(rep, rows, wanted):
     hard = [r for r in rows if r["scene"].startswith("hard-") and r["seed"] == "0" and r["radius_scale"] == "1"]
-    if hard:
-        n = nearest(sorted({int(r["samples"]) for r in hard}), args.samples)
-        rep.heading(f"Hard cases at {n} samples")
-        rep.table(["hard case", "method", "RMSE", "worst error", "at (x, y)", "NaN/Inf", "share > 0.1"],
-                  [[r["scene"], r["method"], f"{float(r['rmse_ao']):.4f}", f"{float(r['worst_error']):.3f}",
-                    f"({r['worst_x']}, {r['worst_y']})", r["nonfinite"], f"{float(r['share_over_0_1']):.3f}"]
-                   for r in sorted(hard, key=lambda r: (r["scene"], r["method"])) if int(r["samples"]) == n])
-    rep.heading("Not yet in this report")
-    rep.text("Table 2 (mis at 16 against mittring at 128), Fig. 6 (shading with "
-             "FPS), Fig. 9 (VDP-style maps), the paper's own numbers beside ours, the paired significance "
-             "tests and the bias/variance split are not produced yet.")
+    if not hard:
+        return
+    n = nearest(sorted({int(r["samples"]) for r in hard}), wanted)
+    rep.heading(f"Hard cases at {n} samples")
+    rep.table(["hard case", "method", "RMSE", "worst error", "at (x, y)", "NaN/Inf", "share > 0.1"],
+              [[r["scene"], r["method"], f"{float(r['rmse_ao']):.4f}", f"{float(r['worst_error']):.3f}",
+                f"({r['worst_x']}, {r['worst_y']})", r["nonfinite"], f"{float(r['share_over_0_1']):.3f}"]
+               for r in sorted(hard, key=lambda r: (r["scene"], r["method"])) if int(r["samples"]) == n])
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("dir", help="sweep folder holding sweep.csv (and analysis/ from ssaobench analyze)")
+    parser.add_argument("--samples", type=int, default=24, help="the figures' sample count (the paper's 24)")
+    args = parser.parse_args()
+    rows = plot_sweep.rows_of(os.path.join(args.dir, "sweep.csv"))
+    if not rows:
+        sys.exit(f"report: {args.dir}/sweep.csv has no rows")
+    with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "paper_numbers.json")) as f:
+        paper = json.load(f)
+    plots = os.path.join(args.dir, "plots")
+    os.makedirs(plots, exist_ok=True)
+    rep = Report(args.dir)
+    header(rep, rows[0])
+    scene_names = table1(rep, args.dir, paper)
+    scene_sections(rep, rows, plots, args.samples, paper)
+    table2(rep, args.dir, paper, scene_names)
+    significance(rep, args.dir, args.samples)
+    over_views(rep, args.dir)
+    hard_cases(rep, rows, args.samples)
     rep.write()
 
 

@@ -3,6 +3,7 @@
 // quick baseline still holds.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <sys/wait.h>
@@ -99,6 +100,73 @@ TEST(Sweep, InterruptedAndResumedGivesTheSameCsv) {
         std::filesystem::exists(dir / "b" / "rows" / "corner-0-hbao-N16-s0-r1" / "render.exr"));
 }
 
+// The GPU workflow: references first, render and time only (what the
+// renderer-only build runs), then score elsewhere; the same CSV as one
+// sweep. A sweep resumed after rows were rendered but not scored scores them.
+TEST(Sweep, RenderThenScoreGivesTheSameCsv) {
+    TempDir dir;
+    const std::string options = "sweep --scenes corner,sphere-on-plane --methods mis,mittring "
+                                "--samples 8,16 --width 24 --height 24 --ref-rays 16 --frames 1 "
+                                "--limit-samples 64";
+    const std::string small = options + " --cache " + (dir / "cache").string();
+    ASSERT_EQ(ssaobench(small + " --out " + (dir / "one").string()).exit_code, 0);
+    const Result refs = ssaobench(small + " --references-only --out " + (dir / "split").string());
+    ASSERT_EQ(refs.exit_code, 0) << refs.output;
+    EXPECT_TRUE(std::filesystem::exists(dir / "split" / "references" / "corner-0-r1.exr"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "split" / "sweep.csv"));
+    // With an empty cache the references come from DIR/references only.
+    const Result render = ssaobench(options + " --render-only --cache " + (dir / "empty").string() +
+                                    " --out " + (dir / "split").string());
+    ASSERT_EQ(render.exit_code, 0) << render.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "split" / "sweep.csv"));
+    const Result score = ssaobench("score " + (dir / "split").string());
+    ASSERT_EQ(score.exit_code, 0) << score.output;
+    EXPECT_EQ(without_timings(dir / "one" / "sweep.csv"),
+              without_timings(dir / "split" / "sweep.csv"));
+    // Rendered, then interrupted before scoring: the next sweep scores them.
+    ASSERT_EQ(
+        ssaobench(small + " --render-only --max-rows 3 --out " + (dir / "late").string()).exit_code,
+        0);
+    const Result resumed = ssaobench(small + " --out " + (dir / "late").string());
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+    EXPECT_EQ(without_timings(dir / "one" / "sweep.csv"),
+              without_timings(dir / "late" / "sweep.csv"));
+    // Scoring a folder that was never rendered into is bad input.
+    EXPECT_EQ(ssaobench("score " + (dir / "nothing").string()).exit_code, 2);
+}
+
+// The bias/variance split: a hemisphere estimator's variance falls as 1/N,
+// so its noise at 8 samples is sqrt(8) times that at 64. Tolerance: +-20%,
+// about 4 standard errors of the ratio here (3,000 covered pixels in
+// correlated 4 x 4 tiles: ~190 independent groups, SE of a variance ratio
+// ~ sqrt(2 x 2 / 190) = 15%, of its square root ~5%).
+TEST(Sweep, NoiseFallsAsOneOverRootNAndBiasStays) {
+    TempDir dir;
+    const Result r =
+        ssaobench("sweep --scenes sphere-on-plane --methods hemi-uniform --samples 8,64 --width 64 "
+                  "--height 64 --ref-rays 64 --frames 1 --metrics rmse --cache " +
+                  (dir / "cache").string() + " --out " + (dir / "bv").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::vector<std::string> rows = lines(dir / "bv" / "sweep.csv");
+    ASSERT_EQ(rows.size(), 3u);
+    const std::vector<std::string> header = csv_fields(rows[0]);
+    const auto value = [&](std::size_t row, const char* name) {
+        const auto c = static_cast<std::size_t>(std::find(header.begin(), header.end(), name) -
+                                                header.begin());
+        return std::stod(csv_fields(rows[row]).at(c));
+    };
+    const double ratio = value(1, "stddev_ao") / value(2, "stddev_ao");
+    EXPECT_NEAR(ratio, std::sqrt(8.0), 0.2 * std::sqrt(8.0));
+    // bias^2 + sd^2 is the noise-corrected MSE, at both counts.
+    for (std::size_t row : {1u, 2u}) {
+        const double b = value(row, "bias_ao");
+        const double sd = value(row, "stddev_ao");
+        EXPECT_NEAR(b * b + sd * sd, std::pow(value(row, "rmse_ao_corrected"), 2), 1e-6);
+    }
+    // Bias is what more samples do not remove: it changes far less than the noise.
+    EXPECT_NEAR(value(1, "bias_ao"), value(2, "bias_ao"), 0.25 * value(2, "bias_ao"));
+}
+
 TEST(Sweep, CheckCatchesARegressionAndPassesAnIdenticalRun) {
     TempDir dir;
     const std::string small = "sweep --scenes corner --methods mis,hemi-uniform --samples 8 "
@@ -158,8 +226,8 @@ TEST(Sweep, QuickSweepHoldsItsCommittedBaseline) {
     EXPECT_EQ(check.exit_code, 0) << check.output;
 }
 
-// reproduce: the report holds the paper's figures done so far, and every
-// image it links exists.
+// reproduce: the report holds every figure and table of the paper that the
+// issue lists, and every image it links (in the Markdown and the HTML) exists.
 TEST(Sweep, ReproduceWritesAReportWhoseImagesExist) {
     TempDir dir;
     const Result r =
@@ -170,18 +238,62 @@ TEST(Sweep, ReproduceWritesAReportWhoseImagesExist) {
     std::ifstream in(dir / "rep" / "report.md");
     const std::string md((std::istreambuf_iterator<char>(in)), {});
     for (const char* section :
-         {"Table 1", "Fig. 5 columns", "Fig. 7 columns", "Fig. 8", "speed against error",
-          "RMSE and speed", "Hard cases at 24 samples", "hard-foliage"}) {
+         {"Table 1", "Fig. 5 columns", "Fig. 6", "Fig. 7 columns", "Fig. 8", "speed against error",
+          "bias and variance", "RMSE, bias and speed", "Table 2", "Fig. 9", "paired bootstrap",
+          "Hard cases at 24 samples", "hard-foliage"}) {
         EXPECT_NE(md.find(section), std::string::npos) << section;
     }
+    EXPECT_EQ(md.find("not rendered in this sweep"), std::string::npos) << md;
+    EXPECT_EQ(md.find("not in this sweep"), std::string::npos) << md;
     std::size_t links = 0;
     for (std::size_t at = md.find("]("); at != std::string::npos; at = md.find("](", at + 2)) {
         const std::string path = md.substr(at + 2, md.find(')', at) - at - 2);
         EXPECT_TRUE(std::filesystem::exists(dir / "rep" / path)) << path;
         ++links;
     }
-    EXPECT_GE(links, 2u * (4 + 4 + 2)); // two scenes: Fig. 5, Fig. 7 and the two plots
-    EXPECT_TRUE(std::filesystem::exists(dir / "rep" / "report.html"));
+    // Two scenes: Fig. 5 (4), 6 (3), 7 (4), the three plots and Fig. 9 (5).
+    EXPECT_EQ(links, 2u * (4 + 3 + 4 + 3 + 5));
+    std::ifstream html_in(dir / "rep" / "report.html");
+    const std::string html((std::istreambuf_iterator<char>(html_in)), {});
+    std::size_t images = 0;
+    for (std::size_t at = html.find("src='"); at != std::string::npos;
+         at = html.find("src='", at + 5)) {
+        const std::string path = html.substr(at + 5, html.find('\'', at + 5) - at - 5);
+        EXPECT_TRUE(std::filesystem::exists(dir / "rep" / path)) << path;
+        ++images;
+    }
+    EXPECT_EQ(images, links);
+}
+
+// The paper's own numbers stand beside the paper's scenes only.
+TEST(Sweep, ReportPutsThePapersNumbersBesideItsScenesOnly) {
+    const std::filesystem::path dragon =
+        std::filesystem::path(SSAOBENCH_SHARED_DIR) / "scenes" / "dragon";
+    if (!std::filesystem::exists(dragon)) {
+        GTEST_SKIP() << "shared scene not present: " << dragon;
+    }
+    TempDir dir;
+    const Result r = ssaobench("reproduce --quick --scenes corner,dragon --samples 16 --size 32 "
+                               "--cache " +
+                               (dir / "cache").string() + " --out " + (dir / "rep").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(dir / "rep" / "report.md");
+    const std::string md((std::istreambuf_iterator<char>(in)), {});
+    // Table 1 row of the dragon: the paper's 100,002 triangles and 44 s.
+    EXPECT_NE(md.find("| Dragon | 100002 | 44 |"), std::string::npos) << md;
+    // Table 2 row of the dragon: the paper's 181 and 210 FPS and RMSE 0.014294.
+    EXPECT_NE(md.find("| Dragon | 181 | 210 | 0.014294 |"), std::string::npos) << md;
+    // The built-in corner's rows of both tables end in empty paper columns.
+    const auto row_after = [&](const std::string& heading) {
+        const std::size_t at = md.find("\n| corner | 0 |", md.find(heading));
+        return at == std::string::npos ? std::string()
+                                       : md.substr(at + 1, md.find('\n', at + 1) - at - 1);
+    };
+    const auto ends_with = [](const std::string& line, const std::string& tail) {
+        return line.size() >= tail.size() && line.substr(line.size() - tail.size()) == tail;
+    };
+    EXPECT_TRUE(ends_with(row_after("## Table 1"), "|  |  |  |")) << row_after("## Table 1");
+    EXPECT_TRUE(ends_with(row_after("## Table 2"), "|  |  |  |  |")) << row_after("## Table 2");
 }
 
 TEST(Sweep, BadInput) {

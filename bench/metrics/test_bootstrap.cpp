@@ -74,9 +74,9 @@ TEST(Bootstrap, OneViewIsTheBlockBootstrap) {
     const Interval b = rmse_interval(one[0]);
     EXPECT_EQ(a.low, b.low);
     EXPECT_EQ(a.high, b.high);
-    EXPECT_DOUBLE_EQ(pooled_rmse(one), std::sqrt(std::accumulate(one[0].squared.begin(),
-                                                                 one[0].squared.end(), 0.0) /
-                                                 (128.0 * 128.0)));
+    EXPECT_DOUBLE_EQ(pooled_rmse(one),
+                     std::sqrt(std::accumulate(one[0].squared.begin(), one[0].squared.end(), 0.0) /
+                               (128.0 * 128.0)));
 }
 
 // Views that differ widen the interval well beyond the within-view spread;
