@@ -281,6 +281,112 @@ void validate_sweep(const SweepOptions& o) {
     }
 }
 
+namespace {
+
+// One view of one scene at one radius scale, and what its rows share.
+struct ViewJob {
+    const SceneCard& card;
+    const Scene& scene;
+    const View& view;
+    ReferenceSettings reference;
+    double radius_scale;
+};
+
+struct RowSink {
+    std::filesystem::path renders_csv;
+    ProgressBar& bar;
+    const std::function<void(const std::vector<std::string>&)>& on_rendered;
+};
+
+ReferenceSettings reference_settings(const SweepContext& c, const SceneCard& card,
+                                     const Scene& scene, double radius_scale) {
+    ReferenceSettings rs;
+    rs.width = c.options.width.value_or(card.resolution.x);
+    rs.height = c.options.height.value_or(card.resolution.y);
+    rs.rays = c.options.ref_rays;
+    rs.ao_radius_world = scene.ao_radius_world * radius_scale;
+    rs.obscurance = std::any_of(c.methods.begin(), c.methods.end(), [](const SsaoMethod* m) {
+        return m->reference_channel.rfind("obscurance", 0) == 0;
+    });
+    validate(rs);
+    return rs;
+}
+
+// Renders one row unless renders.csv has it; false once --max-rows is reached.
+bool render_row(SweepContext& c, const ViewJob& job, Renderer& renderer, const GLContext& context,
+                DirReferences& references, const RowSink& sink, const SsaoMethod& m, int samples,
+                int seed) {
+    const Params given = c.params.count(m.name) ? c.params.at(m.name) : Params{};
+    const std::vector<std::string> key_fields = {job.scene.name,
+                                                 job.view.name,
+                                                 m.name,
+                                                 params_text(resolve_params(m, samples, given)),
+                                                 std::to_string(samples),
+                                                 std::to_string(seed),
+                                                 csv_number(job.radius_scale)};
+    std::string key;
+    for (const std::string& f : key_fields) {
+        key += f + "|";
+    }
+    if (c.done.count(key)) {
+        return true;
+    }
+    if (c.options.max_rows >= 0 && c.new_rows >= c.options.max_rows) {
+        std::cout << "sweep: stopped after " << c.new_rows << " new rows (--max-rows)\n";
+        return false;
+    }
+    RenderSettings s;
+    s.width = job.reference.width;
+    s.height = job.reference.height;
+    s.method = m.name;
+    s.samples = samples;
+    s.seed = static_cast<std::uint32_t>(seed);
+    s.params = given;
+    s.timed_frames = c.options.frames;
+    s.radius_scale = job.radius_scale;
+    const ImageChannels& reference =
+        references.get(job.card, job.scene, job.reference, job.view, job.radius_scale);
+    const std::string limit = c.options.limit_samples > 0
+                                  ? ensure_limit(c, renderer, job.scene, job.view, m, given, s)
+                                  : std::string();
+    const RenderOutput r = renderer.render(job.view, s, &reference.channel("AO"));
+    const std::string row_dir = "rows/" + job.scene.name + "-" + job.view.name + "-" + m.name +
+                                "-N" + std::to_string(samples) + "-s" + std::to_string(seed) +
+                                "-r" + csv_number(job.radius_scale);
+    write_render_outputs(c.out / row_dir, r,
+                         describe_render(s, r, context, m, job.scene, job.view, references.file()));
+    std::vector<std::string> row = key_fields;
+    row.insert(row.end(), {row_dir, references.file(), limit});
+    append_csv_row(sink.renders_csv, row);
+    c.done.insert(key);
+    ++c.new_rows;
+    sink.bar.update(c.planned ? std::min(1.0, c.new_rows / double(c.planned)) : 1.0);
+    if (sink.on_rendered) {
+        sink.on_rendered(row);
+    } else {
+        std::printf("%-16s %-6s %-16s N=%-4d seed %d: frame %.2f ms\n", job.scene.name.c_str(),
+                    job.view.name.c_str(), m.name.c_str(), samples, seed, r.frame.median_ms);
+        std::fflush(stdout);
+    }
+    return true;
+}
+
+bool render_view(SweepContext& c, const ViewJob& job, Renderer& renderer, const GLContext& context,
+                 DirReferences& references, const RowSink& sink) {
+    for (const SsaoMethod* m : c.methods) {
+        for (int n : c.options.samples) {
+            for (int seed = 0; n >= m->min_samples && seed < c.options.seeds; ++seed) {
+                if (!render_row(c, job, renderer, context, references, sink, *m, n, seed)) {
+                    return false;
+                }
+            }
+        }
+    }
+    return true;
+}
+
+} // namespace
+
 void render_sweep(const SweepOptions& o, ReferenceProvider& provider,
                   const std::function<void(const std::vector<std::string>&)>& on_rendered) {
     SweepContext c{o, selected_methods(o.methods), method_params(o.params), o.out, {}, 0, 0};
@@ -299,97 +405,22 @@ void render_sweep(const SweepOptions& o, ReferenceProvider& provider,
     c.planned = planned_rows(c, cards);
     DirReferences references(c.out, provider);
     ProgressBar bar(o.references_only ? "references" : "sweep");
+    const RowSink sink{renders_csv, bar, on_rendered};
     for (const SceneCard& card : cards) {
         const Scene scene = load_scene(card);
         provider.begin_scene(card, scene);
         std::unique_ptr<Renderer> renderer =
             context ? std::make_unique<Renderer>(*context, scene) : nullptr;
         for (const double radius_scale : o.radius_scales) {
-            ReferenceSettings rs;
-            rs.width = o.width.value_or(card.resolution.x);
-            rs.height = o.height.value_or(card.resolution.y);
-            rs.rays = o.ref_rays;
-            rs.ao_radius_world = scene.ao_radius_world * radius_scale;
-            rs.obscurance =
-                std::any_of(c.methods.begin(), c.methods.end(), [](const SsaoMethod* m) {
-                    return m->reference_channel.rfind("obscurance", 0) == 0;
-                });
-            validate(rs);
+            const ReferenceSettings rs = reference_settings(c, card, scene, radius_scale);
             const int views = std::min<int>(o.views, static_cast<int>(scene.views.size()));
             for (int vi = 0; vi < views; ++vi) {
-                const View& view = scene.views[static_cast<std::size_t>(vi)];
+                const ViewJob job{card, scene, scene.views[static_cast<std::size_t>(vi)], rs,
+                                  radius_scale};
                 if (o.references_only) {
-                    references.get(card, scene, rs, view, radius_scale);
-                    continue;
-                }
-                for (const SsaoMethod* m : c.methods) {
-                    const Params given = c.params.count(m->name) ? c.params.at(m->name) : Params{};
-                    for (int n : o.samples) {
-                        if (n < m->min_samples) {
-                            continue;
-                        }
-                        for (int seed = 0; seed < o.seeds; ++seed) {
-                            RenderSettings s;
-                            s.width = rs.width;
-                            s.height = rs.height;
-                            s.method = m->name;
-                            s.samples = n;
-                            s.seed = static_cast<std::uint32_t>(seed);
-                            s.params = given;
-                            s.timed_frames = o.frames;
-                            s.radius_scale = radius_scale;
-                            const std::vector<std::string> key_fields = {
-                                scene.name,
-                                view.name,
-                                m->name,
-                                params_text(resolve_params(*m, n, given)),
-                                std::to_string(n),
-                                std::to_string(seed),
-                                csv_number(radius_scale)};
-                            std::string key;
-                            for (const std::string& f : key_fields) {
-                                key += f + "|";
-                            }
-                            if (c.done.count(key)) {
-                                continue;
-                            }
-                            if (o.max_rows >= 0 && c.new_rows >= o.max_rows) {
-                                std::cout << "sweep: stopped after " << c.new_rows
-                                          << " new rows (--max-rows)\n";
-                                return;
-                            }
-                            const ImageChannels& reference =
-                                references.get(card, scene, rs, view, radius_scale);
-                            const std::string limit =
-                                o.limit_samples > 0
-                                    ? ensure_limit(c, *renderer, scene, view, *m, given, s)
-                                    : std::string();
-                            const RenderOutput r =
-                                renderer->render(view, s, &reference.channel("AO"));
-                            const std::string row_dir = "rows/" + scene.name + "-" + view.name +
-                                                        "-" + m->name + "-N" + std::to_string(n) +
-                                                        "-s" + std::to_string(seed) + "-r" +
-                                                        csv_number(radius_scale);
-                            write_render_outputs(c.out / row_dir, r,
-                                                 describe_render(s, r, *context, *m, scene, view,
-                                                                 references.file()));
-                            std::vector<std::string> row = key_fields;
-                            row.insert(row.end(), {row_dir, references.file(), limit});
-                            append_csv_row(renders_csv, row);
-                            c.done.insert(key);
-                            ++c.new_rows;
-                            bar.update(c.planned ? std::min(1.0, c.new_rows / double(c.planned))
-                                                 : 1.0);
-                            if (on_rendered) {
-                                on_rendered(row);
-                            } else {
-                                std::printf("%-16s %-6s %-16s N=%-4d seed %d: frame %.2f ms\n",
-                                            scene.name.c_str(), view.name.c_str(), m->name.c_str(),
-                                            n, seed, r.frame.median_ms);
-                                std::fflush(stdout);
-                            }
-                        }
-                    }
+                    references.get(card, scene, rs, job.view, radius_scale);
+                } else if (!render_view(c, job, *renderer, *context, references, sink)) {
+                    return;
                 }
             }
         }

@@ -33,6 +33,16 @@ BlockErrors block_errors(const Pair& pair, int block) {
 
 namespace {
 
+// The 2.5% and 97.5% quantiles of the resampled values.
+Interval central_95(std::vector<double>& values) {
+    std::sort(values.begin(), values.end());
+    const auto at = [&](double q) {
+        return values[std::min(values.size() - 1,
+                               static_cast<std::size_t>(q * static_cast<double>(values.size())))];
+    };
+    return {at(0.025), at(0.975)};
+}
+
 // Resampled statistic, `stat` over the drawn blocks' indices.
 template <typename Stat>
 Interval bootstrap(std::size_t blocks, const BootstrapOptions& o, Stat stat) {
@@ -46,12 +56,7 @@ Interval bootstrap(std::size_t blocks, const BootstrapOptions& o, Stat stat) {
         }
         values.push_back(stat(drawn));
     }
-    std::sort(values.begin(), values.end());
-    const auto at = [&](double q) {
-        return values[std::min(values.size() - 1,
-                               static_cast<std::size_t>(q * static_cast<double>(values.size())))];
-    };
-    return {at(0.025), at(0.975)};
+    return central_95(values);
 }
 
 double rmse_of(const BlockErrors& e, const std::vector<std::size_t>& drawn) {
@@ -109,12 +114,7 @@ Interval bootstrap_views(const std::vector<BlockErrors>& views, const BootstrapO
         }
         values.push_back(stat(drawn));
     }
-    std::sort(values.begin(), values.end());
-    const auto at = [&](double q) {
-        return values[std::min(values.size() - 1,
-                               static_cast<std::size_t>(q * static_cast<double>(values.size())))];
-    };
-    return {at(0.025), at(0.975)};
+    return central_95(values);
 }
 
 double rmse_of(const std::vector<BlockErrors>& views, const Draw& drawn) {
