@@ -114,6 +114,28 @@ def bias_variance(rows, scene, view, samples, out_dir):
     return name
 
 
+def radius_sensitivity(rows, scene, view, samples, out_dir):
+    """RMSE against the AO radius scale, one line per method, at one count
+    (seed 0); None unless the sweep has several radius scales."""
+    mine = [r for r in rows if r["samples"] == str(samples) and r["seed"] == "0"]
+    scales = sorted({float(r["radius_scale"]) for r in mine})
+    if len(scales) < 2:
+        return None
+    fig, ax = plt.subplots(figsize=(7.5, 4))
+    for method in sorted({r["method"] for r in mine}):
+        pts = sorted((float(r["radius_scale"]), float(r["rmse_ao"])) for r in mine if r["method"] == method)
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", ms=3, label=method)
+    ax.set_xscale("log", base=2)
+    ax.set_xlabel("AO radius scale (reference and render scaled together)")
+    ax.set_ylabel("RMSE (raw AO)")
+    ax.set_title(f"{scene} view {view}: sensitivity to the AO radius at {samples} samples", fontsize=9)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    name = f"radius_{scene}_{view}_N{samples}.png"
+    save(fig, os.path.join(out_dir, name))
+    return name
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("dir", help="sweep folder holding sweep.csv")

@@ -8,7 +8,8 @@ sample count, Fig. 8 (every method's RMSE), speed against error with the
 Pareto front, and the bias/variance split (scripts/plot_sweep.py); a table
 of RMSE with 95% intervals, bias and noise; Table 2 and Fig. 9 (mis at 16
 samples against mittring at 128); the paired significance tests; RMSE over
-several views; and the hard-case table. The paper's own numbers
+several views; the spread over seeds and the sensitivity to the AO radius
+(where the sweep has several); and the hard-case table. The paper's own numbers
 (scripts/paper_numbers.json) stand beside ours for the paper's scenes only.
 
 Run with Debian's Python: MPLBACKEND=Agg /usr/bin/python3 scripts/report.py DIR"""
@@ -134,8 +135,8 @@ def table1(rep, root, paper):
 def scene_sections(rep, rows, plots, wanted, paper):
     summary = []
     for scene, view in sorted({(r["scene"], r["view"]) for r in rows if r["seed"] == "0" and r["radius_scale"] == "1"}):
-        mine = [r for r in rows if r["scene"] == scene and r["view"] == view and r["seed"] == "0"
-                and r["radius_scale"] == "1"]
+        every_radius = [r for r in rows if r["scene"] == scene and r["view"] == view]
+        mine = [r for r in every_radius if r["seed"] == "0" and r["radius_scale"] == "1"]
         n = nearest(sorted({int(r["samples"]) for r in mine}), wanted)
         at_n = {r["method"]: r for r in mine if int(r["samples"]) == n}
         rep.heading(f"{scene}, view {view}")
@@ -155,7 +156,9 @@ def scene_sections(rep, rows, plots, wanted, paper):
         rep.heading(f"Fig. 8: every method's RMSE at {n} samples; speed against error; bias and variance", 3)
         cells = [("RMSE", f"plots/rmse_{scene}_{view}_N{n}.png"),
                  ("speed against error (Pareto front dashed)", f"plots/speed_error_{scene}_{view}.png")]
-        rep.image_row(cells + ([("bias and variance", f"plots/{bv}")] if bv else []))
+        radius = plot_sweep.radius_sensitivity(every_radius, scene, view, n, plots)
+        rep.image_row(cells + ([("bias and variance", f"plots/{bv}")] if bv else []) +
+                      ([("sensitivity to the AO radius", f"plots/{radius}")] if radius else []))
         for m in sorted(at_n):
             r = at_n[m]
             summary.append([scene, view, m, r["samples"], f4(r["rmse_ao"]),
@@ -167,6 +170,27 @@ def scene_sections(rep, rows, plots, wanted, paper):
                "reference noise floor", "SSAO ms", "FPS"], summary)
     rep.text("bias and noise split the noise-corrected RMSE (bias^2 + sd^2 = RMSE^2 - floor^2) against each "
              "variant's own limit at many samples (bias_variance.h): bias is what more samples cannot remove.")
+
+
+def seed_spread(rep, rows, wanted):
+    """Mean and spread of RMSE over seeds, where a sweep has several."""
+    groups = {}
+    for r in rows:
+        if r["radius_scale"] == "1":
+            groups.setdefault((r["scene"], r["view"], r["method"], int(r["samples"])), []).append(float(r["rmse_ao"]))
+    several = {k: v for k, v in groups.items() if len(v) > 1}
+    if not several:
+        return
+    n = nearest(sorted({k[3] for k in several}), wanted)
+    rep.heading(f"Spread over seeds at {n} samples")
+    table = []
+    for (scene, view, method, samples), v in sorted(several.items()):
+        if samples == n:
+            mean = sum(v) / len(v)
+            sd = (sum((x - mean) ** 2 for x in v) / (len(v) - 1)) ** 0.5
+            table.append([scene, view, method, str(samples), str(len(v)), f"{mean:.4f}", f"{sd:.4f}",
+                          f"{min(v):.4f}", f"{max(v):.4f}"])
+    rep.table(["scene", "view", "method", "N", "seeds", "mean RMSE", "sd over seeds", "min", "max"], table)
 
 
 def fig6(rep, at_n, n, paper):
@@ -284,6 +308,7 @@ def main():
     table2(rep, args.dir, paper, scene_names)
     significance(rep, args.dir, args.samples)
     over_views(rep, args.dir)
+    seed_spread(rep, rows, args.samples)
     hard_cases(rep, rows, args.samples)
     rep.write()
 

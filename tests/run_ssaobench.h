@@ -1,5 +1,6 @@
-// Runs the built ssaobench (SSAOBENCH_BINARY) with arguments and returns its
-// exit code and its stdout and stderr together, for the command-line tests.
+// Runs the built ssaobench (SSAOBENCH_BINARY) with arguments, or any command
+// line, and returns its exit code and its stdout and stderr together, for
+// the command-line tests.
 #pragma once
 
 #include <array>
@@ -15,8 +16,9 @@ struct CommandResult {
     std::string output;
 };
 
-inline CommandResult ssaobench(const std::string& args) {
-    const std::string cmd = std::string(SSAOBENCH_BINARY) + " " + args + " 2>&1";
+// Runs a shell command line.
+inline CommandResult run_command(const std::string& command) {
+    const std::string cmd = command + " 2>&1";
     FILE* pipe = popen(cmd.c_str(), "r");
     CommandResult r{-1, ""};
     std::array<char, 512> buf{};
@@ -26,6 +28,10 @@ inline CommandResult ssaobench(const std::string& args) {
     const int status = pipe ? pclose(pipe) : -1;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+inline CommandResult ssaobench(const std::string& args) {
+    return run_command(std::string(SSAOBENCH_BINARY) + " " + args);
 }
 
 } // namespace ssao::test

@@ -265,6 +265,34 @@ TEST(Sweep, ReproduceWritesAReportWhoseImagesExist) {
     EXPECT_EQ(images, links);
 }
 
+// A sweep over seeds and radius scales, analysed and reported: the report
+// shows the spread over seeds and the sensitivity to the radius, and the
+// pictures it links exist.
+TEST(Sweep, ReportShowsSeedSpreadAndRadiusSensitivity) {
+    TempDir dir;
+    const std::filesystem::path out = dir / "sw";
+    const Result sweep = ssaobench(
+        "sweep --scenes corner --methods mis,mittring --samples 16,24 --seeds 2 --radius-scale "
+        "0.5,1 --width 24 --height 24 --ref-rays 16 --frames 1 --limit-samples 64 --cache " +
+        (dir / "cache").string() + " --out " + out.string());
+    ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
+    ASSERT_EQ(lines(out / "sweep.csv").size(), 1u + 2 * 2 * 2 * 2);
+    const Result analyze = ssaobench("analyze " + out.string());
+    ASSERT_EQ(analyze.exit_code, 0) << analyze.output;
+    const Result report = test::run_command("MPLBACKEND=Agg /usr/bin/python3 " SSAOBENCH_SOURCE_DIR
+                                            "/scripts/report.py " +
+                                            out.string());
+    ASSERT_EQ(report.exit_code, 0) << report.output;
+    std::ifstream in(out / "report.md");
+    const std::string md((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(md.find("Spread over seeds at 24 samples"), std::string::npos) << md;
+    EXPECT_NE(md.find("| corner | 0 | mis | 24 | 2 |"), std::string::npos) << md;
+    EXPECT_NE(md.find("sensitivity to the AO radius"), std::string::npos) << md;
+    EXPECT_TRUE(std::filesystem::exists(out / "plots" / "radius_corner_0_N24.png"));
+    // Table 2 needs mittring at 128, which this sweep lacks: the report says so.
+    EXPECT_NE(md.find("not in this sweep"), std::string::npos) << md;
+}
+
 // The paper's own numbers stand beside the paper's scenes only.
 TEST(Sweep, ReportPutsThePapersNumbersBesideItsScenesOnly) {
     const std::filesystem::path dragon =
