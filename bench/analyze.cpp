@@ -1,6 +1,7 @@
 #include "analyze.h"
 
 #include <cstdint>
+#include <cstdio>
 #include <iostream>
 #include <map>
 #include <set>
@@ -32,9 +33,12 @@ struct SweepRows {
 };
 
 // Rows of one (scene, method, params, samples, seed, radius scale), by view.
+// Sample counts zero-padded, so that the tables list them in numeric order.
 std::string group_key(const SweepRows& s, std::size_t r, const std::string& method) {
-    return s.at(r, "scene") + "|" + method + "|" + s.at(r, "samples") + "|" + s.at(r, "seed") +
-           "|" + s.at(r, "radius_scale");
+    char samples[16];
+    std::snprintf(samples, sizeof samples, "%06d", std::stoi(s.at(r, "samples")));
+    return s.at(r, "scene") + "|" + method + "|" + samples + "|" + s.at(r, "seed") + "|" +
+           s.at(r, "radius_scale");
 }
 
 std::filesystem::path row_dir(const SweepRows& s, std::size_t r) {
