@@ -9,6 +9,7 @@
 #include "bootstrap.h"
 #include "compare.h"
 #include "error.h"
+#include "progress.h"
 #include "sweep_csv.h"
 #include "sweep_render.h"
 
@@ -59,6 +60,8 @@ class BlockCache {
     const metrics::BlockErrors& get(std::size_t r) {
         auto it = blocks_.find(r);
         if (it == blocks_.end()) {
+            bar_.update(static_cast<double>(blocks_.size() + 1) /
+                        static_cast<double>(s_.table.rows.size()));
             const std::filesystem::path ref = reference_path(s_, r);
             if (ref != loaded_) {
                 reference_ = read_exr(ref);
@@ -76,6 +79,7 @@ class BlockCache {
 
   private:
     const SweepRows& s_;
+    ProgressBar bar_{"analyze"};
     std::map<std::size_t, metrics::BlockErrors> blocks_;
     ImageChannels reference_;
     std::filesystem::path loaded_;

@@ -14,6 +14,7 @@
 #include "compare.h"
 #include "error.h"
 #include "image.h"
+#include "progress.h"
 #include "sweep_render.h"
 
 namespace ssao {
@@ -53,8 +54,14 @@ const std::vector<std::string> kColumns = {"scene",
                                            "rmse_ao_ci_low",
                                            "rmse_ao_ci_high",
                                            "rmse_ao_blurred",
+                                           "rmse_ao_blurred_ci_low",
+                                           "rmse_ao_blurred_ci_high",
                                            "rmse_shaded",
+                                           "rmse_shaded_ci_low",
+                                           "rmse_shaded_ci_high",
                                            "rmse_shaded_blurred",
+                                           "rmse_shaded_blurred_ci_low",
+                                           "rmse_shaded_blurred_ci_high",
                                            "noise_floor",
                                            "rmse_ao_corrected",
                                            "mae_ao",
@@ -65,6 +72,8 @@ const std::vector<std::string> kColumns = {"scene",
                                            "vdp_share_075",
                                            "own_channel",
                                            "rmse_own",
+                                           "rmse_own_ci_low",
+                                           "rmse_own_ci_high",
                                            "limit_samples",
                                            "bias_ao",
                                            "stddev_ao",
@@ -117,24 +126,30 @@ WorstPixel worst_pixel(const ImageChannels& ref, const ImageChannels& img) {
     return w;
 }
 
+// An RMSE and its 95% block-bootstrap interval.
+struct Scored {
+    metrics::ErrorStats stats;
+    metrics::Interval interval;
+};
+
 struct RowScores {
     WorstPixel worst;
     metrics::CompareResult ao;
     metrics::Interval ao_interval; // 95%, block bootstrap (bootstrap.h)
-    std::optional<metrics::ErrorStats> ao_blurred, shaded, shaded_blurred, own;
+    std::optional<Scored> ao_blurred, shaded, shaded_blurred, own;
     std::optional<metrics::BiasVariance> split;
     int limit_samples = 0;
 };
 
-std::optional<metrics::ErrorStats> rmse_only(const ImageChannels& ref, const ImageChannels& test,
-                                             const std::string& channel,
-                                             const std::string& test_channel) {
+Scored rmse_only(const ImageChannels& ref, const ImageChannels& test, const std::string& channel,
+                 const std::string& test_channel) {
     metrics::CompareOptions o;
     o.channel = channel;
     o.test_channel = test_channel;
     o.ssim = o.flip = o.vdp = false;
-    return metrics::score(metrics::pair_from_images(ref, test, o, "reference", "render").pair, o)
-        .rmse;
+    const metrics::Pair pair = metrics::pair_from_images(ref, test, o, "reference", "render").pair;
+    const metrics::ErrorStats stats = *metrics::score(pair, o).rmse;
+    return {stats, metrics::rmse_interval(metrics::block_errors(pair, 16, stats.worst_error))};
 }
 
 // Bias and variance of the raw AO against the cosine reference, with the
@@ -194,8 +209,11 @@ std::string attribute(const ImageChannels& image, const std::string& key) {
     return it == image.attributes.end() ? std::string() : it->second;
 }
 
-std::string optional_number(const std::optional<metrics::ErrorStats>& e) {
-    return e ? csv_number(e->rmse) : "";
+void put_scored(std::map<std::string, std::string>& v, const std::string& column,
+                const std::optional<Scored>& e) {
+    v[column] = e ? csv_number(e->stats.rmse) : "";
+    v[column + "_ci_low"] = e ? csv_number(e->interval.low) : "";
+    v[column + "_ci_high"] = e ? csv_number(e->interval.high) : "";
 }
 
 // Render facts (from render.json) and the key columns.
@@ -225,9 +243,9 @@ void score_fields(std::map<std::string, std::string>& v, const RowScores& s) {
     v["rmse_ao"] = csv_number(e.rmse);
     v["rmse_ao_ci_low"] = csv_number(s.ao_interval.low);
     v["rmse_ao_ci_high"] = csv_number(s.ao_interval.high);
-    v["rmse_ao_blurred"] = optional_number(s.ao_blurred);
-    v["rmse_shaded"] = optional_number(s.shaded);
-    v["rmse_shaded_blurred"] = optional_number(s.shaded_blurred);
+    put_scored(v, "rmse_ao_blurred", s.ao_blurred);
+    put_scored(v, "rmse_shaded", s.shaded);
+    put_scored(v, "rmse_shaded_blurred", s.shaded_blurred);
     v["noise_floor"] = csv_number(e.noise_floor);
     v["rmse_ao_corrected"] = csv_number(e.corrected_rmse);
     v["mae_ao"] = csv_number(e.mae);
@@ -236,7 +254,7 @@ void score_fields(std::map<std::string, std::string>& v, const RowScores& s) {
     v["flip_ao"] = s.ao.flip ? csv_number(s.ao.flip->stats.mean) : "";
     v["vdp_mean"] = s.ao.vdp ? csv_number(s.ao.vdp->mean) : "";
     v["vdp_share_075"] = s.ao.vdp ? csv_number(s.ao.vdp->share_075) : "";
-    v["rmse_own"] = optional_number(s.own);
+    put_scored(v, "rmse_own", s.own);
     if (s.split) {
         v["limit_samples"] = std::to_string(s.limit_samples);
         v["bias_ao"] = csv_number(std::sqrt(s.split->bias2));
@@ -345,8 +363,10 @@ void SweepScorer::score_pending() {
     if (renders.header != renders_columns()) {
         throw InputError(csv.string() + ": its columns differ from this version's");
     }
-    for (const auto& row : renders.rows) {
-        score(row);
+    ProgressBar bar("score");
+    for (std::size_t i = 0; i < renders.rows.size(); ++i) {
+        score(renders.rows[i]);
+        bar.update(static_cast<double>(i + 1) / static_cast<double>(renders.rows.size()));
     }
 }
 

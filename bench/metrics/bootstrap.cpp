@@ -7,9 +7,9 @@
 
 namespace ssao::metrics {
 
-BlockErrors block_errors(const Pair& pair, int block) {
-    if (pair.reference.c.size() != 1) {
-        throw std::invalid_argument("block_errors takes a grey pair");
+BlockErrors block_errors(const Pair& pair, int block, double nonfinite_error) {
+    if (pair.encoding == Encoding::SrgbRgb) {
+        throw std::invalid_argument("block_errors takes linear values (grey AO or HDR RGB)");
     }
     const int bw = (pair.reference.width + block - 1) / block;
     const int bh = (pair.reference.height + block - 1) / block;
@@ -21,11 +21,19 @@ BlockErrors block_errors(const Pair& pair, int block) {
             if (!pair.is_covered(i)) {
                 continue;
             }
-            const double t = pair.test.c[0][i];
-            const double d = std::isfinite(t) ? t - pair.reference.c[0][i] : 1.0;
             const std::size_t b = static_cast<std::size_t>(y / block) * bw + x / block;
-            e.squared[b] += d * d;
-            e.pixels[b] += 1;
+            // As error_stats: a pixel with any non-finite channel scores the worst on all.
+            bool nonfinite = false;
+            for (const auto& plane : pair.test.c) {
+                nonfinite = nonfinite || !std::isfinite(plane[i]);
+            }
+            for (std::size_t k = 0; k < pair.reference.c.size(); ++k) {
+                const double d = nonfinite ? nonfinite_error
+                                           : static_cast<double>(pair.test.c[k][i]) -
+                                                 pair.reference.c[k][i];
+                e.squared[b] += d * d;
+                e.pixels[b] += 1;
+            }
         }
     }
     return e;

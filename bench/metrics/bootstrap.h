@@ -26,13 +26,15 @@ struct Interval {
     double high = 0;
 };
 
-// Per-block sums of squared error and pooled-pixel counts of a grey pair
-// (non-finite test pixels score 1, as in error_stats).
+// Per-block sums of squared error and pooled-value counts (pixels times
+// channels) of a grey AO or HDR RGB pair; a non-finite test value scores
+// `nonfinite_error`, as in error_stats (1 for AO; for HDR pass its
+// worst_error). sRGB pairs are refused (their RMSE is on decoded values).
 struct BlockErrors {
     std::vector<double> squared;
     std::vector<double> pixels;
 };
-BlockErrors block_errors(const Pair& pair, int block);
+BlockErrors block_errors(const Pair& pair, int block, double nonfinite_error = 1.0);
 
 Interval rmse_interval(const BlockErrors& e, const BootstrapOptions& o = {});
 

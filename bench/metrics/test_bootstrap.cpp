@@ -1,10 +1,12 @@
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "bootstrap.h"
+#include "rmse.h"
 
 namespace ssao::metrics {
 namespace {
@@ -66,6 +68,32 @@ BlockErrors concatenated(const std::vector<BlockErrors>& views) {
 
 double width(const Interval& i) {
     return i.high - i.low;
+}
+
+// Pooled over blocks, the squared errors give error_stats' RMSE: on an HDR
+// RGB pair with a NaN pixel (scored as the reference's largest value).
+TEST(Bootstrap, BlocksPoolToTheRmseOfHdrPairs) {
+    const int n = 40;
+    Planes ref{n, n, std::vector<std::vector<float>>(3, std::vector<float>(n * n))};
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<float> value(0.0f, 4.0f);
+    for (auto& plane : ref.c) {
+        for (float& v : plane) {
+            v = value(rng);
+        }
+    }
+    Planes test = ref;
+    for (auto& plane : test.c) {
+        for (float& v : plane) {
+            v += value(rng) - 2.0f;
+        }
+    }
+    test.c[1][123] = std::numeric_limits<float>::quiet_NaN();
+    const Pair pair = make_pair(Encoding::LinearHdr, ref, test, nullptr, nullptr, "ref", "test");
+    const ErrorStats stats = error_stats(pair);
+    ASSERT_EQ(stats.nonfinite_test, 1u);
+    const double pooled = pooled_rmse({block_errors(pair, 16, stats.worst_error)});
+    EXPECT_NEAR(pooled, stats.rmse, 1e-9 * stats.rmse);
 }
 
 TEST(Bootstrap, OneViewIsTheBlockBootstrap) {
