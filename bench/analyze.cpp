@@ -43,14 +43,11 @@ std::string group_key(const SweepRows& s, std::size_t r, const std::string& meth
 }
 
 std::filesystem::path row_dir(const SweepRows& s, std::size_t r) {
-    return s.dir / "rows" /
-           (s.at(r, "scene") + "-" + s.at(r, "view") + "-" + s.at(r, "method") + "-N" +
-            s.at(r, "samples") + "-s" + s.at(r, "seed") + "-r" + s.at(r, "radius_scale"));
+    return s.dir / s.at(r, "row_dir");
 }
 
 std::filesystem::path reference_path(const SweepRows& s, std::size_t r) {
-    return s.dir / "references" /
-           (s.at(r, "scene") + "-" + s.at(r, "view") + "-r" + s.at(r, "radius_scale") + ".exr");
+    return s.dir / s.at(r, "reference");
 }
 
 // Raw AO block errors against the reference, one per row.
@@ -225,7 +222,8 @@ void write_table2(const SweepRows& s, const std::filesystem::path& out) {
     CsvTable t{{"scene", "view", "fps_mittring128", "fps_mis16", "speedup", "rmse_vs_mittring128",
                 "rmse_vs_mittring128_raw", "rmse_vs_reference", "rmse_vs_reference_raw",
                 "mittring128_rmse_vs_reference", "vdp_share_075_vs_mittring128",
-                "vdp_share_075_vs_reference", "timing_mode", "gl_renderer"},
+                "vdp_share_075_vs_reference", "timing_mode", "gl_renderer", "mis16_row_dir",
+                "mittring128_row_dir", "reference", "fig9_vs_mittring128", "fig9_vs_reference"},
                {}};
     std::map<std::string, std::pair<std::size_t, std::size_t>> found; // scene|view: mis, mittring
     for (std::size_t r = 0; r < s.table.rows.size(); ++r) {
@@ -261,7 +259,9 @@ void write_table2(const SweepRows& s, const std::filesystem::path& out) {
              csv_number(fps_b > 0 ? fps_a / fps_b : 0), csv_number(vs_b.rmse.rmse),
              csv_number(vs_b_raw.rmse.rmse), csv_number(vs_ref.rmse.rmse), s.at(mis, "rmse_ao"),
              s.at(mittring, "rmse_ao_blurred"), csv_number(vs_b.vdp.share_075),
-             csv_number(vs_ref.vdp.share_075), s.at(mis, "timing_mode"), s.at(mis, "gl_renderer")});
+             csv_number(vs_ref.vdp.share_075), s.at(mis, "timing_mode"), s.at(mis, "gl_renderer"),
+             s.at(mis, "row_dir"), s.at(mittring, "row_dir"), s.at(mis, "reference"),
+             "analysis/fig9/" + name + "-vs-mittring128", "analysis/fig9/" + name + "-vs-reference"});
     }
     write_csv(out / "table2.csv", t);
 }

@@ -88,7 +88,9 @@ const std::vector<std::string> kColumns = {"scene",
                                            "code_version",
                                            "cpu",
                                            "isa",
-                                           "embree_version"};
+                                           "embree_version",
+                                           "row_dir",
+                                           "reference"};
 
 // Where the raw AO is furthest from the reference (covered pixels), the
 // share of pixels off by more than 0.1, and NaN/Inf pixels (the hard-case
@@ -325,12 +327,17 @@ void SweepScorer::score(const std::vector<std::string>& renders_row) {
     const ImageChannels image = read_exr(row_dir / "render.exr");
     const ImageChannels& ref =
         cache_->get(out_, field("reference"), cache_->reference_file, cache_->reference);
-    RowScores s =
-        score_images(ref, image, metrics_, info.at("reference_channel"), row_dir / "maps");
+    RowScores s = score_images(ref, image, metrics_, info.value("reference_channel", "AO"),
+                               row_dir / "maps");
     if (!field("limit").empty()) {
         const ImageChannels& limit =
             cache_->get(out_, field("limit"), cache_->limit_file, cache_->limit);
-        s.limit_samples = std::stoi(attribute(limit, "ssaobench.limit_samples"));
+        const std::string limit_samples = attribute(limit, "ssaobench.limit_samples");
+        if (limit_samples.empty()) {
+            throw InputError((out_ / field("limit")).string() +
+                             ": not a limit render (no ssaobench.limit_samples attribute)");
+        }
+        s.limit_samples = std::stoi(limit_samples);
         s.split =
             split_against_limit(ref, image, std::stoi(field("samples")), limit, s.limit_samples);
     }
@@ -338,11 +345,17 @@ void SweepScorer::score(const std::vector<std::string>& renders_row) {
     for (const std::string& c : sweep_key_columns()) {
         v[c] = field(c);
     }
-    render_fields(v, info);
+    try {
+        render_fields(v, info);
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError((row_dir / "render.json").string() + ": " + e.what());
+    }
     score_fields(v, s);
     const std::string rays = attribute(ref, "reference.rays");
     v["ref_rays"] = rays.substr(0, rays.find(' '));
     v["embree_version"] = attribute(ref, "embree.version");
+    v["row_dir"] = field("row_dir");
+    v["reference"] = field("reference");
     std::vector<std::string> row;
     for (const std::string& c : kColumns) {
         row.push_back(v[c]);

@@ -28,7 +28,12 @@ FIG7 = ["mittring", "alchemy", "hbao", "mis"]
 
 
 def row_dir(r):
-    return f"rows/{r['scene']}-{r['view']}-{r['method']}-N{r['samples']}-s{r['seed']}-r{r['radius_scale']}"
+    return r["row_dir"]
+
+
+def png_of(exr):
+    """The picture written beside a reference EXR."""
+    return exr[:-len(".exr")] + ".png"
 
 
 def nearest(counts, wanted):
@@ -140,7 +145,7 @@ def scene_sections(rep, rows, plots, wanted, paper):
         n = nearest(sorted({int(r["samples"]) for r in mine}), wanted)
         at_n = {r["method"]: r for r in mine if int(r["samples"]) == n}
         rep.heading(f"{scene}, view {view}")
-        ref_png = f"references/{scene}-{view}-r1.png"
+        ref_png = png_of(mine[0]["reference"])
         for title, methods in ((f"Fig. 5 columns at {n} samples (blurred AO)", FIG5),
                                (f"Fig. 7 columns at {n} samples (blurred AO)", FIG7)):
             rep.heading(title, 3)
@@ -233,15 +238,14 @@ def table2(rep, root, paper, scene_names):
              "scores mis@16 against mittring@128; against the path-traced reference the two can rank differently.")
     rep.heading("Fig. 9: VDP-style maps of mis at 16 samples", 2)
     for r in t2:
-        name = f"{r['scene']}-{r['view']}"
         rep.heading(f"{r['scene']}, view {r['view']}", 3)
-        rep.image_row([("reference", f"references/{name}-r1.png"),
-                       ("mittring@128", f"rows/{name}-mittring-N128-s0-r1/ao_blurred.png"),
-                       ("mis@16", f"rows/{name}-mis-N16-s0-r1/ao_blurred.png"),
+        rep.image_row([("reference", png_of(r["reference"])),
+                       ("mittring@128", r["mittring128_row_dir"] + "/ao_blurred.png"),
+                       ("mis@16", r["mis16_row_dir"] + "/ao_blurred.png"),
                        (f"vs mittring@128 (P>=0.75: {float(r['vdp_share_075_vs_mittring128']):.3f})",
-                        f"analysis/fig9/{name}-vs-mittring128/vdp_style.png"),
+                        r["fig9_vs_mittring128"] + "/vdp_style.png"),
                        (f"vs reference (P>=0.75: {float(r['vdp_share_075_vs_reference']):.3f})",
-                        f"analysis/fig9/{name}-vs-reference/vdp_style.png")])
+                        r["fig9_vs_reference"] + "/vdp_style.png")])
 
 
 def significance(rep, root, wanted):
