@@ -232,9 +232,11 @@ void write_table2(const SweepRows& s, const std::filesystem::path& out) {
         }
         const std::string k = s.at(r, "scene") + "|" + s.at(r, "view");
         auto& [mis, mittring] = found.try_emplace(k, SIZE_MAX, SIZE_MAX).first->second;
-        if (s.at(r, "method") == "mis" && s.at(r, "samples") == "16") {
+        // The first parameter set seen, as rows_of_method takes.
+        if (s.at(r, "method") == "mis" && s.at(r, "samples") == "16" && mis == SIZE_MAX) {
             mis = r;
-        } else if (s.at(r, "method") == "mittring" && s.at(r, "samples") == "128") {
+        } else if (s.at(r, "method") == "mittring" && s.at(r, "samples") == "128" &&
+                   mittring == SIZE_MAX) {
             mittring = r;
         }
     }
@@ -254,14 +256,15 @@ void write_table2(const SweepRows& s, const std::filesystem::path& out) {
             score_against(ref, "AO", a, "AO_blurred", out / "fig9" / (name + "-vs-reference"));
         const double fps_a = std::stod(s.at(mis, "fps"));
         const double fps_b = std::stod(s.at(mittring, "fps"));
-        t.rows.push_back(
-            {s.at(mis, "scene"), s.at(mis, "view"), csv_number(fps_b), csv_number(fps_a),
-             csv_number(fps_b > 0 ? fps_a / fps_b : 0), csv_number(vs_b.rmse.rmse),
-             csv_number(vs_b_raw.rmse.rmse), csv_number(vs_ref.rmse.rmse), s.at(mis, "rmse_ao"),
-             s.at(mittring, "rmse_ao_blurred"), csv_number(vs_b.vdp.share_075),
-             csv_number(vs_ref.vdp.share_075), s.at(mis, "timing_mode"), s.at(mis, "gl_renderer"),
-             s.at(mis, "row_dir"), s.at(mittring, "row_dir"), s.at(mis, "reference"),
-             "analysis/fig9/" + name + "-vs-mittring128", "analysis/fig9/" + name + "-vs-reference"});
+        t.rows.push_back({s.at(mis, "scene"), s.at(mis, "view"), csv_number(fps_b),
+                          csv_number(fps_a), csv_number(fps_b > 0 ? fps_a / fps_b : 0),
+                          csv_number(vs_b.rmse.rmse), csv_number(vs_b_raw.rmse.rmse),
+                          csv_number(vs_ref.rmse.rmse), s.at(mis, "rmse_ao"),
+                          s.at(mittring, "rmse_ao_blurred"), csv_number(vs_b.vdp.share_075),
+                          csv_number(vs_ref.vdp.share_075), s.at(mis, "timing_mode"),
+                          s.at(mis, "gl_renderer"), s.at(mis, "row_dir"), s.at(mittring, "row_dir"),
+                          s.at(mis, "reference"), "analysis/fig9/" + name + "-vs-mittring128",
+                          "analysis/fig9/" + name + "-vs-reference"});
     }
     write_csv(out / "table2.csv", t);
 }

@@ -35,10 +35,7 @@ int run_check(const CheckOptions& o) {
     const std::filesystem::path current_csv = std::filesystem::path(o.dir) / "sweep.csv";
     const CsvTable current = read_csv(current_csv);
     if (o.update) {
-        write_atomically(o.baseline, [&](const std::filesystem::path& tmp) {
-            std::filesystem::copy_file(current_csv, tmp,
-                                       std::filesystem::copy_options::overwrite_existing);
-        });
+        write_csv(o.baseline, current); // without a line cut off mid-write
         std::cout << "check: baseline " << o.baseline << " rewritten from " << current_csv.string()
                   << " (" << current.rows.size() << " rows)\n";
         return 0;

@@ -76,9 +76,7 @@ void write_render_outputs(const std::filesystem::path& dir, const RenderOutput& 
             write_png_rgb_reinhard(dir / (std::string(shaded) + ".png"), image, shaded);
         }
     }
-    write_atomically(dir / "render.json", [&](const std::filesystem::path& tmp) {
-        std::ofstream(tmp) << info.dump(2) << "\n";
-    });
+    write_text_atomically(dir / "render.json", info.dump(2) + "\n");
 }
 
 } // namespace ssao

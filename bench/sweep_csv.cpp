@@ -127,9 +127,7 @@ CsvTable open_csv(const std::filesystem::path& path, const std::vector<std::stri
         std::string text = read_text(path);
         if (!text.empty() && text.back() != '\n') {
             text.resize(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
-            write_atomically(path, [&](const std::filesystem::path& tmp) {
-                std::ofstream(tmp, std::ios::binary) << text;
-            });
+            write_text_atomically(path, text);
         }
         if (!text.empty()) {
             CsvTable t = read_csv(path);
@@ -154,13 +152,11 @@ void append_csv_row(const std::filesystem::path& path, const std::vector<std::st
 }
 
 void write_csv(const std::filesystem::path& path, const CsvTable& table) {
-    write_atomically(path, [&](const std::filesystem::path& tmp) {
-        std::ofstream out(tmp, std::ios::binary);
-        out << csv_line(table.header);
-        for (const auto& row : table.rows) {
-            out << csv_line(row);
-        }
-    });
+    std::string text = csv_line(table.header);
+    for (const auto& row : table.rows) {
+        text += csv_line(row);
+    }
+    write_text_atomically(path, text);
 }
 
 } // namespace ssao

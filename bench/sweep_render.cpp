@@ -120,13 +120,12 @@ void record_reference(const std::filesystem::path& out, const SceneCard& card, c
         return it == ref.attributes.end() ? std::string() : it->second;
     };
     const std::string rays = attr("reference.rays");
-    const std::filesystem::path csv = out / "references.csv";
-    open_csv(csv, kReferenceColumns);
-    append_csv_row(csv, {scene.name, card.paper_scene, view.name, csv_number(radius_scale),
-                         std::to_string(scene.triangles.size()), std::to_string(ref.width),
-                         std::to_string(ref.height), rays.substr(0, rays.find(' ')),
-                         attr("reference.seconds"), attr("reference.rays_per_second"),
-                         attr("embree.version"), attr("cpu.model"), file});
+    append_csv_row(out / "references.csv",
+                   {scene.name, card.paper_scene, view.name, csv_number(radius_scale),
+                    std::to_string(scene.triangles.size()), std::to_string(ref.width),
+                    std::to_string(ref.height), rays.substr(0, rays.find(' ')),
+                    attr("reference.seconds"), attr("reference.rays_per_second"),
+                    attr("embree.version"), attr("cpu.model"), file});
 }
 
 // The reference of a view inside DIR (references/<scene>-<view>-r<k>.exr and
@@ -164,9 +163,17 @@ class DirReferences {
             image_ = provider_.get(settings, view);
             std::filesystem::create_directories(path.parent_path());
             write_exr(image_, path);
-            write_png_grey(out_ / "references" / (name + ".png"), image_.channel("AO"),
-                           image_.width, image_.height, &image_.channel("mask"));
+        }
+        // The picture and the Table 1 line follow the EXR, also after an
+        // interruption between them.
+        const std::filesystem::path png = out_ / "references" / (name + ".png");
+        if (!std::filesystem::exists(png)) {
+            write_png_grey(png, image_.channel("AO"), image_.width, image_.height,
+                           &image_.channel("mask"));
+        }
+        if (!recorded().count(file_)) {
             record_reference(out_, card, scene, view, radius_scale, image_, file_);
+            recorded_.insert(file_);
         }
         loaded_file_ = file_;
         return image_;
@@ -174,8 +181,22 @@ class DirReferences {
     const std::string& file() const { return file_; }
 
   private:
+    // The references listed in references.csv.
+    const std::set<std::string>& recorded() {
+        if (!recorded_read_) {
+            const CsvTable t = open_csv(out_ / "references.csv", kReferenceColumns);
+            for (const auto& row : t.rows) {
+                recorded_.insert(t.at(row, "file"));
+            }
+            recorded_read_ = true;
+        }
+        return recorded_;
+    }
+
     std::filesystem::path out_;
     ReferenceProvider& provider_;
+    std::set<std::string> recorded_;
+    bool recorded_read_ = false;
     ImageChannels image_;
     std::string file_;
     std::string loaded_file_;
@@ -351,8 +372,8 @@ bool render_row(SweepContext& c, const ViewJob& job, Renderer& renderer, const G
                                   : std::string();
     const RenderOutput r = renderer.render(job.view, s, &reference.channel("AO"));
     const std::string row_dir = "rows/" + job.scene.name + "-" + job.view.name + "-" + m.name +
-                                "-N" + std::to_string(samples) + "-s" + std::to_string(seed) +
-                                "-r" + csv_number(job.radius_scale);
+                                params_tag(given) + "-N" + std::to_string(samples) + "-s" +
+                                std::to_string(seed) + "-r" + csv_number(job.radius_scale);
     write_render_outputs(c.out / row_dir, r,
                          describe_render(s, r, context, m, job.scene, job.view, references.file()));
     std::vector<std::string> row = key_fields;

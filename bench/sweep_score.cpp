@@ -327,8 +327,8 @@ void SweepScorer::score(const std::vector<std::string>& renders_row) {
     const ImageChannels image = read_exr(row_dir / "render.exr");
     const ImageChannels& ref =
         cache_->get(out_, field("reference"), cache_->reference_file, cache_->reference);
-    RowScores s = score_images(ref, image, metrics_, info.value("reference_channel", "AO"),
-                               row_dir / "maps");
+    RowScores s =
+        score_images(ref, image, metrics_, info.value("reference_channel", "AO"), row_dir / "maps");
     if (!field("limit").empty()) {
         const ImageChannels& limit =
             cache_->get(out_, field("limit"), cache_->limit_file, cache_->limit);
@@ -337,7 +337,12 @@ void SweepScorer::score(const std::vector<std::string>& renders_row) {
             throw InputError((out_ / field("limit")).string() +
                              ": not a limit render (no ssaobench.limit_samples attribute)");
         }
-        s.limit_samples = std::stoi(limit_samples);
+        try {
+            s.limit_samples = std::stoi(limit_samples);
+        } catch (const std::exception&) {
+            throw InputError((out_ / field("limit")).string() + ": ssaobench.limit_samples '" +
+                             limit_samples + "' is not a sample count");
+        }
         s.split =
             split_against_limit(ref, image, std::stoi(field("samples")), limit, s.limit_samples);
     }
@@ -372,10 +377,7 @@ void SweepScorer::score(const std::vector<std::string>& renders_row) {
 
 void SweepScorer::score_pending() {
     const std::filesystem::path csv = out_ / "renders.csv";
-    const CsvTable renders = read_csv(csv);
-    if (renders.header != renders_columns()) {
-        throw InputError(csv.string() + ": its columns differ from this version's");
-    }
+    const CsvTable renders = open_csv(csv, renders_columns()); // repairs a cut-off line
     ProgressBar bar("score");
     for (std::size_t i = 0; i < renders.rows.size(); ++i) {
         score(renders.rows[i]);

@@ -1,6 +1,8 @@
 #include "atomic_file.h"
 
 #include <atomic>
+#include <fstream>
+#include <stdexcept>
 #include <string>
 #include <system_error>
 
@@ -21,6 +23,17 @@ void write_atomically(const std::filesystem::path& path,
         std::filesystem::remove(tmp, ignored);
         throw;
     }
+}
+
+void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
+    write_atomically(path, [&](const std::filesystem::path& tmp) {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        out.close();
+        if (!out) {
+            throw std::runtime_error(path.string() + ": cannot write (disk full?)");
+        }
+    });
 }
 
 } // namespace ssao

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <string>
 
 namespace ssao {
 
@@ -11,5 +12,9 @@ namespace ssao {
 // write throws, the temporary is removed and the exception propagates.
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path&)>& write);
+
+// Writes `text` atomically; a short write (a full disk) throws and leaves
+// the old file in place.
+void write_text_atomically(const std::filesystem::path& path, const std::string& text);
 
 } // namespace ssao

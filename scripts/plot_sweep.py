@@ -10,6 +10,7 @@ Run with Debian's matplotlib: MPLBACKEND=Agg /usr/bin/python3 scripts/plot_sweep
 Writes DIR/plots/*.png through temporary names."""
 import argparse
 import csv
+import io
 import os
 import sys
 
@@ -20,11 +21,16 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def rows_of(csv_path):
+    """The rows of a driver CSV; a last line cut off mid-write (a sweep
+    interrupted or still running) is left out, as the driver does."""
     try:
         with open(csv_path, newline="") as f:
-            return list(csv.DictReader(f))
+            text = f.read()
     except OSError as e:
         sys.exit(f"plot_sweep: cannot read {csv_path}: {e.strerror}")
+    if text and not text.endswith("\n"):
+        text = text[:text.rfind("\n") + 1]
+    return list(csv.DictReader(io.StringIO(text, newline="")))
 
 
 def save(fig, path):
@@ -147,7 +153,8 @@ def main():
     out_dir = os.path.join(args.dir, "plots")
     os.makedirs(out_dir, exist_ok=True)
     for scene, view in sorted({(r["scene"], r["view"]) for r in rows}):
-        mine = [r for r in rows if r["scene"] == scene and r["view"] == view and r["seed"] == "0"]
+        mine = [r for r in rows if r["scene"] == scene and r["view"] == view and r["seed"] == "0"
+                and r["radius_scale"] == "1"]
         speed_error(mine, scene, view, out_dir)
         counts = sorted({int(r["samples"]) for r in mine})
         n = args.samples if args.samples in counts else counts[0]

@@ -14,7 +14,6 @@ several views; the spread over seeds and the sensitivity to the AO radius
 
 Run with Debian's Python: MPLBACKEND=Agg /usr/bin/python3 scripts/report.py DIR"""
 import argparse
-import csv
 import html
 import json
 import os
@@ -89,10 +88,7 @@ class Report:
 
 
 def read_csv(path):
-    if not os.path.exists(path):
-        return []
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+    return plot_sweep.rows_of(path) if os.path.exists(path) else []
 
 
 def f4(text):

@@ -92,12 +92,31 @@ TEST(Sweep, InterruptedAndResumedGivesTheSameCsv) {
     EXPECT_EQ(lines(dir / "b" / "sweep.csv").size(), 4u); // header and 3 rows
     // A row cut off mid-write (no newline) is dropped and done again.
     std::ofstream(dir / "b" / "sweep.csv", std::ios::app) << "corner,0,hb";
+    // Interrupted after a reference's EXR: its picture and Table 1 line follow.
+    std::filesystem::remove(dir / "b" / "references" / "plane-0-r1.png");
+    std::filesystem::remove(dir / "b" / "references.csv");
     const Result rest = ssaobench(small + " --out " + (dir / "b").string());
     ASSERT_EQ(rest.exit_code, 0) << rest.output;
     EXPECT_NE(rest.output.find("5 new rows"), std::string::npos) << rest.output;
     EXPECT_EQ(without_timings(dir / "a" / "sweep.csv"), without_timings(dir / "b" / "sweep.csv"));
     EXPECT_TRUE(
         std::filesystem::exists(dir / "b" / "rows" / "corner-0-hbao-N16-s0-r1" / "render.exr"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "b" / "references" / "plane-0-r1.png"));
+    EXPECT_EQ(lines(dir / "b" / "references.csv").size(), 3u); // header, plane, corner
+}
+
+// Rows with other parameters go to folders of their own.
+TEST(Sweep, ParametersNameTheRowFolder) {
+    TempDir dir;
+    const std::string small = "sweep --scenes corner --methods alchemy --samples 8 --width 16 "
+                              "--height 16 --ref-rays 16 --frames 1 --limit-samples 0 --cache " +
+                              (dir / "cache").string() + " --out " + (dir / "p").string();
+    ASSERT_EQ(ssaobench(small).exit_code, 0);
+    ASSERT_EQ(ssaobench(small + " --param alchemy.sigma=0.5").exit_code, 0);
+    EXPECT_EQ(lines(dir / "p" / "sweep.csv").size(), 3u);
+    EXPECT_TRUE(std::filesystem::exists(dir / "p" / "rows" / "corner-0-alchemy-N8-s0-r1"));
+    EXPECT_TRUE(
+        std::filesystem::exists(dir / "p" / "rows" / "corner-0-alchemy-sigma_0.5-N8-s0-r1"));
 }
 
 // The GPU workflow: references first, render and time only (what the

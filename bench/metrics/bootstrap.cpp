@@ -28,9 +28,9 @@ BlockErrors block_errors(const Pair& pair, int block, double nonfinite_error) {
                 nonfinite = nonfinite || !std::isfinite(plane[i]);
             }
             for (std::size_t k = 0; k < pair.reference.c.size(); ++k) {
-                const double d = nonfinite ? nonfinite_error
-                                           : static_cast<double>(pair.test.c[k][i]) -
-                                                 pair.reference.c[k][i];
+                const double d =
+                    nonfinite ? nonfinite_error
+                              : static_cast<double>(pair.test.c[k][i]) - pair.reference.c[k][i];
                 e.squared[b] += d * d;
                 e.pixels[b] += 1;
             }

@@ -46,7 +46,11 @@ Interval paired_difference_interval(const BlockErrors& a, const BlockErrors& b,
 // Several views of one scene: a two-stage bootstrap draws views with
 // replacement, then blocks within each drawn view, and pools the drawn
 // blocks into one RMSE, so that the interval covers the spread between views
-// as well as within them. With one view these equal the functions above.
+// as well as within them. It is conservative: the within-view spread enters
+// through both stages, so for alike views the interval is up to sqrt(2)
+// wider than the blocks alone make it (Davison and Hinkley 1997, sec. 3.8);
+// we keep it because a sweep has few views (often 2), too few to resample
+// views alone. With one view these equal the functions above.
 Interval rmse_interval(const std::vector<BlockErrors>& views, const BootstrapOptions& o = {});
 Interval paired_difference_interval(const std::vector<BlockErrors>& a,
                                     const std::vector<BlockErrors>& b,

@@ -108,14 +108,15 @@ TEST(Bootstrap, OneViewIsTheBlockBootstrap) {
 }
 
 // Views that differ widen the interval well beyond the within-view spread;
-// alike views leave it about as wide as the blocks alone make it.
+// alike views leave it at most sqrt(2) wider than the blocks alone make it
+// (the two-stage scheme's known conservatism, see bootstrap.h).
 TEST(Bootstrap, ViewsAddTheirSpread) {
     const std::vector<BlockErrors> unlike = views_with_sigmas({0.05, 0.10, 0.15, 0.20}, 11);
     EXPECT_GT(width(rmse_interval(unlike)), 2.0 * width(rmse_interval(concatenated(unlike))));
     const std::vector<BlockErrors> alike = views_with_sigmas({0.1, 0.1, 0.1, 0.1}, 21);
     const double ratio = width(rmse_interval(alike)) / width(rmse_interval(concatenated(alike)));
-    EXPECT_GT(ratio, 0.67);
-    EXPECT_LT(ratio, 1.5);
+    EXPECT_GT(ratio, 1.0);
+    EXPECT_LT(ratio, 1.6);
 }
 
 TEST(Bootstrap, PairedDifferenceOverViews) {

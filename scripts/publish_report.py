@@ -1,0 +1,51 @@
+#!/usr/bin/env python3
+"""Copies a report out of its sweep folder into a small folder that can be
+committed (results/...): report.md, report.html, the CSVs (sweep.csv,
+references.csv, analysis/*.csv) and exactly the images the report links, at
+the same relative paths, so that the copy opens in a browser like the
+original. Render EXRs, limits and unlinked pictures stay behind.
+
+Run: /usr/bin/python3 scripts/publish_report.py DIR DEST"""
+import argparse
+import os
+import re
+import shutil
+import sys
+
+
+def linked_images(md_text):
+    return sorted(set(re.findall(r"!\[[^\]]*\]\(([^)]+)\)", md_text)))
+
+
+def copy(src_root, dest_root, rel):
+    src = os.path.join(src_root, rel)
+    dest = os.path.join(dest_root, rel)
+    os.makedirs(os.path.dirname(dest), exist_ok=True)
+    shutil.copyfile(src, dest + ".tmp")
+    os.replace(dest + ".tmp", dest)
+    return os.path.getsize(dest)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("dir", help="sweep folder holding report.md (ssaobench reproduce --out DIR)")
+    parser.add_argument("dest", help="folder to write (created; files in it are replaced)")
+    args = parser.parse_args()
+    md_path = os.path.join(args.dir, "report.md")
+    if not os.path.exists(md_path):
+        sys.exit(f"publish_report: {md_path} is missing; run ssaobench reproduce (or scripts/report.py) first")
+    with open(md_path) as f:
+        images = linked_images(f.read())
+    files = ["report.md", "report.html", "sweep.csv", "references.csv"]
+    analysis = os.path.join(args.dir, "analysis")
+    if os.path.isdir(analysis):
+        files += [os.path.join("analysis", n) for n in sorted(os.listdir(analysis)) if n.endswith(".csv")]
+    missing = [p for p in files + images if not os.path.exists(os.path.join(args.dir, p))]
+    if missing:
+        sys.exit(f"publish_report: linked or listed files are missing under {args.dir}: {', '.join(missing[:5])}")
+    total = sum(copy(args.dir, args.dest, p) for p in files + images)
+    print(f"publish_report: {len(files)} files and {len(images)} images, {total / 1e6:.1f} MB, into {args.dest}")
+
+
+if __name__ == "__main__":
+    main()
