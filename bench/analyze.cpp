@@ -276,6 +276,11 @@ void analyze_sweep(const std::filesystem::path& dir) {
     const std::filesystem::path out = dir / "analysis";
     std::filesystem::create_directories(out);
     BlockCache cache(s);
+    // In the sweep's order first: its rows come grouped by view, so each
+    // reference is read once.
+    for (std::size_t r = 0; r < s.table.rows.size(); ++r) {
+        cache.get(r);
+    }
     write_scene_rmse(s, cache, out);
     write_significance(s, cache, out);
     write_table2(s, out);
