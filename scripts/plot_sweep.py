@@ -18,6 +18,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker as ticker  # noqa: E402
 
 
 def rows_of(csv_path):
@@ -63,7 +64,7 @@ def speed_error(rows, scene, view, out_dir):
         lo = [max(0.0, v - float(r["rmse_ao_ci_low"])) for v, r in zip(e, mine)]
         hi = [max(0.0, float(r["rmse_ao_ci_high"]) - v) for v, r in zip(e, mine)]
         ax.errorbar(t, e, yerr=[lo, hi], marker=markers[k % len(markers)], ms=4, capsize=2,
-                    color=colours[(2 * k) % len(colours)], label=method)
+                    color=colours[(2 * k) % len(colours) + (2 * k) // len(colours)], label=method)
         points += [(a, b, f"{method} N={r['samples']}") for a, b, r in zip(t, e, mine)]
     front = pareto(points)
     ax.plot([p[0] for p in front], [p[1] for p in front], "k--", lw=1.5, zorder=5,
@@ -72,6 +73,10 @@ def speed_error(rows, scene, view, out_dir):
                edgecolors="k", zorder=6)
     first = rows[0]
     ax.set_xscale("log")
+    # Plain numbers at 1, 2, 5 per decade: a pass time should be readable off the axis.
+    ax.xaxis.set_major_locator(ticker.LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    ax.xaxis.set_major_formatter(ticker.FormatStrFormatter("%g"))
+    ax.xaxis.set_minor_formatter(ticker.NullFormatter())
     ax.set_xlabel(f"SSAO pass time, ms (median; {first['timing_mode'].split(' (')[0]})")
     ax.set_ylabel("RMSE of raw AO vs cosine-weighted reference")
     ax.set_title(f"{scene} view {view}, {first['width']}x{first['height']}\n{first['gl_renderer']}",
