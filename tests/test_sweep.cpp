@@ -155,35 +155,53 @@ TEST(Sweep, RenderThenScoreGivesTheSameCsv) {
 }
 
 // The bias/variance split: a hemisphere estimator's variance falls as 1/N,
-// so its noise at 8 samples is sqrt(8) times that at 64. Tolerance: +-20%,
-// about 4 standard errors of the ratio here (3,000 covered pixels in
-// correlated 4 x 4 tiles: ~190 independent groups, SE of a variance ratio
-// ~ sqrt(2 x 2 / 190) = 15%, of its square root ~5%).
+// so its noise at 8 samples is sqrt(8) times that at 64. One image's
+// estimate is noisy (every pixel shares the seed's kernel, so the errors are
+// correlated across the frame), so the ratio is taken over 8 seeds and
+// checked within 4 of its standard errors, estimated from the seeds; the
+// standard error must be small enough that the check can tell 1/N from no
+// fall (ratio 1) or a 1/N^2 fall (ratio 8).
 TEST(Sweep, NoiseFallsAsOneOverRootNAndBiasStays) {
     TempDir dir;
     const Result r =
         ssaobench("sweep --scenes sphere-on-plane --methods hemi-uniform --samples 8,64 --width 64 "
-                  "--height 64 --ref-rays 64 --frames 1 --metrics rmse --cache " +
+                  "--height 64 --ref-rays 64 --frames 1 --metrics rmse --seeds 8 --cache " +
                   (dir / "cache").string() + " --out " + (dir / "bv").string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::vector<std::string> rows = lines(dir / "bv" / "sweep.csv");
-    ASSERT_EQ(rows.size(), 3u);
+    ASSERT_EQ(rows.size(), 17u);
     const std::vector<std::string> header = csv_fields(rows[0]);
     const auto value = [&](std::size_t row, const char* name) {
         const auto c = static_cast<std::size_t>(std::find(header.begin(), header.end(), name) -
                                                 header.begin());
         return std::stod(csv_fields(rows[row]).at(c));
     };
-    const double ratio = value(1, "stddev_ao") / value(2, "stddev_ao");
-    EXPECT_NEAR(ratio, std::sqrt(8.0), 0.2 * std::sqrt(8.0));
-    // bias^2 + sd^2 is the noise-corrected MSE, at both counts.
-    for (std::size_t row : {1u, 2u}) {
+    // Rows come per count, then per seed: 1..8 at N = 8, 9..16 at N = 64.
+    std::vector<double> ratios;
+    double bias8 = 0, bias64 = 0;
+    for (std::size_t seed = 0; seed < 8; ++seed) {
+        ratios.push_back(value(1 + seed, "stddev_ao") / value(9 + seed, "stddev_ao"));
+        bias8 += value(1 + seed, "bias_ao") / 8;
+        bias64 += value(9 + seed, "bias_ao") / 8;
+    }
+    double mean = 0, var = 0;
+    for (double x : ratios) {
+        mean += x / 8;
+    }
+    for (double x : ratios) {
+        var += (x - mean) * (x - mean) / 7;
+    }
+    const double se = std::sqrt(var / 8);
+    EXPECT_LT(se, 0.45); // 4 SE < 1.8: the band cannot reach 1 or 8
+    EXPECT_NEAR(mean, std::sqrt(8.0), 4 * se);
+    // bias^2 + sd^2 is the noise-corrected MSE.
+    for (std::size_t row = 1; row < rows.size(); ++row) {
         const double b = value(row, "bias_ao");
         const double sd = value(row, "stddev_ao");
         EXPECT_NEAR(b * b + sd * sd, std::pow(value(row, "rmse_ao_corrected"), 2), 1e-6);
     }
-    // Bias is what more samples do not remove: it changes far less than the noise.
-    EXPECT_NEAR(value(1, "bias_ao"), value(2, "bias_ao"), 0.25 * value(2, "bias_ao"));
+    // Bias is what more samples do not remove: over the seeds it stays put.
+    EXPECT_NEAR(bias8, bias64, 0.1 * bias64);
 }
 
 TEST(Sweep, CheckCatchesARegressionAndPassesAnIdenticalRun) {
