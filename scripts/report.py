@@ -170,7 +170,8 @@ def scene_sections(rep, rows, plots, wanted, paper):
     rep.table(["scene", "view", "method", "N", "RMSE", "95% interval", "RMSE blurred", "bias", "noise (sd)",
                "reference noise floor", "SSAO ms", "FPS"], summary)
     rep.text("bias and noise split the noise-corrected RMSE (bias^2 + sd^2 = RMSE^2 - floor^2) against each "
-             "variant's own limit at many samples (bias_variance.h): bias is what more samples cannot remove.")
+             "variant's own limit at many samples (bias_variance.h): bias is what more samples cannot remove. "
+             "From one image the noise figure scatters by about a third between seeds.")
 
 
 def seed_spread(rep, rows, wanted):
