@@ -124,8 +124,8 @@ def table1(rep, root, paper):
         p = t1.get(r["paper_scene"], {})
         rows.append([r["scene"], r["view"], r["triangles"], f"{r['width']}x{r['height']}", r["rays"],
                      f"{float(r['seconds'] or 0):.2f}", f"{float(r['rays_per_second'] or 0) / 1e6:.1f}",
-                     (r["paper_scene"] + (" (inferred)" if r["paper_scene"] in paper["inferred"] else ""))
-                     if p else "", str(p.get("triangles", "")), str(p.get("seconds", ""))])
+                     paper_name(paper, {r["scene"]: r["paper_scene"]}, r["scene"]) if p else "",
+                     str(p.get("triangles", "")), str(p.get("seconds", ""))])
     rep.table(["scene", "view", "triangles", "size", "rays per pixel (each definition)", "seconds", "M rays/s",
                "paper's scene", "paper: triangles", "paper: seconds (256 spp)"], rows)
     rep.text("Each reference traces its rays twice (cosine-weighted and uniform AO); the time is that of the run "
