@@ -71,6 +71,14 @@ float kernel_random(int sample_index, int dimension) {
     return hash_unit(2u, uint(sample_index), uint(dimension));
 }
 
+// k's bits reversed within log2(count) bits: a low-discrepancy order of
+// 0..count-1. Only for a power-of-two count (is_power_of_two).
+bool is_power_of_two(int count) { return (count & (count - 1)) == 0; }
+int bit_reversed(int k, int count) {
+    int bits = findMSB(count);
+    return bits == 0 ? 0 : int(bitfieldReverse(uint(k)) >> uint(32 - bits));
+}
+
 // An orthonormal basis (t, b) around n (Duff et al. 2017), turned by alpha.
 void tangent_frame(vec3 n, float alpha, out vec3 t, out vec3 b) {
     float s = n.z >= 0.0 ? 1.0 : -1.0;

@@ -11,9 +11,8 @@
 // values were not retrieved; ssao-variants.md asks to calibrate it once).
 // Estimates a cosine-like ambient obscurance with an implicit falloff.
 int disk_permuted(int k, int count) {
-    if ((count & (count - 1)) == 0) {
-        int bits = findMSB(count);
-        return bits == 0 ? 0 : int(bitfieldReverse(uint(k)) >> uint(32 - bits));
+    if (is_power_of_two(count)) {
+        return bit_reversed(k, count);
     }
     return k; // with a non-power-of-two count the radii are simply in order
 }

@@ -26,9 +26,8 @@ int coprime_step(int count) {
 }
 
 int permuted(int k, int count) {
-    if ((count & (count - 1)) == 0) {
-        int bits = findMSB(count);
-        return bits == 0 ? 0 : int(bitfieldReverse(uint(k)) >> uint(32 - bits));
+    if (is_power_of_two(count)) {
+        return bit_reversed(k, count);
     }
     return (k * coprime_step(count)) % count;
 }
