@@ -3,7 +3,6 @@
 // VDP-style detection map; prints a table, writes the maps and a JSON.
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -66,13 +65,7 @@ void run_compare(const CompareCommandOptions& c) {
         if (!path.parent_path().empty()) {
             std::filesystem::create_directories(path.parent_path());
         }
-        write_atomically(path, [&](const std::filesystem::path& tmp) {
-            std::ofstream out(tmp);
-            out << j.dump(2) << "\n";
-            if (!out) {
-                throw std::runtime_error(c.json + ": cannot write");
-            }
-        });
+        write_text_atomically(path, j.dump(2) + "\n");
         std::cout << "wrote " << c.json << "\n";
     }
 }

@@ -52,18 +52,18 @@ class TracedReferences : public ReferenceProvider {
 } // namespace
 
 void run_sweep(SweepOptions o) {
-    validate_sweep(o);
+    const SweepPlan plan = plan_sweep(o); // before anything is written
     CachedReferences cached(o.cache_dir);
 #ifdef SSAOBENCH_RENDERER_ONLY
     if (!o.render_only) {
         throw InputError("this is the renderer-only build: add --render-only, then score the "
                          "folder with the full build (ssaobench score DIR)");
     }
-    render_sweep(o, cached, {});
+    render_sweep(o, plan, cached, {});
 #else
     TracedReferences traced(o.cache_dir);
     if (o.render_only || o.references_only) {
-        render_sweep(o, o.render_only ? static_cast<ReferenceProvider&>(cached) : traced, {});
+        render_sweep(o, plan, o.render_only ? static_cast<ReferenceProvider&>(cached) : traced, {});
         return;
     }
     std::filesystem::create_directories(o.out);
@@ -71,7 +71,7 @@ void run_sweep(SweepOptions o) {
     if (std::filesystem::exists(std::filesystem::path(o.out) / "renders.csv")) {
         scorer.score_pending(); // rows rendered before an interruption
     }
-    render_sweep(o, traced, [&](const std::vector<std::string>& row) { scorer.score(row); });
+    render_sweep(o, plan, traced, [&](const std::vector<std::string>& row) { scorer.score(row); });
     std::cout << "sweep: " << scorer.new_rows() << " new rows, " << scorer.rows() << " in "
               << (std::filesystem::path(o.out) / "sweep.csv").string() << "\n";
 #endif

@@ -204,8 +204,8 @@ class DirReferences {
 
 struct SweepContext {
     const SweepOptions& options;
-    std::vector<const SsaoMethod*> methods;
-    std::map<std::string, Params> params;
+    const std::vector<const SsaoMethod*>& methods;
+    const std::map<std::string, Params>& params;
     std::filesystem::path out;
     std::set<std::string> done; // keys in renders.csv
     std::size_t planned = 0;
@@ -295,11 +295,13 @@ ImageChannels CachedReferences::get(const ReferenceSettings& settings, const Vie
     return read_exr(path);
 }
 
-void validate_sweep(const SweepOptions& o) {
-    validate_options(o, selected_methods(o.methods), method_params(o.params));
+SweepPlan plan_sweep(const SweepOptions& o) {
+    SweepPlan plan{selected_methods(o.methods), method_params(o.params), {}};
+    validate_options(o, plan.methods, plan.params);
     for (const std::string& scene_name : o.scenes) {
-        resolve_scene_card(scene_name, o.cards_dir);
+        plan.cards.push_back(resolve_scene_card(scene_name, o.cards_dir));
     }
+    return plan;
 }
 
 namespace {
@@ -408,14 +410,10 @@ bool render_view(SweepContext& c, const ViewJob& job, Renderer& renderer, const 
 
 } // namespace
 
-void render_sweep(const SweepOptions& o, ReferenceProvider& provider,
+void render_sweep(const SweepOptions& o, const SweepPlan& plan, ReferenceProvider& provider,
                   const std::function<void(const std::vector<std::string>&)>& on_rendered) {
-    SweepContext c{o, selected_methods(o.methods), method_params(o.params), o.out, {}, 0, 0};
-    validate_options(o, c.methods, c.params);
-    std::vector<SceneCard> cards; // all resolved before anything is written
-    for (const std::string& scene_name : o.scenes) {
-        cards.push_back(resolve_scene_card(scene_name, o.cards_dir));
-    }
+    SweepContext c{o, plan.methods, plan.params, o.out, {}, 0, 0};
+    const std::vector<SceneCard>& cards = plan.cards;
     std::filesystem::create_directories(c.out / "rows");
     const std::filesystem::path renders_csv = c.out / "renders.csv";
     const CsvTable renders = open_csv(renders_csv, renders_columns());

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "reference_settings.h"
 #include "scene.h"
 #include "scene_card.h"
+#include "ssao/registry.h"
 #include "sweep_csv.h"
 
 namespace ssao {
@@ -79,13 +81,21 @@ class CachedReferences : public ReferenceProvider {
     const Scene* scene_ = nullptr;
 };
 
-// Throws InputError naming the option, value or scene card that is wrong;
-// writes nothing.
-void validate_sweep(const SweepOptions& options);
+// What a sweep's options resolve to: its methods, their parameters
+// (METHOD -> KEY -> VALUE) and its scene cards.
+struct SweepPlan {
+    std::vector<const SsaoMethod*> methods;
+    std::map<std::string, std::map<std::string, std::string>> params;
+    std::vector<SceneCard> cards;
+};
 
-// Validates the options before anything is written; then renders.
-// `on_rendered` gets each new renders.csv row.
-void render_sweep(const SweepOptions& options, ReferenceProvider& references,
+// Validates the options and resolves every card; throws InputError naming
+// the option, value or scene card that is wrong; writes nothing.
+SweepPlan plan_sweep(const SweepOptions& options);
+
+// Renders what `plan` (from plan_sweep(options)) holds. `on_rendered` gets
+// each new renders.csv row.
+void render_sweep(const SweepOptions& options, const SweepPlan& plan, ReferenceProvider& references,
                   const std::function<void(const std::vector<std::string>&)>& on_rendered);
 
 // The whole sweep of `ssaobench sweep` (cmd_sweep.cpp): render, or with
