@@ -217,8 +217,9 @@ Table2Scores score_against(const ImageChannels& target, const std::string& targe
     return {*r.rmse, r.vdp.value_or(metrics::VdpResult{})};
 }
 
-// The paper's Table 2 and Fig. 9, per view (seed 0, radius scale 1).
-void write_table2(const SweepRows& s, const std::filesystem::path& out) {
+// The paper's Table 2 and Fig. 9, per view (seed 0, radius scale 1); the
+// number of views it holds (none: nothing is written).
+std::size_t write_table2(const SweepRows& s, const std::filesystem::path& out) {
     CsvTable t{{"scene", "view", "fps_mittring128", "fps_mis16", "speedup", "rmse_vs_mittring128",
                 "rmse_vs_mittring128_raw", "rmse_vs_reference", "rmse_vs_reference_raw",
                 "mittring128_rmse_vs_reference", "vdp_share_075_vs_mittring128",
@@ -266,7 +267,10 @@ void write_table2(const SweepRows& s, const std::filesystem::path& out) {
                           s.at(mis, "reference"), "analysis/fig9/" + name + "-vs-mittring128",
                           "analysis/fig9/" + name + "-vs-reference"});
     }
-    write_csv(out / "table2.csv", t);
+    if (!t.rows.empty()) {
+        write_csv(out / "table2.csv", t);
+    }
+    return t.rows.size();
 }
 
 } // namespace
@@ -283,9 +287,17 @@ void analyze_sweep(const std::filesystem::path& dir) {
     }
     write_scene_rmse(s, cache, out);
     write_significance(s, cache, out);
-    write_table2(s, out);
-    std::cout << "analyze: " << (out / "scene_rmse.csv").string() << ", significance.csv, "
-              << "table2.csv, fig9/\n";
+    const std::size_t table2_views = write_table2(s, out);
+    std::cout << "analyze: " << (out / "scene_rmse.csv").string() << ", significance.csv";
+    if (table2_views > 0) {
+        std::cout << ", table2.csv and fig9/ (" << table2_views << " views)\n";
+        return;
+    }
+    // A table2.csv from an earlier sweep in this folder would no longer match.
+    std::filesystem::remove(out / "table2.csv");
+    std::cout << "\nanalyze: no table2.csv or fig9/: Table 2 needs mis at 16 and mittring at 128 "
+                 "samples of the same view (seed 0, radius scale 1), and this sweep has no such "
+                 "pair (ssaobench reproduce adds the mittring-at-128 rows)\n";
 }
 
 } // namespace ssao

@@ -99,6 +99,9 @@ void run_reference(const ReferenceOptions& o) {
     s.obscurance = o.obscurance;
     validate(s); // before the (possibly slow) load
     const Scene scene = load_scene(card);
+    if (const std::string note = dropped_geometry_note(scene.name, scene.stats); !note.empty()) {
+        std::cerr << note << "\n";
+    }
     std::unique_ptr<tbb::global_control> limit;
     if (o.threads > 0) {
         limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,

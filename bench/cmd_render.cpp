@@ -91,6 +91,9 @@ void run_render(const RenderOptions& o) {
         reference->channel("AO");
     }
     const Scene scene = load_scene(card);
+    if (const std::string note = dropped_geometry_note(scene.name, scene.stats); !note.empty()) {
+        std::cerr << note << "\n";
+    }
     const View& view = select_view(scene, o.view);
     const auto context = GLContext::create(backend);
     Renderer renderer(*context, scene);

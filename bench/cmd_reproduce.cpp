@@ -43,8 +43,8 @@ void run_reproduce(const ReproduceOptions& o) {
     s.cards_dir = o.cards_dir;
     s.scenes = o.scenes;
     if (s.scenes.empty()) {
-        for (const BuiltinScene& b : builtin_scenes()) {
-            s.scenes.push_back(b.name);
+        for (const BuiltinScene* b : workload_builtin_scenes()) {
+            s.scenes.push_back(b->name);
         }
         if (!o.quick) {
             for (const auto& path : list_cards(s.cards_dir)) {

@@ -211,3 +211,17 @@ std::uint64_t geometry_hash(const Scene& scene) {
 }
 
 } // namespace ssao
+
+namespace ssao {
+
+std::string dropped_geometry_note(const std::string& scene_name, const GeometryStats& stats) {
+    if (stats.dropped_degenerate == 0) {
+        return "";
+    }
+    return "scene '" + scene_name + "': dropped " + std::to_string(stats.dropped_degenerate) +
+           " degenerate (zero-area) triangle" + (stats.dropped_degenerate == 1 ? "" : "s") +
+           " on load (their area vanishes relative to their edges, so neither renderer draws "
+           "them)";
+}
+
+} // namespace ssao

@@ -54,6 +54,10 @@ struct GeometryStats {
     std::size_t computed_normals = 0;   // vertices whose normal we computed
 };
 
+// One line on what loading dropped, naming the scene (empty when nothing was):
+// "scene 'x': dropped 13 degenerate (zero-area) triangles on load".
+std::string dropped_geometry_note(const std::string& scene_name, const GeometryStats& stats);
+
 struct Bounds {
     glm::dvec3 min{0.0};
     glm::dvec3 max{0.0};

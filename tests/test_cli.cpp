@@ -1,6 +1,8 @@
 // The command line: exit codes, clear errors, no output left behind, cache.
 #include <array>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <sys/wait.h>
 
 #include "run_ssaobench.h"
@@ -43,6 +45,61 @@ TEST(Cli, ScenesListsBuiltinsWithTriangleCounts) {
     EXPECT_EQ(r.exit_code, 0);
     EXPECT_NE(r.output.find("sphere-on-plane"), std::string::npos);
     EXPECT_NE(r.output.find("20482"), std::string::npos); // 20480 sphere + 2 plane triangles
+}
+
+TEST(Cli, ScenesShowsGroupsAndKeepsTheOrientationSuiteOutOfTheWorkload) {
+    const CommandResult r = ssaobench("scenes");
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.output.find("orientation-plane          orientation"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("hard-degenerate            hard"), std::string::npos);
+    EXPECT_NE(r.output.find("(2 degenerate triangles dropped on load)"), std::string::npos);
+    const CommandResult names = ssaobench("scenes --builtin-names");
+    EXPECT_EQ(names.exit_code, 0);
+    EXPECT_NE(names.output.find("hard-degenerate\n"), std::string::npos);
+    EXPECT_EQ(names.output.find("orientation-"), std::string::npos) << names.output;
+}
+
+TEST(Cli, ScenesCardsMustBeAFolderAndACardPathListsThatCard) {
+    TempDir dir;
+    write_text(dir / "one.json",
+               R"({"name": "one-card", "builtin": "plane", "ao_radius": 1,
+        "views": [{"eye": [0, 3, 6], "target": [0, 0, 0], "fov_y_deg": 60, "near": 0.05, "far": 100}]})");
+    for (const std::string& bad : {(dir / "one.json").string(), (dir / "missing").string()}) {
+        const CommandResult r = ssaobench("scenes --cards " + bad);
+        EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.output;
+        EXPECT_NE(r.output.find("--cards " + bad), std::string::npos) << r.output;
+    }
+    const CommandResult one = ssaobench("scenes " + (dir / "one.json").string());
+    EXPECT_EQ(one.exit_code, 0) << one.output;
+    EXPECT_NE(one.output.find("one-card"), std::string::npos);
+    EXPECT_EQ(one.output.find("sphere-on-plane"), std::string::npos) << "listed the built-ins";
+    const CommandResult absent = ssaobench("scenes " + (dir / "absent.json").string());
+    EXPECT_EQ(absent.exit_code, 2);
+    EXPECT_NE(absent.output.find("absent.json"), std::string::npos);
+}
+
+TEST(Cli, ReferenceAndRenderReportDroppedTrianglesAndPreviewsSayTheyAreSrgb) {
+    TempDir dir;
+    const std::string note = "scene 'hard-degenerate': dropped 2 degenerate (zero-area) triangles";
+    const CommandResult ref = ssaobench("reference --scene hard-degenerate" + std::string(kSmall) +
+                                        " --out " + (dir / "r.exr").string());
+    EXPECT_EQ(ref.exit_code, 0) << ref.output;
+    EXPECT_NE(ref.output.find(note), std::string::npos) << ref.output;
+    // The preview says in its metadata that it is sRGB-encoded.
+    std::ifstream png(dir / "r.png", std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(png)),
+                            std::istreambuf_iterator<char>());
+    EXPECT_NE(bytes.find(std::string("tEXtDescription\0", 16)), std::string::npos);
+    EXPECT_NE(bytes.find("sRGB transfer curve"), std::string::npos);
+    const CommandResult render =
+        ssaobench("render --scene hard-degenerate --method mis --samples 2 --width 16 --height 16 "
+                  "--frames 1 --out " +
+                  (dir / "g").string());
+    if (render.output.find("no OpenGL") == std::string::npos) {
+        EXPECT_EQ(render.exit_code, 0) << render.output;
+        EXPECT_NE(render.output.find(note), std::string::npos) << render.output;
+    }
 }
 
 TEST(Cli, BadInputIsAClearErrorWithExitCodeTwo) {

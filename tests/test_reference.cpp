@@ -7,6 +7,7 @@
 #include <tbb/global_control.h>
 
 #include "builtin/builtin_scenes.h"
+#include "corner_closed_form.h"
 #include "error.h"
 #include "scene_library.h"
 #include "test_util.h"
@@ -144,25 +145,6 @@ TEST(Reference, SphereOnPlaneMatchesClosedForm) {
     }
 }
 
-// A floor point at distance d from the wall of a 90-degree corner: a ray at
-// polar angle theta (from the floor's normal) reaches the wall within R when
-// cos(phi) <= -s with s = d / (R sin theta), an azimuth range of 2 acos(s).
-double corner_occlusion(double d, double radius, bool cosine_weighted) {
-    const int steps = 20000;
-    double sum = 0;
-    for (int k = 0; k < steps; ++k) {
-        const double theta = (k + 0.5) / steps * M_PI / 2;
-        const double s = d / (radius * std::sin(theta));
-        if (s >= 1) {
-            continue;
-        }
-        const double weight = cosine_weighted ? std::cos(theta) * std::sin(theta) / M_PI
-                                              : std::sin(theta) / (2 * M_PI);
-        sum += weight * 2 * std::acos(s);
-    }
-    return sum * (M_PI / 2) / steps;
-}
-
 TEST(Reference, CornerMatchesNumericalIntegral) {
     const Scene scene = builtin("corner");
     View view;
@@ -170,7 +152,9 @@ TEST(Reference, CornerMatchesNumericalIntegral) {
     view.target = {0.4, 0.0, 0.0};
     view.fov_y_deg = 50;
     const int rays = kStatRays;
-    const ImageChannels img = render(scene, view, settings(128, rays, 1.0, kStatBatches));
+    ReferenceSettings s = settings(128, rays, 1.0, kStatBatches);
+    s.obscurance = true;
+    const ImageChannels img = render(scene, view, s);
     const auto& px = img.channel("P.X");
     const auto& py = img.channel("P.Y");
     const auto& mask = img.channel("mask");
@@ -180,13 +164,13 @@ TEST(Reference, CornerMatchesNumericalIntegral) {
         return mask[i] > 0 && std::abs(py[i]) < 1e-6 && px[i] > 0.02 && px[i] < 0.8 ? double(px[i])
                                                                                     : NAN;
     };
-    for (const bool cosine : {true, false}) {
+    for (const char* channel : {"AO", "AO_uniform", "obscurance", "obscurance_uniform"}) {
         // Tabulate the integral on a fine grid of d and interpolate.
         std::vector<double> table(801);
         for (std::size_t k = 0; k < table.size(); ++k) {
-            table[k] = 1 - corner_occlusion(k * 1e-3, 1.0, cosine);
+            table[k] = test::corner_closed_form(channel, k * 1e-3, 1.0);
         }
-        const Agreement a = compare(img, cosine ? "AO" : "AO_uniform", rays, [&](std::size_t i) {
+        const Agreement a = compare(img, channel, rays, [&](std::size_t i) {
             const double d = floor_d(i);
             if (std::isnan(d)) {
                 return d;
@@ -197,8 +181,8 @@ TEST(Reference, CornerMatchesNumericalIntegral) {
             return table[k] + (f - k) * (table[k + 1] - table[k]);
         });
         EXPECT_GT(a.pixels, 3000u);
-        EXPECT_LT(std::abs(a.mean_error), 1e-3) << (cosine ? "cosine" : "uniform");
-        EXPECT_LT(a.outlier_share, 1e-3) << (cosine ? "cosine" : "uniform");
+        EXPECT_LT(std::abs(a.mean_error), 1e-3) << channel;
+        EXPECT_LT(a.outlier_share, 1e-3) << channel;
     }
 }
 

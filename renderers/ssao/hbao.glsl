@@ -2,11 +2,36 @@
 // SDK sample (ssao-variants.md section 5). N_d directions 2 pi k / N_d +
 // alpha_pix times N_s ray-marching steps of r' / (N_s + 1) pixels, r' =
 // R S / z, start jittered per pixel, offsets snapped to texel centres. The
-// tangent elevation comes analytically from n (no fetch); the horizon starts
-// at t + b (angle bias b = 0.3 rad) and each higher sample within R adds
-// W(r) (sin e - sin h), W = 1 - r^2/R^2. A = 1 - (1/N_d) sum ao / (1 - sin b).
-// Estimates a uniform (solid-angle) obscurance with falloff 1 - r^2/R^2.
-float elevation(float rise, float run) { return atan(rise, max(run, 1e-20)); }
+// horizon starts at t + b (angle bias b = 0.3 rad) and each higher sample
+// within R adds W(r) (sin e - sin h), W = 1 - r^2/R^2. A = 1 - (1/N_d) sum
+// ao / (1 - sin b). Estimates a uniform (solid-angle) obscurance with
+// falloff 1 - r^2/R^2.
+//
+// Elevations are the source's: of a view-space vector d, atan(d.z, |d.xy|),
+// from the plane perpendicular to the eye's z axis. The tangent t is the
+// source's too: the elevation of the tangent-plane point seen through the
+// neighbouring pixel along the direction (the SDK's tangent_eye_pos), taken
+// here in its limit, the tangent plane's derivative along the view ray's
+// screen motion, so that it needs no fetch and never misses the plane. On a
+// plane, every sample along the screen direction then has exactly the
+// elevation t, whatever the surface's orientation. Each sample's elevation
+// is moved by the change of the tangent between the marched direction and
+// the direction of its snapped texel (a first-order correction; snapping
+// turns a one-pixel step by up to 27 degrees, and on a steep plane that
+// would otherwise read as occlusion).
+float elevation(vec3 d) { return atan(d.z, max(length(d.xy), 1e-20)); }
+
+// The tangent plane's direction (through p, normal n) under a screen motion
+// along `screen`: the derivative of the view ray's hit on the plane. The
+// view ray through window w is view_position(w, 1) times depth, and that
+// moves as (screen, 0) (u_aspect = width / height, square pixels).
+vec3 tangent_along(vec3 p, vec3 n, vec2 screen) {
+    vec3 motion = vec3(screen, 0.0);
+    float pn = dot(p, n);
+    float guard = 1e-6 * length(p);
+    pn = pn < 0.0 ? min(pn, -guard) : max(pn, guard);
+    return motion - p * (dot(motion, n) / pn);
+}
 
 float ssao(ivec2 pixel, vec3 p, vec3 n) {
     vec4 r4 = tile_random(pixel);
@@ -19,8 +44,7 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
     for (int k = 0; k < directions; ++k) {
         float theta = 2.0 * PI * (float(k) + r4.x) / float(directions);
         vec2 dir = vec2(cos(theta), sin(theta));
-        // Elevation of the tangent plane along dir (view z rises toward the eye).
-        float tangent = atan(-dot(n.xy, dir), max(abs(n.z), 1e-6)) * (n.z >= 0.0 ? 1.0 : -1.0);
+        float tangent = elevation(tangent_along(p, n, dir));
         float horizon = tangent + bias;
         float sin_h = sin(horizon);
         float ao = 0.0;
@@ -33,7 +57,8 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
             if (d2 >= u_radius * u_radius) {
                 continue;
             }
-            float e = elevation(d.z, length(d.xy));
+            float snapped_tangent = elevation(tangent_along(p, n, window - gl_FragCoord.xy));
+            float e = min(elevation(d) - snapped_tangent + tangent, 0.5 * PI);
             if (e > horizon) {
                 float sin_e = sin(e);
                 ao += (1.0 - d2 / (u_radius * u_radius)) * (sin_e - sin_h);

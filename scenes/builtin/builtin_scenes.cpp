@@ -2,6 +2,7 @@
 
 #include "hard_cases.h"
 #include "mesh_builder.h"
+#include "orientation_cases.h"
 
 namespace ssao {
 
@@ -92,39 +93,39 @@ std::vector<BuiltinScene> make_catalogue() {
          card(
              "plane", "unoccluded plane: AO is exactly 1", 1.0,
              R"({"eye": [0, 3, 6], "target": [0, 0, 0], "fov_y_deg": 60, "near": 0.05, "far": 100})"),
-         plane},
+         plane, "analytic"},
         {"sphere-on-plane",
          card("sphere-on-plane", "unit sphere resting on a plane: AO = 1 - cos(beta) sin^2(alpha)",
               1.0,
               R"({"eye": [0, 2, 5], "target": [0, 0, 0], "fov_y_deg": 60, "near": 0.05, "far": 100},
                  {"name": "top", "eye": [0, 6, 0.001], "target": [0, 0, 0], "up": [0, 0, -1], "fov_y_deg": 60, "near": 0.05, "far": 100})"),
-         sphere_on_plane},
+         sphere_on_plane, "analytic"},
         {"corner",
          card(
              "corner", "90-degree corner of a floor and a wall", 1.0,
              R"({"eye": [4, 2.5, 4], "target": [0.5, 0.3, 0], "fov_y_deg": 60, "near": 0.05, "far": 100})"),
-         corner},
+         corner, "analytic"},
         {"cornell-like",
          card(
              "cornell-like", "Cornell-like room open at the front with two blocks", 0.5,
              R"({"eye": [0, 1, 3.4], "target": [0, 1, 0], "fov_y_deg": 40, "near": 0.05, "far": 100})"),
-         cornell_like},
+         cornell_like, "analytic"},
         {"stairs",
          card(
              "stairs", "eight steps between two side walls", 0.5,
              R"({"eye": [2.5, 2.8, 3.0], "target": [0, 0.7, -1.0], "fov_y_deg": 55, "near": 0.05, "far": 100})"),
-         stairs},
+         stairs, "analytic"},
         {"colonnade",
          card(
              "colonnade", "two rows of pillars under a roof", 1.0,
              R"({"eye": [7, 2.0, 6], "target": [0, 1.5, 0], "fov_y_deg": 55, "near": 0.05, "far": 100})"),
-         colonnade},
+         colonnade, "analytic"},
         {"closed-box",
          card(
              "closed-box",
              "closed box seen from inside: AO is exactly 0 when the radius exceeds the box", 10.0,
              R"({"eye": [0.2, 0.1, 0.3], "target": [1, -1, -1], "fov_y_deg": 90, "near": 0.01, "far": 100})"),
-         closed_box},
+         closed_box, "analytic"},
     };
 }
 
@@ -136,9 +137,22 @@ const std::vector<BuiltinScene>& builtin_scenes() {
         for (BuiltinScene& h : hard_case_scenes()) {
             all.push_back(std::move(h));
         }
+        for (BuiltinScene& o : orientation_scenes()) {
+            all.push_back(std::move(o));
+        }
         return all;
     }();
     return catalogue;
+}
+
+std::vector<const BuiltinScene*> workload_builtin_scenes() {
+    std::vector<const BuiltinScene*> out;
+    for (const BuiltinScene& s : builtin_scenes()) {
+        if (s.group != "orientation") {
+            out.push_back(&s);
+        }
+    }
+    return out;
 }
 
 const BuiltinScene* find_builtin_scene(const std::string& name) {
