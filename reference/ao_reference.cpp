@@ -1,5 +1,7 @@
 #include "ao_reference.h"
 
+#include "ao_render.h"
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -19,15 +21,6 @@
 namespace ssao {
 
 namespace {
-
-// The bounded, faced primary hit of one pixel.
-struct SurfacePoint {
-    glm::dvec3 position;
-    glm::vec3 geometric_normal;
-    glm::vec3 shading_normal;
-    glm::vec3 to_eye; // unit vector
-    double depth;
-};
 
 struct PixelAO {
     double estimate[4] = {1, 1, 1, 1}; // AO, AO_uniform, obscurance, obscurance_uniform
@@ -60,7 +53,8 @@ bool primary_hit(const EmbreeScene& es, const Camera& cam, int x, int y, Surface
     }
     // Recompute the hit from the double-precision vertices.
     const Scene& s = es.scene();
-    const glm::uvec3& tri = s.triangles[rh.hit.primID];
+    out.triangle = es.source_triangle(rh.hit.primID);
+    const glm::uvec3& tri = s.triangles[out.triangle];
     const double u = rh.hit.u;
     const double v = rh.hit.v;
     out.position =
@@ -95,31 +89,29 @@ void scramble_seeds(std::uint64_t seed, std::uint64_t pixel, int batch, int set,
 
 class HemisphereTracer {
   public:
-    HemisphereTracer(const EmbreeScene& es, const ReferenceSettings& s)
-        : es_(es), settings_(s), ao_radius_(static_cast<float>(s.ao_radius_world)),
+    HemisphereTracer(const EmbreeScene& es, const ReferenceSettings& s, RayBlocker& blocker)
+        : es_(es), settings_(s), blocker_(blocker), variants_(blocker.variants()),
+          ao_radius_(static_cast<float>(s.ao_radius_world)),
           offset_floor_(static_cast<float>(1e-3 * es.max_extent())),
           rays_(s.obscurance ? 0 : 2 * s.rays), hits_(s.obscurance ? 2 * s.rays : 0),
           sobol1_reversed_(s.rays), dir_x_(s.rays), dir_y_(s.rays), dir_z_(s.rays),
+          first_hit_(2 * static_cast<std::size_t>(s.rays) * static_cast<std::size_t>(variants_)),
           batch_means_(static_cast<std::size_t>(s.batches) * kDefinitions) {
         // Dimension 0 reversed is the index itself.
         for (int i = 0; i < s.rays; ++i) {
             sobol1_reversed_[i] =
                 sampling::reverse_bits(sampling::sobol_dim1(static_cast<std::uint32_t>(i)));
         }
-        rtcInitIntersectContext(&ctx_);
-        ctx_.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     }
 
-    PixelAO trace(const SurfacePoint& sp, std::uint64_t pixel) {
+    // Traces one pixel's rays; accumulate(v) then gives variant v's AO.
+    void trace(const SurfacePoint& sp, std::uint64_t pixel) {
         generate(sp, pixel);
         if (settings_.obscurance) {
-            rtcIntersect1M(es_.handle(), &ctx_, hits_.data(), static_cast<unsigned>(hits_.size()),
-                           sizeof(RTCRayHit));
+            blocker_.closest(hits_.data(), hits_.size(), first_hit_.data());
         } else {
-            rtcOccluded1M(es_.handle(), &ctx_, rays_.data(), static_cast<unsigned>(rays_.size()),
-                          sizeof(RTCRay));
+            blocker_.occluded(rays_.data(), rays_.size(), first_hit_.data());
         }
-        return accumulate();
     }
 
   private:
@@ -206,18 +198,24 @@ class HemisphereTracer {
         return base + (batch < settings_.rays % settings_.batches ? 1 : 0);
     }
 
+    float first_hit(std::size_t ray, int variant) const {
+        return first_hit_[ray * static_cast<std::size_t>(variants_) +
+                          static_cast<std::size_t>(variant)];
+    }
+
     // Mean visibility and mean 1 - W(t), W = 1 - t^2/R^2, over rays
     // [first, first + count) of a closest-hit stream.
-    void obscurance_means(std::size_t first, int count, double& visible, double& unobscured) const {
+    void obscurance_means(std::size_t first, int count, int variant, double& visible,
+                          double& unobscured) const {
         double visible_sum = 0;
         double unobscured_sum = 0;
         for (std::size_t i = first; i < first + static_cast<std::size_t>(count); ++i) {
-            const RTCRayHit& h = hits_[i];
-            if (h.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+            const float t = first_hit(i, variant);
+            if (std::isinf(t)) {
                 visible_sum += 1.0;
                 unobscured_sum += 1.0;
             } else {
-                const double tr = h.ray.tfar / settings_.ao_radius_world;
+                const double tr = t / settings_.ao_radius_world;
                 unobscured_sum += tr * tr;
             }
         }
@@ -225,19 +223,21 @@ class HemisphereTracer {
         unobscured = unobscured_sum / count;
     }
 
-    // Per batch and definition, the batch means; then their combination.
-    PixelAO accumulate() {
+  public:
+    // Per batch and definition, the batch means of variant v; then their
+    // combination.
+    PixelAO accumulate(int variant) {
         std::size_t i = 0;
         for (int set = 0; set < 2; ++set) {
             for (int batch = 0; batch < settings_.batches; ++batch) {
                 const int count = batch_size(batch);
                 double* mean = &batch_means_[static_cast<std::size_t>(batch) * kDefinitions];
                 if (settings_.obscurance) {
-                    obscurance_means(i, count, mean[set], mean[2 + set]);
+                    obscurance_means(i, count, variant, mean[set], mean[2 + set]);
                 } else {
-                    int visible = 0; // occluded rays come back with tfar = -inf
+                    int visible = 0;
                     for (int k = 0; k < count; ++k) {
-                        visible += rays_[i + static_cast<std::size_t>(k)].tfar >= 0.0f;
+                        visible += std::isinf(first_hit(i + static_cast<std::size_t>(k), variant));
                     }
                     mean[set] = mean[2 + set] = static_cast<double>(visible) / count;
                 }
@@ -251,6 +251,7 @@ class HemisphereTracer {
         return out;
     }
 
+  private:
     // Estimate = ray-weighted mean of the batch means; standard error from
     // their spread (random-group method: B / (B - 1) sum w_b^2 (m_b - m)^2).
     void combine_batches(int def, double& estimate, double& std_error) const {
@@ -273,14 +274,16 @@ class HemisphereTracer {
 
     const EmbreeScene& es_;
     const ReferenceSettings& settings_;
+    RayBlocker& blocker_;
+    int variants_;
     float ao_radius_;
     float offset_floor_;
     std::vector<RTCRay> rays_;
     std::vector<RTCRayHit> hits_;
     std::vector<std::uint32_t> sobol1_reversed_; // Sobol dimension 1, bit-reversed
     std::vector<float> dir_x_, dir_y_, dir_z_;   // one batch, local frame
+    std::vector<float> first_hit_;               // ray * variants + variant
     std::vector<double> batch_means_;            // batch * kDefinitions + definition
-    RTCIntersectContext ctx_;
 };
 
 struct OutputChannels {
@@ -325,39 +328,104 @@ struct OutputChannels {
 
 } // namespace
 
-ImageChannels render_reference(const EmbreeScene& es, const View& view,
-                               const ReferenceSettings& settings, ReferenceStats& stats,
-                               const std::function<void(double)>& progress) {
+EmbreeBlocker::EmbreeBlocker(const EmbreeScene& es) : es_(es) {
+    rtcInitIntersectContext(&ctx_);
+    ctx_.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+}
+
+void EmbreeBlocker::occluded(RTCRay* rays, std::size_t count, float* first_hit) {
+    rtcOccluded1M(es_.handle(), &ctx_, rays, static_cast<unsigned>(count), sizeof(RTCRay));
+    for (std::size_t i = 0; i < count; ++i) { // occluded rays come back with tfar = -inf
+        first_hit[i] = rays[i].tfar >= 0.0f ? std::numeric_limits<float>::infinity() : 0.0f;
+    }
+}
+
+void EmbreeBlocker::closest(RTCRayHit* hits, std::size_t count, float* first_hit) {
+    rtcIntersect1M(es_.handle(), &ctx_, hits, static_cast<unsigned>(count), sizeof(RTCRayHit));
+    for (std::size_t i = 0; i < count; ++i) {
+        first_hit[i] = hits[i].hit.geomID == RTC_INVALID_GEOMETRY_ID
+                           ? std::numeric_limits<float>::infinity()
+                           : hits[i].ray.tfar;
+    }
+}
+
+PrimaryHits trace_primary_hits(const EmbreeScene& es, const Camera& cam) {
+    PrimaryHits hits;
+    hits.width = cam.width();
+    hits.height = cam.height();
+    hits.points.resize(static_cast<std::size_t>(hits.width) * hits.height);
+    hits.covered.resize(hits.points.size(), 0);
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, hits.height), [&](const tbb::blocked_range<int>& rows) {
+            for (int y = rows.begin(); y != rows.end(); ++y) {
+                for (int x = 0; x < hits.width; ++x) {
+                    const std::size_t i = static_cast<std::size_t>(y) * hits.width + x;
+                    hits.covered[i] = primary_hit(es, cam, x, y, hits.points[i]);
+                }
+            }
+        });
+    return hits;
+}
+
+std::vector<ImageChannels> render_ao(const EmbreeScene& es, const Camera& cam,
+                                     const PrimaryHits& hits, const ReferenceSettings& settings,
+                                     int variants, const BlockerFactory& make_blocker,
+                                     ReferenceStats& stats,
+                                     const std::function<void(double)>& progress) {
     validate(settings);
-    const Camera cam(view, settings.width, settings.height);
-    ImageChannels image(settings.width, settings.height);
-    OutputChannels out(image, settings.obscurance);
+    std::vector<ImageChannels> images(static_cast<std::size_t>(variants),
+                                      ImageChannels(cam.width(), cam.height()));
+    std::vector<OutputChannels> out;
+    for (ImageChannels& image : images) {
+        out.emplace_back(image, settings.obscurance);
+    }
     std::atomic<int> rows_done{0};
     std::atomic<std::uint64_t> ao_rays{0};
     const auto start = std::chrono::steady_clock::now();
     tbb::parallel_for(
-        tbb::blocked_range<int>(0, settings.height), [&](const tbb::blocked_range<int>& rows) {
-            HemisphereTracer tracer(es, settings);
+        tbb::blocked_range<int>(0, cam.height()), [&](const tbb::blocked_range<int>& rows) {
+            const std::unique_ptr<RayBlocker> blocker = make_blocker();
+            HemisphereTracer tracer(es, settings, *blocker);
             std::uint64_t traced = 0;
             for (int y = rows.begin(); y != rows.end(); ++y) {
-                for (int x = 0; x < settings.width; ++x) {
-                    const std::size_t i = static_cast<std::size_t>(y) * settings.width + x;
-                    SurfacePoint sp;
-                    if (primary_hit(es, cam, x, y, sp)) {
-                        out.store(i, sp, tracer.trace(sp, i));
-                        traced += 2u * static_cast<std::uint64_t>(settings.rays);
+                for (int x = 0; x < cam.width(); ++x) {
+                    const std::size_t i = static_cast<std::size_t>(y) * cam.width() + x;
+                    if (!hits.covered[i]) {
+                        continue;
                     }
+                    tracer.trace(hits.points[i], i);
+                    for (int v = 0; v < variants; ++v) {
+                        out[static_cast<std::size_t>(v)].store(i, hits.points[i],
+                                                               tracer.accumulate(v));
+                    }
+                    traced += 2u * static_cast<std::uint64_t>(settings.rays);
                 }
                 const int done = ++rows_done;
                 if (progress) {
-                    progress(static_cast<double>(done) / settings.height);
+                    progress(static_cast<double>(done) / cam.height());
                 }
             }
             ao_rays += traced;
         });
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stats.ao_rays = ao_rays;
-    return image;
+    return images;
+}
+
+ImageChannels render_reference(const EmbreeScene& es, const View& view,
+                               const ReferenceSettings& settings, ReferenceStats& stats,
+                               const std::function<void(double)>& progress) {
+    validate(settings);
+    const Camera cam(view, settings.width, settings.height);
+    const auto start = std::chrono::steady_clock::now();
+    const PrimaryHits hits = trace_primary_hits(es, cam);
+    const double primary_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::vector<ImageChannels> images = render_ao(
+        es, cam, hits, settings, 1, [&] { return std::make_unique<EmbreeBlocker>(es); }, stats,
+        progress);
+    stats.seconds += primary_seconds;
+    return std::move(images.front());
 }
 
 } // namespace ssao

@@ -20,12 +20,13 @@ void remember_error(void* user, RTCError, const char* message) {
 // hits and occlusion alike, so masked geometry cuts the same holes as in the
 // rasterizer.
 void alpha_mask_filter(const RTCFilterFunctionNArguments* args) {
-    const auto* scene = static_cast<const Scene*>(args->geometryUserPtr);
+    const auto* es = static_cast<const EmbreeScene*>(args->geometryUserPtr);
+    const Scene* scene = &es->scene();
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) {
             continue;
         }
-        const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+        const std::uint32_t prim = es->source_triangle(RTCHitN_primID(args->hit, args->N, i));
         const Material& mat = scene->materials[scene->triangle_materials[prim]];
         if (!mat.alpha_mask) {
             continue;
@@ -46,6 +47,22 @@ void alpha_mask_filter(const RTCFilterFunctionNArguments* args) {
 EmbreeScene::EmbreeScene(const Scene& scene, int threads)
     : source_(scene), frame_origin_(scene.bounds().center()),
       max_extent_(scene.bounds().max_extent()) {
+    build(threads, nullptr);
+}
+
+EmbreeScene::EmbreeScene(const Scene& scene, int threads, const std::vector<bool>& keep,
+                         const EmbreeScene& frame)
+    : source_(scene), frame_origin_(frame.frame_origin()), max_extent_(frame.max_extent()) {
+    build(threads, &keep);
+}
+
+void EmbreeScene::build(int threads, const std::vector<bool>* keep) {
+    const Scene& scene = source_;
+    for (std::uint32_t t = 0; t < scene.triangles.size(); ++t) {
+        if (!keep || (*keep)[t]) {
+            source_triangle_.push_back(t);
+        }
+    }
     const std::string config = threads > 0 ? "threads=" + std::to_string(threads) : "";
     device_ = rtcNewDevice(config.c_str());
     if (!device_) {
@@ -69,14 +86,14 @@ EmbreeScene::EmbreeScene(const Scene& scene, int threads)
     }
     auto* indices = static_cast<unsigned*>(
         rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                3 * sizeof(unsigned), scene.triangles.size()));
-    for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
+                                3 * sizeof(unsigned), source_triangle_.size()));
+    for (std::size_t t = 0; t < source_triangle_.size(); ++t) {
         for (int k = 0; k < 3; ++k) {
-            indices[3 * t + k] = scene.triangles[t][k];
+            indices[3 * t + k] = scene.triangles[source_triangle_[t]][k];
         }
     }
     if (scene.has_alpha_masks()) {
-        rtcSetGeometryUserData(geom, const_cast<Scene*>(&scene));
+        rtcSetGeometryUserData(geom, this);
         rtcSetGeometryIntersectFilterFunction(geom, alpha_mask_filter);
         rtcSetGeometryOccludedFilterFunction(geom, alpha_mask_filter);
     }
