@@ -7,8 +7,8 @@ if(SSAOBENCH_RENDERER_ONLY)
   target_link_libraries(ssaobench PRIVATE ssao_renderer ssao_reference_files ssao_scene
                                           CLI11::CLI11 ssaobench_warnings)
 else()
-  add_executable(ssaobench main.cpp progress.cpp cmd_scenes.cpp cmd_reference.cpp cmd_render.cpp
-                           render_outputs.cpp reference_source.cpp cmd_compare.cpp
+  add_executable(ssaobench main.cpp progress.cpp cmd_scenes.cpp cmd_reference.cpp cmd_oracle.cpp cmd_render.cpp
+                           render_outputs.cpp reference_source.cpp reference_options.cpp cmd_compare.cpp
                            sweep_csv.cpp sweep_render.cpp sweep_score.cpp cmd_sweep.cpp
                            cmd_check.cpp analyze.cpp cmd_reproduce.cpp)
   target_link_libraries(ssaobench PRIVATE ssao_reference ssao_renderer ssao_metrics ssao_scene

@@ -13,6 +13,7 @@
 #include "error.h"
 #include "progress.h"
 #include "reference_cache.h"
+#include "reference_options.h"
 #include "reference_source.h"
 #include "scene_library.h"
 #include "system_info.h"
@@ -20,23 +21,6 @@
 namespace ssao {
 
 namespace {
-
-struct ReferenceOptions {
-    std::string scene;
-    std::string view = "0";
-    int rays = 256;
-    int batches = 16;
-    std::optional<double> radius; // default: the card's
-    std::optional<int> width;
-    std::optional<int> height;
-    int threads = 0;
-    std::uint64_t seed = 0;
-    bool obscurance = false;
-    std::string cache_dir = default_cache_dir().string();
-    bool no_cache = false;
-    std::string out;
-    std::string cards_dir = default_cards_dir().string();
-};
 
 void copy_file_atomically(const std::filesystem::path& from, const std::filesystem::path& to) {
     write_atomically(to, [&](const std::filesystem::path& tmp) {
@@ -49,10 +33,7 @@ class ReferenceJob {
   public:
     ReferenceJob(const ReferenceOptions& o, const SceneCard& card, const Scene& scene,
                  const ReferenceSettings& s)
-        : source_(card, scene, s,
-                  o.no_cache ? std::filesystem::path() : std::filesystem::path(o.cache_dir),
-                  o.threads),
-          scene_(scene), settings_(s) {}
+        : source_(card, scene, s, o.cache(), o.threads), scene_(scene), settings_(s) {}
 
     void run(const View& view, const std::filesystem::path& out) {
         const ReferenceSource::Result r = source_.get(view);
@@ -85,28 +66,13 @@ class ReferenceJob {
 
 void run_reference(const ReferenceOptions& o) {
     const std::filesystem::path out(o.out);
-    if (out.extension() != ".exr") {
-        throw InputError("--out " + o.out + ": expected a file name ending in .exr");
-    }
     const SceneCard card = resolve_scene_card(o.scene, o.cards_dir);
-    ReferenceSettings s;
-    s.width = o.width.value_or(card.resolution.x);
-    s.height = o.height.value_or(card.resolution.y);
-    s.ao_radius_world = o.radius.value_or(card.ao_radius_world);
-    s.rays = o.rays;
-    s.batches = o.batches;
-    s.seed = o.seed;
-    s.obscurance = o.obscurance;
-    validate(s); // before the (possibly slow) load
+    const ReferenceSettings s = reference_settings(o, card); // before the (possibly slow) load
     const Scene scene = load_scene(card);
     if (const std::string note = dropped_geometry_note(scene.name, scene.stats); !note.empty()) {
         std::cerr << note << "\n";
     }
-    std::unique_ptr<tbb::global_control> limit;
-    if (o.threads > 0) {
-        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                      o.threads);
-    }
+    const auto limit = limit_threads(o.threads);
     if (!out.parent_path().empty()) {
         std::filesystem::create_directories(out.parent_path());
     }
@@ -116,7 +82,7 @@ void run_reference(const ReferenceOptions& o) {
         return;
     }
     for (const View& view : scene.views) {
-        job.run(view, out.parent_path() / (out.stem().string() + "-" + view.name + ".exr"));
+        job.run(view, output_path(out, view.name));
     }
 }
 
@@ -126,28 +92,7 @@ Subcommand add_reference_command(CLI::App& app) {
     auto o = std::make_shared<ReferenceOptions>();
     CLI::App* sub = app.add_subcommand(
         "reference", "Render the path-traced AO reference of one view (Embree, all cores)");
-    sub->add_option("--scene", o->scene, "Built-in scene name, card name or card path")->required();
-    sub->add_option("--view", o->view,
-                    "View index or name; 'all' writes every view, as OUT-<view>.exr")
-        ->capture_default_str();
-    sub->add_option("--rays", o->rays, "AO rays per pixel, for each definition")
-        ->capture_default_str();
-    sub->add_option("--batches", o->batches,
-                    "Independently scrambled batches for the standard error (>= 8)")
-        ->capture_default_str();
-    sub->add_option("--radius", o->radius, "AO radius in world units (default: the card's)");
-    sub->add_option("--width", o->width, "Image width (default: the card's)");
-    sub->add_option("--height", o->height, "Image height (default: the card's)");
-    sub->add_option("--threads", o->threads, "Worker threads (0: all cores)")
-        ->capture_default_str();
-    sub->add_option("--seed", o->seed, "Seed of the per-pixel scrambling")->capture_default_str();
-    sub->add_flag("--obscurance", o->obscurance,
-                  "Also write the obscurance with falloff 1 - t^2/R^2 (closest hits: slower)");
-    sub->add_option("--cache", o->cache_dir, "Reference cache folder")->capture_default_str();
-    sub->add_flag("--no-cache", o->no_cache, "Neither read nor write the cache");
-    sub->add_option("--cards", o->cards_dir, "Folder of scene cards")->capture_default_str();
-    sub->add_option("--out", o->out, "Output EXR (a preview PNG of AO is written beside it)")
-        ->required();
+    add_reference_options(sub, *o);
     return {sub, [o] { run_reference(*o); }};
 }
 

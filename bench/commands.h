@@ -16,6 +16,7 @@ struct Subcommand {
 
 Subcommand add_scenes_command(CLI::App& app);
 Subcommand add_reference_command(CLI::App& app);
+Subcommand add_oracle_command(CLI::App& app);
 Subcommand add_compare_command(CLI::App& app);
 Subcommand add_sweep_command(CLI::App& app);
 Subcommand add_score_command(CLI::App& app);

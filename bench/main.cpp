@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     std::vector<ssao::Subcommand> commands = {ssao::add_scenes_command(app)};
 #ifndef SSAOBENCH_RENDERER_ONLY
     commands.push_back(ssao::add_reference_command(app));
+    commands.push_back(ssao::add_oracle_command(app));
 #endif
     commands.push_back(ssao::add_render_command(app));
     commands.push_back(ssao::add_methods_command(app));

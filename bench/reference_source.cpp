@@ -1,5 +1,6 @@
 #include "reference_source.h"
 
+#include "oracles/oracle.h"
 #include "progress.h"
 #include "reference_cache.h"
 #include "system_info.h"
@@ -67,12 +68,9 @@ ReferenceSource::Result ReferenceSource::get(const View& view) {
             return r;
         }
     }
-    if (!embree_) {
-        embree_ = std::make_unique<EmbreeScene>(scene_, threads_);
-    }
     ProgressBar bar("reference " + scene_.name + " view " + view.name);
     r.image =
-        render_reference(*embree_, view, settings_, r.stats, [&](double f) { bar.update(f); });
+        render_reference(embree(), view, settings_, r.stats, [&](double f) { bar.update(f); });
     bar.finish();
     annotate(r.image, card_, scene_, view, settings_, r.stats, threads_, key);
     if (!r.cached.empty()) {
@@ -80,6 +78,66 @@ ReferenceSource::Result ReferenceSource::get(const View& view) {
         write_exr(r.image, r.cached);
     }
     return r;
+}
+
+const EmbreeScene& ReferenceSource::embree() {
+    if (!embree_) {
+        embree_ = std::make_unique<EmbreeScene>(scene_, threads_);
+    }
+    return *embree_;
+}
+
+std::vector<ReferenceSource::Result>
+ReferenceSource::get_oracle(const View& view, const std::string& name,
+                            const std::vector<double>& thickness) {
+    const Oracle& oracle = find_oracle(name);
+    validate_thickness(oracle, thickness);
+    const std::vector<double> variants = thickness.empty() ? std::vector<double>{0.0} : thickness;
+    const std::string reference_key = reference_cache_key(scene_, view, settings_);
+    std::vector<Result> out(variants.size());
+    bool all_cached = !cache_dir_.empty();
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+        const std::string key = oracle_cache_key(reference_key, name, variants[v]);
+        if (!cache_dir_.empty()) {
+            out[v].cached =
+                oracle_cache_path(cache_dir_, scene_, view, oracle_label(name, variants[v]), key);
+            all_cached = all_cached && std::filesystem::exists(out[v].cached);
+        }
+    }
+    if (all_cached) {
+        for (Result& r : out) {
+            r.image = read_exr(r.cached); // a damaged entry is an error, not a hit
+            r.cache_hit = true;
+        }
+        return out;
+    }
+    ProgressBar bar("oracle " + name + " " + scene_.name + " view " + view.name);
+    ReferenceStats stats;
+    std::vector<ImageChannels> images =
+        render_oracle(oracle, embree(), view, settings_, thickness, threads_, stats,
+                      [&](double f) { bar.update(f); });
+    bar.finish();
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+        Result& r = out[v];
+        r.image = std::move(images[v]);
+        r.stats = stats;
+        const std::string key = oracle_cache_key(reference_key, name, variants[v]);
+        annotate(r.image, card_, scene_, view, settings_, r.stats, threads_, key);
+        auto& a = r.image.attributes;
+        a["ssaobench.kind"] = "oracle";
+        a["ssaobench.oracle_version"] = std::to_string(kOracleAlgorithmVersion);
+        a["oracle.name"] = oracle_label(name, variants[v]);
+        a["oracle.knows"] = oracle.knows;
+        a["oracle.loses"] = oracle.loses;
+        if (oracle.takes_thickness) {
+            a["oracle.thickness"] = std::to_string(variants[v]) + " R";
+        }
+        if (!r.cached.empty()) {
+            std::filesystem::create_directories(r.cached.parent_path());
+            write_exr(r.image, r.cached);
+        }
+    }
+    return out;
 }
 
 } // namespace ssao

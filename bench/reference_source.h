@@ -26,6 +26,11 @@ class ReferenceSource {
         ReferenceStats stats; // zero on a cache hit
     };
     Result get(const View& view);
+    // An oracle's images of the view with the same settings (one per
+    // thickness for the thick oracle), each cached under its own key; all
+    // are rendered in one pass when any is missing.
+    std::vector<Result> get_oracle(const View& view, const std::string& oracle,
+                                   const std::vector<double>& thickness);
 
   private:
     const SceneCard& card_;
@@ -33,6 +38,7 @@ class ReferenceSource {
     ReferenceSettings settings_;
     std::filesystem::path cache_dir_;
     int threads_;
+    const EmbreeScene& embree();
     std::unique_ptr<EmbreeScene> embree_;
 };
 

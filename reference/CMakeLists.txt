@@ -11,7 +11,8 @@ if(SSAOBENCH_RENDERER_ONLY)
   return()
 endif()
 
-add_library(ssao_reference STATIC ao_reference.cpp embree_scene.cpp embree_version.cpp)
+add_library(ssao_reference STATIC ao_reference.cpp embree_scene.cpp embree_version.cpp
+  oracles/oracle_registry.cpp oracles/onscreen.cpp oracles/depth_march.cpp)
 target_include_directories(ssao_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # No errno from sqrt: lets the direction loops vectorize (results are unchanged).
 target_compile_options(ssao_reference PRIVATE -fno-math-errno)

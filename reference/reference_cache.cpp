@@ -43,6 +43,13 @@ std::string sanitized(const std::string& name) {
     return out.empty() ? "view" : out;
 }
 
+std::string hex_hash(const std::string& text) {
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx",
+                  static_cast<unsigned long long>(XXH3_64bits(text.data(), text.size())));
+    return hex;
+}
+
 } // namespace
 
 std::string reference_cache_key(const Scene& scene, const View& view, const ReferenceSettings& s) {
@@ -53,11 +60,30 @@ std::string reference_cache_key(const Scene& scene, const View& view, const Refe
          << exact(view.near) << ";far " << exact(view.far) << ";size " << s.width << "x" << s.height
          << ";radius " << exact(s.ao_radius_world) << ";rays " << s.rays << ";batches " << s.batches
          << ";seed " << s.seed << ";obscurance " << s.obscurance;
-    const std::string t = text.str();
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx",
-                  static_cast<unsigned long long>(XXH3_64bits(t.data(), t.size())));
-    return hex;
+    return hex_hash(text.str());
+}
+
+std::string oracle_cache_key(const std::string& reference_key, const std::string& oracle,
+                             double thickness) {
+    return hex_hash("ssaobench-oracle v" + std::to_string(kOracleAlgorithmVersion) + ";" +
+                    reference_key + ";" + oracle + ";thickness " + exact(thickness));
+}
+
+std::string oracle_label(const std::string& oracle, double thickness) {
+    if (thickness <= 0) {
+        return oracle;
+    }
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%g", thickness);
+    return oracle + "-" + buf;
+}
+
+std::filesystem::path oracle_cache_path(const std::filesystem::path& cache_dir, const Scene& scene,
+                                        const View& view, const std::string& label,
+                                        const std::string& key) {
+    return cache_dir / "references" /
+           (sanitized(scene.name) + "-" + sanitized(view.name) + "-oracle-" + sanitized(label) +
+            "-" + key + ".exr");
 }
 
 std::filesystem::path reference_cache_path(const std::filesystem::path& cache_dir,

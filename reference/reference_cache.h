@@ -27,4 +27,19 @@ std::filesystem::path reference_cache_path(const std::filesystem::path& cache_di
                                            const Scene& scene, const View& view,
                                            const std::string& key);
 
+// Bumped whenever a change to an oracle would change its pixels.
+inline constexpr int kOracleAlgorithmVersion = 1;
+
+// An oracle's image: the reference's key, the oracle and its thickness (0
+// for oracles that take none). Stored beside the references as
+// <scene>-<view>-oracle-<label>-<key>.exr.
+std::string oracle_cache_key(const std::string& reference_key, const std::string& oracle,
+                             double thickness);
+// "onscreen", "heightfield", or "thick-0.25": the oracle's name in file
+// names and in sweep rows (oracle-<label>).
+std::string oracle_label(const std::string& oracle, double thickness);
+std::filesystem::path oracle_cache_path(const std::filesystem::path& cache_dir, const Scene& scene,
+                                        const View& view, const std::string& label,
+                                        const std::string& key);
+
 } // namespace ssao

@@ -37,6 +37,19 @@ class Camera {
         return pixel_direction(x + 0.5, y + 0.5);
     }
     double view_depth(const glm::dvec3& world) const;
+    // Camera coordinates (right, up, forward components; forward = view
+    // depth) of a world point relative to the eye, and of a direction.
+    glm::dvec3 to_camera(const glm::dvec3& world) const { return rotate_to_camera(world - eye_); }
+    glm::dvec3 rotate_to_camera(const glm::dvec3& v) const {
+        return {glm::dot(v, right_), glm::dot(v, up_), glm::dot(v, forward_)};
+    }
+    // Continuous image coordinates (pixels, row 0 at the top; pixel (x, y)
+    // covers [x, x+1) x [y, y+1)) of a point in camera coordinates with
+    // depth > 0: the inverse of pixel_direction.
+    glm::dvec2 image_point(const glm::dvec3& c) const {
+        return {(c.x / (c.z * tan_half_fov_y_ * aspect_) + 1.0) * 0.5 * width_,
+                (1.0 - c.y / (c.z * tan_half_fov_y_)) * 0.5 * height_};
+    }
 
     // World-to-view matrix with the eye at the origin: positions must be
     // given relative to the eye (subtracted in double).

@@ -30,8 +30,8 @@ void expect_bad_input(const TempDir& dir, const std::string& args, const std::st
 }
 
 TEST(Cli, HelpOnEveryCommand) {
-    for (const char* cmd : {"--help", "scenes --help", "reference --help", "render --help",
-                            "methods --help", "compare --help"}) {
+    for (const char* cmd : {"--help", "scenes --help", "reference --help", "oracle --help",
+                            "render --help", "methods --help", "compare --help"}) {
         const CommandResult r = ssaobench(cmd);
         EXPECT_EQ(r.exit_code, 0) << cmd;
         EXPECT_NE(r.output.find("Usage"), std::string::npos) << cmd;
@@ -99,6 +99,38 @@ TEST(Cli, ReferenceAndRenderReportDroppedTrianglesAndPreviewsSayTheyAreSrgb) {
     if (render.output.find("no OpenGL") == std::string::npos) {
         EXPECT_EQ(render.exit_code, 0) << render.output;
         EXPECT_NE(render.output.find(note), std::string::npos) << render.output;
+    }
+}
+
+TEST(Cli, OracleIsCachedLikeAReferenceAndBadKindOrThicknessExitsTwo) {
+    TempDir dir;
+    const std::string common = "oracle --scene corner --width 24 --height 16 --rays 16 --batches 8 "
+                               "--cache " +
+                               (dir / "cache").string();
+    const CommandResult first =
+        ssaobench(common + " --kind thick --thickness 0.5,2 --out " + (dir / "a.exr").string());
+    ASSERT_EQ(first.exit_code, 0) << first.output;
+    const CommandResult again =
+        ssaobench(common + " --kind thick --thickness 0.5,2 --out " + (dir / "b.exr").string());
+    ASSERT_EQ(again.exit_code, 0) << again.output;
+    EXPECT_NE(again.output.find("cache hit"), std::string::npos) << again.output;
+    for (const char* t : {"t0.5", "t2"}) {
+        const auto a = dir / ("a-" + std::string(t) + ".exr");
+        const auto b = dir / ("b-" + std::string(t) + ".exr");
+        ASSERT_TRUE(std::filesystem::exists(a)) << a;
+        EXPECT_EQ(std::filesystem::file_size(a), std::filesystem::file_size(b));
+        EXPECT_TRUE(std::filesystem::exists(dir / ("a-" + std::string(t) + ".png")));
+    }
+    for (const auto& [args, fragment] : std::vector<std::pair<std::string, std::string>>{
+             {"--kind horizon", "horizon"},
+             {"--kind thick --thickness 0", "--thickness 0"},
+             {"--kind thick --thickness -1", "--thickness -1"},
+             {"--kind onscreen --thickness 0.5", "takes no thickness"}}) {
+        const CommandResult r =
+            ssaobench(common + " " + args + " --out " + (dir / "c.exr").string());
+        EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+        EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
+        EXPECT_FALSE(std::filesystem::exists(dir / "c.exr")) << args;
     }
 }
 

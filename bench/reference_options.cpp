@@ -1,0 +1,62 @@
+#include "reference_options.h"
+
+#include "error.h"
+
+namespace ssao {
+
+void add_reference_options(CLI::App* sub, ReferenceOptions& o) {
+    sub->add_option("--scene", o.scene, "Built-in scene name, card name or card path")->required();
+    sub->add_option("--view", o.view,
+                    "View index or name; 'all' writes every view, as OUT-<view>.exr")
+        ->capture_default_str();
+    sub->add_option("--rays", o.rays, "AO rays per pixel, for each definition")
+        ->capture_default_str();
+    sub->add_option("--batches", o.batches,
+                    "Independently scrambled batches for the standard error (>= 8)")
+        ->capture_default_str();
+    sub->add_option("--radius", o.radius, "AO radius in world units (default: the card's)");
+    sub->add_option("--width", o.width, "Image width (default: the card's)");
+    sub->add_option("--height", o.height, "Image height (default: the card's)");
+    sub->add_option("--threads", o.threads, "Worker threads (0: all cores)")->capture_default_str();
+    sub->add_option("--seed", o.seed, "Seed of the per-pixel scrambling")->capture_default_str();
+    sub->add_flag("--obscurance", o.obscurance,
+                  "Also write the obscurance with falloff 1 - t^2/R^2 (closest hits: slower)");
+    sub->add_option("--cache", o.cache_dir, "Reference cache folder")->capture_default_str();
+    sub->add_flag("--no-cache", o.no_cache, "Neither read nor write the cache");
+    sub->add_option("--cards", o.cards_dir, "Folder of scene cards")->capture_default_str();
+    sub->add_option("--out", o.out, "Output EXR (a preview PNG of AO is written beside it)")
+        ->required();
+}
+
+ReferenceSettings reference_settings(const ReferenceOptions& o, const SceneCard& card) {
+    if (std::filesystem::path(o.out).extension() != ".exr") {
+        throw InputError("--out " + o.out + ": expected a file name ending in .exr");
+    }
+    ReferenceSettings s;
+    s.width = o.width.value_or(card.resolution.x);
+    s.height = o.height.value_or(card.resolution.y);
+    s.ao_radius_world = o.radius.value_or(card.ao_radius_world);
+    s.rays = o.rays;
+    s.batches = o.batches;
+    s.seed = o.seed;
+    s.obscurance = o.obscurance;
+    validate(s);
+    return s;
+}
+
+std::unique_ptr<tbb::global_control> limit_threads(int threads) {
+    if (threads <= 0) {
+        return nullptr;
+    }
+    return std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                 threads);
+}
+
+std::filesystem::path output_path(const std::filesystem::path& out, const std::string& suffix) {
+    if (suffix.empty()) {
+        return out;
+    }
+    return out.parent_path() / (out.stem().string() + "-" + suffix + ".exr");
+}
+
+} // namespace ssao

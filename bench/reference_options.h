@@ -1,0 +1,54 @@
+// The options `reference` and `oracle` share: scene, view, rays, batches,
+// radius, size, threads, seed, obscurance, cache, cards and output, and the
+// settings and scene they give.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
+
+#include "reference_cache.h"
+#include "reference_settings.h"
+#include "scene_card.h"
+#include "scene_library.h"
+
+namespace ssao {
+
+struct ReferenceOptions {
+    std::string scene;
+    std::string view = "0";
+    int rays = 256;
+    int batches = 16;
+    std::optional<double> radius; // default: the card's
+    std::optional<int> width;
+    std::optional<int> height;
+    int threads = 0;
+    std::uint64_t seed = 0;
+    bool obscurance = false;
+    std::string cache_dir = default_cache_dir().string();
+    bool no_cache = false;
+    std::string out;
+    std::string cards_dir = default_cards_dir().string();
+
+    std::filesystem::path cache() const {
+        return no_cache ? std::filesystem::path() : std::filesystem::path(cache_dir);
+    }
+};
+
+void add_reference_options(CLI::App* sub, ReferenceOptions& o);
+
+// The settings from the options and the card; InputError on bad values
+// (before any slow load) or an --out that is not an .exr.
+ReferenceSettings reference_settings(const ReferenceOptions& o, const SceneCard& card);
+
+// Limits the worker threads while it lives (threads = 0: every core).
+std::unique_ptr<tbb::global_control> limit_threads(int threads);
+
+// OUT, or OUT-<suffix>.exr beside it.
+std::filesystem::path output_path(const std::filesystem::path& out, const std::string& suffix);
+
+} // namespace ssao

@@ -1,0 +1,254 @@
+// heightfield and thick: the view's own depth buffer (the reference's primary
+// hits, which are the renderer's G-buffer) as the only geometry. Each texel
+// is a piece of its primary hit's tangent plane (geometric normal), so that
+// a plane is exact and a curved surface first-order; a point is behind a
+// texel when it projects into it and lies beyond that plane along its view
+// ray.
+//  - heightfield: everything behind the first surface is solid, the model of
+//    the horizon-based methods: a ray is blocked where it first passes
+//    behind a texel.
+//  - thick: each texel is a slab of thickness T R along the view ray's depth,
+//    the model of the thickness-aware methods: a ray is blocked where it
+//    first lies behind a texel by less than T R. One march serves every T.
+// Each ray is marched exactly through every texel its projection crosses (a
+// 2-D DDA whose crossings are mapped back to the ray's parameter); within a
+// texel, "behind" is a linear condition in the ray's parameter and "within
+// the slab" a quadratic one, both solved in closed form. Nothing blocks
+// outside the image, nearer than the near plane, or over the background:
+// these are among what the depth buffer loses.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "oracles/oracle.h"
+
+namespace ssao {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A texel's plane n . x = c in camera coordinates, n toward the eye (so
+// c < 0 for a texel the eye sees from the front).
+struct TexelPlane {
+    glm::dvec3 n{0.0};
+    double c = 0;
+    bool covered = false;
+};
+
+// The smallest root of a t^2 + b t + c0 in (lo, hi], or +inf.
+double first_root_in(double a, double b, double c0, double lo, double hi) {
+    double roots[2] = {kInf, kInf};
+    if (std::abs(a) < 1e-300) {
+        if (b != 0) {
+            roots[0] = -c0 / b;
+        }
+    } else {
+        const double disc = b * b - 4 * a * c0;
+        if (disc < 0) {
+            return kInf;
+        }
+        const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+        roots[0] = q / a;
+        roots[1] = q != 0 ? c0 / q : kInf;
+    }
+    double best = kInf;
+    for (double r : roots) {
+        if (r > lo && r <= hi) {
+            best = std::min(best, r);
+        }
+    }
+    return best;
+}
+
+class DepthMarchView;
+
+class DepthMarchBlocker : public RayBlocker {
+  public:
+    explicit DepthMarchBlocker(const DepthMarchView& view) : view_(view) {}
+    int variants() const override;
+    void occluded(RTCRay* rays, std::size_t count, float* first_hit) override;
+    void closest(RTCRayHit* hits, std::size_t count, float* first_hit) override;
+
+  private:
+    void march(const RTCRay& ray, float* first_hit) const;
+    const DepthMarchView& view_;
+};
+
+class DepthMarchView : public OracleView {
+  public:
+    explicit DepthMarchView(const OracleInput& in)
+        : cam_(in.camera), width_(in.hits.width), height_(in.hits.height),
+          frame_(in.camera.to_camera(in.scene.frame_origin())),
+          radius_(in.settings.ao_radius_world) {
+        for (double t : in.thickness) {
+            slab_.push_back(t * radius_);
+        }
+        if (slab_.empty()) {
+            slab_.push_back(kInf); // heightfield: every depth behind a texel is solid
+        }
+        planes_.resize(in.hits.points.size());
+        for (std::size_t i = 0; i < planes_.size(); ++i) {
+            if (in.hits.covered[i]) {
+                const SurfacePoint& sp = in.hits.points[i];
+                TexelPlane& p = planes_[i];
+                p.n = cam_.rotate_to_camera(glm::dvec3(sp.geometric_normal));
+                p.c = glm::dot(p.n, cam_.to_camera(sp.position));
+                p.covered = true;
+            }
+        }
+    }
+    int variants() const override { return static_cast<int>(slab_.size()); }
+    std::unique_ptr<RayBlocker> blocker() const override {
+        return std::make_unique<DepthMarchBlocker>(*this);
+    }
+
+    // The first blocking distance of one ray for every variant (+inf: none).
+    void march(const glm::dvec3& origin_local, const glm::dvec3& dir_local, double t_far,
+               double* first) const;
+
+  private:
+    bool texel(double t0, double t1, const TexelPlane& p, const glm::dvec3& q0, const glm::dvec3& w,
+               double* first) const;
+
+    const Camera& cam_;
+    int width_;
+    int height_;
+    glm::dvec3 frame_; // the rays' frame origin in camera coordinates
+    double radius_;
+    std::vector<double> slab_; // per variant, T R (+inf for the heightfield)
+    std::vector<TexelPlane> planes_;
+};
+
+// Within texel p over the ray's [t0, t1]: each variant not yet blocked gets
+// its first blocking t there. Behind the plane is h(t) = n.q(t) - c < 0;
+// with m(t) = n.q(t) < 0 there, the depth behind the plane along the view
+// ray is d(t) h(t) / m(t), and it is below T R where
+// g(t) = d(t) h(t) - T R m(t) > 0. Returns whether every variant is blocked.
+bool DepthMarchView::texel(double t0, double t1, const TexelPlane& p, const glm::dvec3& q0,
+                           const glm::dvec3& w, double* first) const {
+    const double h0 = glm::dot(p.n, q0) - p.c;
+    const double h1 = glm::dot(p.n, w);
+    if (h0 + h1 * t0 >= 0 && h0 + h1 * t1 >= 0) {
+        return false; // in front of this texel throughout
+    }
+    double a = t0;
+    double b = t1;
+    if (h1 < 0) {
+        a = std::max(a, -h0 / h1);
+    } else if (h1 > 0) {
+        b = std::min(b, -h0 / h1);
+    }
+    if (a > b) {
+        return false;
+    }
+    const bool crosses = a > t0; // enters behind the plane inside the texel: depth 0 there
+    const bool edge_on = p.c > -1e-12 * (1.0 + std::abs(q0.z));
+    bool all = true;
+    for (std::size_t v = 0; v < slab_.size(); ++v) {
+        if (first[v] < kInf) {
+            continue; // blocked in an earlier texel: the march goes in increasing t
+        }
+        const double tr = slab_[v];
+        double hit = kInf;
+        if (std::isinf(tr) || crosses) {
+            hit = a;
+        } else if (!edge_on) { // a texel seen edge-on has no slab to speak of
+            const double d0 = q0.z;
+            const double d1 = w.z;
+            const double m0 = h0 + p.c;
+            const double ga = (d0 + d1 * a) * (h0 + h1 * a) - tr * (m0 + h1 * a);
+            hit = ga > 0 ? a
+                         : first_root_in(d1 * h1, d0 * h1 + d1 * h0 - tr * h1, d0 * h0 - tr * m0, a,
+                                         b);
+        }
+        first[v] = std::min(first[v], hit);
+        all = all && first[v] < kInf;
+    }
+    return all;
+}
+
+void DepthMarchView::march(const glm::dvec3& origin_local, const glm::dvec3& dir_local,
+                           double t_far, double* first) const {
+    std::fill(first, first + slab_.size(), kInf);
+    const glm::dvec3 q0 = frame_ + cam_.rotate_to_camera(origin_local);
+    const glm::dvec3 w = cam_.rotate_to_camera(dir_local);
+    double t_max = t_far;
+    if (w.z < 0) { // nothing is known nearer than the near plane
+        t_max = std::min(t_max, (cam_.near() - q0.z) / w.z);
+    }
+    if (!(t_max > 0) || q0.z <= 0) {
+        return;
+    }
+    const double z1 = q0.z + t_max * w.z;
+    const glm::dvec2 a0 = cam_.image_point(q0);
+    const glm::dvec2 a1 = cam_.image_point(q0 + t_max * w);
+    const glm::dvec2 delta = a1 - a0;
+    int ix = static_cast<int>(std::floor(a0.x));
+    int iy = static_cast<int>(std::floor(a0.y));
+    const int step_x = delta.x > 0 ? 1 : -1;
+    const int step_y = delta.y > 0 ? 1 : -1;
+    const double inv_x = delta.x != 0 ? 1.0 / std::abs(delta.x) : kInf;
+    const double inv_y = delta.y != 0 ? 1.0 / std::abs(delta.y) : kInf;
+    double next_x = delta.x != 0 ? std::abs((ix + (delta.x > 0) - a0.x)) * inv_x : kInf;
+    double next_y = delta.y != 0 ? std::abs((iy + (delta.y > 0) - a0.y)) * inv_y : kInf;
+    // Image parameter s (linear on the screen) to ray parameter t (projective).
+    const auto ray_t = [&](double s) { return t_max * s * q0.z / ((1 - s) * z1 + s * q0.z); };
+    double t_enter = 0;
+    while (ix >= 0 && iy >= 0 && ix < width_ && iy < height_) {
+        const double s_exit = std::min({next_x, next_y, 1.0});
+        const double t_exit = s_exit >= 1.0 ? t_max : ray_t(s_exit);
+        const TexelPlane& p = planes_[static_cast<std::size_t>(iy) * width_ + ix];
+        if (p.covered && texel(t_enter, t_exit, p, q0, w, first)) {
+            return;
+        }
+        if (s_exit >= 1.0) {
+            return;
+        }
+        if (next_x < next_y) {
+            ix += step_x;
+            next_x += inv_x;
+        } else {
+            iy += step_y;
+            next_y += inv_y;
+        }
+        t_enter = t_exit;
+    }
+}
+
+int DepthMarchBlocker::variants() const {
+    return view_.variants();
+}
+
+void DepthMarchBlocker::march(const RTCRay& ray, float* first_hit) const {
+    double first[kMaxOracleVariants];
+    const int n = view_.variants();
+    view_.march(glm::dvec3(ray.org_x, ray.org_y, ray.org_z),
+                glm::dvec3(ray.dir_x, ray.dir_y, ray.dir_z), ray.tfar, first);
+    for (int v = 0; v < n; ++v) {
+        first_hit[v] = static_cast<float>(first[v]);
+    }
+}
+
+void DepthMarchBlocker::occluded(RTCRay* rays, std::size_t count, float* first_hit) {
+    const auto n = static_cast<std::size_t>(view_.variants());
+    for (std::size_t i = 0; i < count; ++i) {
+        march(rays[i], first_hit + i * n);
+    }
+}
+
+void DepthMarchBlocker::closest(RTCRayHit* hits, std::size_t count, float* first_hit) {
+    const auto n = static_cast<std::size_t>(view_.variants());
+    for (std::size_t i = 0; i < count; ++i) {
+        march(hits[i].ray, first_hit + i * n);
+    }
+}
+
+} // namespace
+
+std::unique_ptr<OracleView> prepare_depth_march(const OracleInput& in) {
+    return std::make_unique<DepthMarchView>(in);
+}
+
+} // namespace ssao

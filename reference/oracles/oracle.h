@@ -1,0 +1,64 @@
+// The oracles: AO images computed on the CPU like the reference (its camera,
+// radius, rays, batches, seeds, standard errors, EXR layout, metadata and
+// cache), each the exact AO under one model of what a screen-space method
+// knows. An oracle is a reference point, not a bound: a biased method can
+// land below it. One oracle is one file plus one entry in
+// oracle_registry.cpp, with what its model knows and what it loses.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ao_render.h"
+
+namespace ssao {
+
+// What an oracle prepares once per view; then one blocker per worker.
+class OracleView {
+  public:
+    virtual ~OracleView() = default;
+    virtual int variants() const = 0;
+    virtual std::unique_ptr<RayBlocker> blocker() const = 0;
+};
+
+struct OracleInput {
+    const EmbreeScene& scene; // the whole scene, in whose frame the rays are made
+    const Camera& camera;
+    const PrimaryHits& hits;
+    const ReferenceSettings& settings;
+    const std::vector<double>& thickness; // in units of R, one variant each
+    int threads;
+};
+
+struct Oracle {
+    std::string name;
+    std::string knows; // the model: what a screen-space method is taken to know
+    std::string loses; // what that model loses against the reference
+    bool takes_thickness = false;
+    std::unique_ptr<OracleView> (*prepare)(const OracleInput&) = nullptr;
+};
+
+inline constexpr int kMaxOracleVariants = 16;
+
+const std::vector<Oracle>& oracles();
+// InputError naming the value and the valid names.
+const Oracle& find_oracle(const std::string& name);
+// InputError unless the thicknesses suit the oracle: 1 to kMaxOracleVariants,
+// each finite and > 0, for the thick oracle; none for the others.
+void validate_thickness(const Oracle& oracle, const std::vector<double>& thickness);
+
+// The oracle's images of one view, in the reference's layout: one per
+// thickness for an oracle that takes one, else one. Stats cover the whole
+// oracle (primary hits, preparation and AO rays).
+std::vector<ImageChannels> render_oracle(const Oracle& oracle, const EmbreeScene& scene,
+                                         const View& view, const ReferenceSettings& settings,
+                                         const std::vector<double>& thickness, int threads,
+                                         ReferenceStats& stats,
+                                         const std::function<void(double)>& progress = {});
+
+// The oracles' own preparations (one file each).
+std::unique_ptr<OracleView> prepare_onscreen(const OracleInput& in);
+std::unique_ptr<OracleView> prepare_depth_march(const OracleInput& in);
+
+} // namespace ssao

@@ -1,0 +1,205 @@
+// The oracles (reference/oracles/) against the reference on scenes where
+// the answer is known: where every nearby surface is seen, onscreen is the
+// reference bit for bit and heightfield agrees with it; where a wall hides
+// off screen, onscreen is brighter beside it; behind a thin slab, the
+// heightfield is darker than the truth and a slab of the right thickness
+// mends it. Two estimates with standard errors s1, s2 agree at a pixel
+// when they differ by at most max(4 sqrt(s1^2 + s2^2), e), e per test.
+#include <cmath>
+#include <cstring>
+
+#include <tbb/global_control.h>
+
+#include "error.h"
+#include "oracles/oracle.h"
+#include "scene_library.h"
+#include "test_util.h"
+
+namespace ssao {
+namespace {
+
+Scene builtin(const std::string& name) {
+    return load_scene(resolve_scene_card(name, "."));
+}
+
+ReferenceSettings small(int size, int rays) {
+    ReferenceSettings s;
+    s.width = s.height = size;
+    s.rays = rays;
+    s.batches = 16;
+    return s;
+}
+
+std::vector<ImageChannels> oracle(const Scene& scene, const ReferenceSettings& s,
+                                  const std::string& name, std::vector<double> thickness = {}) {
+    const EmbreeScene embree(scene, 0);
+    ReferenceStats stats;
+    return render_oracle(find_oracle(name), embree, scene.views[0], s, thickness, 0, stats);
+}
+
+bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+// Pixels whose R-neighbourhood projects inside the image: a projected
+// radius bounded by R S / (z - R), S = H / (2 tan(fov / 2)).
+std::vector<bool> neighbourhood_inside(const ImageChannels& ref, const View& view, double radius) {
+    const double s = ref.height / (2 * std::tan(view.fov_y_deg * M_PI / 360));
+    std::vector<bool> inside(ref.pixel_count(), false);
+    for (int y = 0; y < ref.height; ++y) {
+        for (int x = 0; x < ref.width; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * ref.width + x;
+            const double z = ref.channel("depth")[i];
+            if (ref.channel("mask")[i] <= 0 || z <= 2 * radius) {
+                continue;
+            }
+            const double reach = radius * s / (z - radius);
+            inside[i] =
+                x - reach >= 0 && x + reach < ref.width && y - reach >= 0 && y + reach < ref.height;
+        }
+    }
+    return inside;
+}
+
+// The signed mean difference a - b over the selected pixels and its standard
+// error, sqrt(sum (s_a^2 + s_b^2)) / n (pixels' batches are independent).
+struct MeanDifference {
+    double mean = 0;
+    double se = 0;
+    std::size_t n = 0;
+};
+
+MeanDifference mean_difference(const ImageChannels& a, const ImageChannels& b,
+                               const std::function<bool(std::size_t)>& select) {
+    MeanDifference d;
+    double var = 0;
+    for (std::size_t i = 0; i < a.pixel_count(); ++i) {
+        if (!select(i)) {
+            continue;
+        }
+        d.mean += a.channel("AO")[i] - b.channel("AO")[i];
+        var +=
+            std::pow(double(a.channel("AO_se")[i]), 2) + std::pow(double(b.channel("AO_se")[i]), 2);
+        ++d.n;
+    }
+    d.mean /= static_cast<double>(d.n);
+    d.se = std::sqrt(var) / static_cast<double>(d.n);
+    return d;
+}
+
+TEST(Oracles, OnscreenIsTheReferenceAndHeightfieldAgreesWhereEverySurfaceIsSeen) {
+    // The corner from the front: both planes are seen, so every ray that
+    // meets anything meets a seen triangle.
+    const Scene scene = builtin("corner");
+    const ReferenceSettings s = small(96, 128);
+    const ImageChannels ref = test::render(scene, scene.views[0], s);
+    const ImageChannels onscreen = oracle(scene, s, "onscreen").front();
+    for (const char* c : {"AO", "AO_se", "AO_uniform", "AO_uniform_se", "depth", "mask"}) {
+        EXPECT_TRUE(same_bits(ref.channel(c), onscreen.channel(c))) << c;
+    }
+    // The heightfield: on pixels whose neighbourhood is on screen, within
+    // 4 SE or e = 2/rays (a texel straddling the crease can turn a ray or
+    // two of the batch).
+    const ImageChannels height = oracle(scene, s, "heightfield").front();
+    const std::vector<bool> inside = neighbourhood_inside(ref, scene.views[0], 1.0);
+    std::size_t n = 0;
+    std::size_t agree = 0;
+    for (std::size_t i = 0; i < ref.pixel_count(); ++i) {
+        if (!inside[i]) {
+            continue;
+        }
+        ++n;
+        const double s1 = ref.channel("AO_se")[i];
+        const double s2 = height.channel("AO_se")[i];
+        const double tol = std::max(4 * std::sqrt(s1 * s1 + s2 * s2), 2.0 / s.rays);
+        agree += std::abs(double(ref.channel("AO")[i]) - height.channel("AO")[i]) <= tol;
+    }
+    ASSERT_GT(n, 2000u);
+    EXPECT_GE(agree, 0.99 * n) << agree << " of " << n;
+}
+
+TEST(Oracles, OnscreenMissesTheWallOffScreenAndOnlyNearIt) {
+    // A low wall just beyond the left edge of a top-down view (inner face at
+    // x = -1.8): the floor beside it is darker in the reference.
+    const Scene scene = builtin("hard-offscreen-occluders");
+    const ReferenceSettings s = small(64, 256);
+    const ImageChannels ref = test::render(scene, scene.views[0], s);
+    const ImageChannels onscreen = oracle(scene, s, "onscreen").front();
+    const auto& px = ref.channel("P.X");
+    const MeanDifference edge = mean_difference(onscreen, ref, [&](std::size_t i) {
+        return ref.channel("mask")[i] > 0 && px[i] < -1.8 + 0.5;
+    });
+    ASSERT_GT(edge.n, 50u);
+    EXPECT_GT(edge.mean, 10 * edge.se) << edge.mean << " +- " << edge.se;
+    // More than R from the wall no ray reaches it: the same bits.
+    std::size_t far = 0;
+    for (std::size_t i = 0; i < ref.pixel_count(); ++i) {
+        if (ref.channel("mask")[i] > 0 && px[i] > -1.8 + 1.0 + 1e-3) {
+            ++far;
+            ASSERT_EQ(ref.channel("AO")[i], onscreen.channel("AO")[i]) << i;
+        }
+    }
+    EXPECT_GT(far, 1000u);
+}
+
+TEST(Oracles, HeightfieldIsDarkBehindAThinSlabAndTheRightThicknessMendsIt) {
+    // A slab 0.02 thick with a 0.29 gap to the wall behind it (R = 1). The
+    // region: the wall (z = -1) and the floor between slab and wall, within
+    // 0.6 of the slab's sides, where rays pass behind the slab.
+    const Scene scene = builtin("hard-thin-slab");
+    const ReferenceSettings s = small(96, 256);
+    const ImageChannels ref = test::render(scene, scene.views[0], s);
+    const ImageChannels height = oracle(scene, s, "heightfield").front();
+    const std::vector<double> thickness = {0.02, 0.1, 0.25};
+    const std::vector<ImageChannels> thick = oracle(scene, s, "thick", thickness);
+    const auto& pz = ref.channel("P.Z");
+    const auto& px = ref.channel("P.X");
+    const auto& py = ref.channel("P.Y");
+    const auto behind = [&](std::size_t i) {
+        return ref.channel("mask")[i] > 0 && pz[i] < -0.72 && std::abs(px[i]) < 1.6 && py[i] < 2.6;
+    };
+    const MeanDifference dark = mean_difference(height, ref, behind);
+    ASSERT_GT(dark.n, 200u);
+    EXPECT_LT(dark.mean, -10 * dark.se) << dark.mean << " +- " << dark.se;
+    for (std::size_t k = 0; k < thickness.size(); ++k) {
+        const MeanDifference e = mean_difference(thick[k], ref, behind);
+        // |error| below the heightfield's by 10 SE of the two errors' difference.
+        const MeanDifference gap = mean_difference(thick[k], height, behind);
+        EXPECT_LT(std::abs(e.mean), std::abs(dark.mean) - 10 * gap.se)
+            << "T = " << thickness[k] << ": " << e.mean << " against " << dark.mean;
+    }
+}
+
+TEST(Oracles, DeterministicAcrossThreadCounts) {
+    const Scene scene = builtin("stairs");
+    const ReferenceSettings s = small(48, 32);
+    for (const char* name : {"onscreen", "heightfield", "thick"}) {
+        const std::vector<double> t =
+            std::string(name) == "thick" ? std::vector<double>{0.5} : std::vector<double>{};
+        std::vector<ImageChannels> one;
+        std::vector<ImageChannels> two;
+        {
+            tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+            one = oracle(scene, s, name, t);
+        }
+        {
+            tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+            two = oracle(scene, s, name, t);
+        }
+        for (const auto& [channel, values] : one.front().channels) {
+            EXPECT_TRUE(same_bits(values, two.front().channel(channel))) << name << " " << channel;
+        }
+    }
+}
+
+TEST(Oracles, BadKindOrThicknessIsBadInput) {
+    EXPECT_THROW(find_oracle("horizon"), InputError);
+    EXPECT_THROW(validate_thickness(find_oracle("thick"), {}), InputError);
+    EXPECT_THROW(validate_thickness(find_oracle("thick"), {0.0}), InputError);
+    EXPECT_THROW(validate_thickness(find_oracle("thick"), {NAN}), InputError);
+    EXPECT_THROW(validate_thickness(find_oracle("heightfield"), {0.5}), InputError);
+    EXPECT_NO_THROW(validate_thickness(find_oracle("thick"), {0.1, 2}));
+}
+
+} // namespace
+} // namespace ssao
