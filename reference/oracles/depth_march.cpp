@@ -80,6 +80,7 @@ class DepthMarchView : public OracleView {
   public:
     explicit DepthMarchView(const OracleInput& in)
         : cam_(in.camera), width_(in.hits.width), height_(in.hits.height),
+          blocks_x_((width_ + kBlock - 1) / kBlock), blocks_y_((height_ + kBlock - 1) / kBlock),
           frame_(in.camera.to_camera(in.scene.frame_origin())),
           radius_(in.settings.ao_radius_world) {
         for (double t : in.thickness) {
@@ -98,6 +99,7 @@ class DepthMarchView : public OracleView {
                 p.covered = true;
             }
         }
+        find_block_nearest(in.hits);
     }
     int variants() const override { return static_cast<int>(slab_.size()); }
     std::unique_ptr<RayBlocker> blocker() const override {
@@ -112,14 +114,48 @@ class DepthMarchView : public OracleView {
     bool texel(double t0, double t1, const TexelPlane& p, const glm::dvec3& q0, const glm::dvec3& w,
                double* first) const;
 
+    void find_block_nearest(const PrimaryHits& hits);
+
+    static constexpr int kBlock = 8; // pixels a side of the blocks the march may skip
     const Camera& cam_;
     int width_;
     int height_;
-    glm::dvec3 frame_; // the rays' frame origin in camera coordinates
+    int blocks_x_;
+    int blocks_y_;
+    std::vector<double> block_nearest_; // per block, the nearest depth of its texels' planes
+    glm::dvec3 frame_;                  // the rays' frame origin in camera coordinates
     double radius_;
     std::vector<double> slab_; // per variant, T R (+inf for the heightfield)
     std::vector<TexelPlane> planes_;
 };
+
+// The nearest depth of each texel's plane over its footprint: at a corner
+// (depth along a line across a plane is monotonic), or the hit itself where
+// a corner's ray misses the plane; a small margin covers rounding.
+void DepthMarchView::find_block_nearest(const PrimaryHits& hits) {
+    block_nearest_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y_, kInf);
+    for (int y = 0; y < height_; ++y) {
+        for (int x = 0; x < width_; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y) * width_ + x;
+            const TexelPlane& p = planes_[i];
+            if (!p.covered) {
+                continue;
+            }
+            double nearest = hits.points[i].depth;
+            for (int corner = 0; corner < 4; ++corner) {
+                const glm::dvec3 u = cam_.rotate_to_camera(
+                    cam_.pixel_direction(x + (corner & 1), y + (corner >> 1)));
+                const double nu = glm::dot(p.n, u);
+                if (nu < 0) {
+                    nearest = std::min(nearest, p.c / nu * u.z);
+                }
+            }
+            double& b =
+                block_nearest_[static_cast<std::size_t>(y / kBlock) * blocks_x_ + x / kBlock];
+            b = std::min(b, nearest * (1 - 1e-9));
+        }
+    }
+}
 
 // Within texel p over the ray's [t0, t1]: each variant not yet blocked gets
 // its first blocking t there. Behind the plane is h(t) = n.q(t) - c < 0;
@@ -169,6 +205,44 @@ bool DepthMarchView::texel(double t0, double t1, const TexelPlane& p, const glm:
     return all;
 }
 
+// The cells of a grid (cell size `cell` pixels) that the screen segment
+// a0 + s delta, s in [s_begin, s_end], crosses, in order (Amanatides and
+// Woo), each with its [s_enter, s_exit]; `visit` returns true to stop.
+template <class Visit>
+bool walk_cells(glm::dvec2 a0, glm::dvec2 delta, double cell, double s_begin, double s_end,
+                Visit&& visit) {
+    const glm::dvec2 g0 = a0 / cell;
+    const glm::dvec2 gd = delta / cell;
+    // The cell just after s_begin (s_begin may lie on a boundary).
+    const double s_in = s_begin + 1e-9 * (s_end - s_begin);
+    int ix = static_cast<int>(std::floor(g0.x + s_in * gd.x));
+    int iy = static_cast<int>(std::floor(g0.y + s_in * gd.y));
+    const int step_x = gd.x > 0 ? 1 : -1;
+    const int step_y = gd.y > 0 ? 1 : -1;
+    const double inv_x = gd.x != 0 ? 1.0 / std::abs(gd.x) : kInf;
+    const double inv_y = gd.y != 0 ? 1.0 / std::abs(gd.y) : kInf;
+    double next_x = gd.x != 0 ? std::abs(ix + (gd.x > 0) - g0.x) * inv_x : kInf;
+    double next_y = gd.y != 0 ? std::abs(iy + (gd.y > 0) - g0.y) * inv_y : kInf;
+    double s_enter = s_begin;
+    while (true) {
+        const double s_exit = std::min({next_x, next_y, s_end});
+        if (visit(ix, iy, s_enter, s_exit)) {
+            return true;
+        }
+        if (s_exit >= s_end) {
+            return false;
+        }
+        if (next_x < next_y) {
+            ix += step_x;
+            next_x += inv_x;
+        } else {
+            iy += step_y;
+            next_y += inv_y;
+        }
+        s_enter = s_exit;
+    }
+}
+
 void DepthMarchView::march(const glm::dvec3& origin_local, const glm::dvec3& dir_local,
                            double t_far, double* first) const {
     std::fill(first, first + slab_.size(), kInf);
@@ -183,38 +257,41 @@ void DepthMarchView::march(const glm::dvec3& origin_local, const glm::dvec3& dir
     }
     const double z1 = q0.z + t_max * w.z;
     const glm::dvec2 a0 = cam_.image_point(q0);
-    const glm::dvec2 a1 = cam_.image_point(q0 + t_max * w);
-    const glm::dvec2 delta = a1 - a0;
-    int ix = static_cast<int>(std::floor(a0.x));
-    int iy = static_cast<int>(std::floor(a0.y));
-    const int step_x = delta.x > 0 ? 1 : -1;
-    const int step_y = delta.y > 0 ? 1 : -1;
-    const double inv_x = delta.x != 0 ? 1.0 / std::abs(delta.x) : kInf;
-    const double inv_y = delta.y != 0 ? 1.0 / std::abs(delta.y) : kInf;
-    double next_x = delta.x != 0 ? std::abs((ix + (delta.x > 0) - a0.x)) * inv_x : kInf;
-    double next_y = delta.y != 0 ? std::abs((iy + (delta.y > 0) - a0.y)) * inv_y : kInf;
+    const glm::dvec2 delta = cam_.image_point(q0 + t_max * w) - a0;
     // Image parameter s (linear on the screen) to ray parameter t (projective).
-    const auto ray_t = [&](double s) { return t_max * s * q0.z / ((1 - s) * z1 + s * q0.z); };
-    double t_enter = 0;
-    while (ix >= 0 && iy >= 0 && ix < width_ && iy < height_) {
-        const double s_exit = std::min({next_x, next_y, 1.0});
-        const double t_exit = s_exit >= 1.0 ? t_max : ray_t(s_exit);
+    const auto ray_t = [&](double s) {
+        return s >= 1.0 ? t_max : t_max * s * q0.z / ((1 - s) * z1 + s * q0.z);
+    };
+    const auto fine = [&](int ix, int iy, double s0, double s1) {
+        if (ix < 0 || iy < 0 || ix >= width_ || iy >= height_) {
+            return true; // left the image: nothing occludes beyond
+        }
         const TexelPlane& p = planes_[static_cast<std::size_t>(iy) * width_ + ix];
-        if (p.covered && texel(t_enter, t_exit, p, q0, w, first)) {
-            return;
+        if (!p.covered) {
+            return false;
         }
-        if (s_exit >= 1.0) {
-            return;
+        // h(t(s)) times the positive denominator of t(s) is linear in s: the
+        // common case, in front of the texel at both ends, needs no division.
+        const double h0 = glm::dot(p.n, q0) - p.c;
+        const double slope = h0 * (q0.z - z1) + glm::dot(p.n, w) * t_max * q0.z;
+        if (h0 * z1 + s0 * slope >= 0 && h0 * z1 + s1 * slope >= 0) {
+            return false;
         }
-        if (next_x < next_y) {
-            ix += step_x;
-            next_x += inv_x;
-        } else {
-            iy += step_y;
-            next_y += inv_y;
+        return texel(ray_t(s0), ray_t(s1), p, q0, w, first);
+    };
+    // Blocks the segment passes wholly in front of (nearer than any of
+    // their texels' planes over their footprints) are skipped: nothing
+    // blocks there under any model.
+    walk_cells(a0, delta, kBlock, 0.0, 1.0, [&](int bx, int by, double s0, double s1) {
+        if (bx < 0 || by < 0 || bx >= blocks_x_ || by >= blocks_y_) {
+            return true;
         }
-        t_enter = t_exit;
-    }
+        const double deepest = std::max(q0.z + ray_t(s0) * w.z, q0.z + ray_t(s1) * w.z);
+        if (deepest < block_nearest_[static_cast<std::size_t>(by) * blocks_x_ + bx]) {
+            return false;
+        }
+        return walk_cells(a0, delta, 1.0, s0, s1, fine);
+    });
 }
 
 int DepthMarchBlocker::variants() const {
