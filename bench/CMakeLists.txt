@@ -10,7 +10,7 @@ else()
   add_executable(ssaobench main.cpp progress.cpp cmd_scenes.cpp cmd_reference.cpp cmd_oracle.cpp cmd_render.cpp
                            render_outputs.cpp reference_source.cpp reference_options.cpp cmd_compare.cpp
                            sweep_csv.cpp sweep_render.cpp sweep_score.cpp cmd_sweep.cpp
-                           cmd_check.cpp analyze.cpp cmd_reproduce.cpp)
+                           cmd_check.cpp analyze.cpp error_budget.cpp cmd_reproduce.cpp)
   target_link_libraries(ssaobench PRIVATE ssao_reference ssao_renderer ssao_metrics ssao_scene
                                           CLI11::CLI11 ssaobench_warnings)
   target_compile_definitions(ssaobench PRIVATE SSAOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

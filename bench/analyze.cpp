@@ -9,6 +9,7 @@
 #include "bootstrap.h"
 #include "compare.h"
 #include "error.h"
+#include "error_budget.h"
 #include "progress.h"
 #include "sweep_csv.h"
 #include "sweep_render.h"
@@ -66,7 +67,7 @@ class BlockCache {
             }
             metrics::CompareOptions o;
             o.ssim = o.flip = o.vdp = false;
-            const ImageChannels img = read_exr(row_dir(s_, r) / "render.exr");
+            const ImageChannels img = read_exr(row_image_path(s_.dir, s_.at(r, "row_dir")));
             const metrics::LoadedPair p =
                 metrics::pair_from_images(reference_, img, o, ref.string(), "render");
             it = blocks_.emplace(r, metrics::block_errors(p.pair, 16)).first;
@@ -287,6 +288,11 @@ void analyze_sweep(const std::filesystem::path& dir) {
     }
     write_scene_rmse(s, cache, out);
     write_significance(s, cache, out);
+    const std::size_t budget = write_error_budget(s.table, dir, out);
+    std::cout << "analyze: "
+              << (budget > 0 ? "error_budget.csv (" + std::to_string(budget) + " stages)"
+                             : std::string("no error_budget.csv (the sweep has no oracle rows)"))
+              << "\n";
     const std::size_t table2_views = write_table2(s, out);
     std::cout << "analyze: " << (out / "scene_rmse.csv").string() << ", significance.csv";
     if (table2_views > 0) {

@@ -61,10 +61,10 @@ void run_view(ReferenceSource& source, const OracleOptions& o, const View& view,
 
 void run_oracle(OracleOptions o) {
     const Oracle& oracle = find_oracle(o.kind); // a bad --kind is bad input (exit 2)
-    if (oracle.takes_thickness && o.thickness.empty()) {
+    if (oracle.info.takes_thickness && o.thickness.empty()) {
         o.thickness = {1.0};
     }
-    validate_thickness(oracle, o.thickness);
+    validate_thickness(oracle.info, o.thickness);
     const ReferenceOptions& ro = o.reference;
     const std::filesystem::path out(ro.out);
     const SceneCard card = resolve_scene_card(ro.scene, ro.cards_dir);
@@ -93,7 +93,8 @@ Subcommand add_oracle_command(CLI::App& app) {
     auto o = std::make_shared<OracleOptions>();
     std::string kinds;
     for (const Oracle& oracle : oracles()) {
-        kinds += "\n  " + oracle.name + ": " + oracle.knows + "; loses " + oracle.loses;
+        kinds +=
+            "\n  " + oracle.info.name + ": " + oracle.info.knows + "; loses " + oracle.info.loses;
     }
     CLI::App* sub = app.add_subcommand(
         "oracle", "Render one oracle's AO image of a view: the reference's rays under one model "

@@ -33,14 +33,27 @@ class TracedReferences : public ReferenceProvider {
         source_.reset();
     }
     ImageChannels get(const ReferenceSettings& settings, const View& view) override {
+        return source(settings).get(view).image;
+    }
+    std::vector<ImageChannels> oracle(const ReferenceSettings& settings, const View& view,
+                                      const std::string& name,
+                                      const std::vector<double>& thickness) override {
+        std::vector<ImageChannels> out;
+        for (ReferenceSource::Result& r : source(settings).get_oracle(view, name, thickness)) {
+            out.push_back(std::move(r.image));
+        }
+        return out;
+    }
+
+  private:
+    ReferenceSource& source(const ReferenceSettings& settings) {
         if (!source_ || !(settings_ == settings)) {
             source_ = std::make_unique<ReferenceSource>(*card_, *scene_, settings, cache_dir_, 0);
             settings_ = settings;
         }
-        return source_->get(view).image;
+        return *source_;
     }
 
-  private:
     std::string cache_dir_;
     const SceneCard* card_ = nullptr;
     const Scene* scene_ = nullptr;
@@ -108,6 +121,15 @@ Subcommand add_sweep_command(CLI::App& app) {
     sub->add_option("--limit-samples", o->limit_samples,
                     "Samples of each variant's converged limit, for the bias/variance split "
                     "(0: none)")
+        ->capture_default_str();
+    sub->add_option("--oracles", o->oracles,
+                    "Oracle rows per view (row_kind oracle, samples 0), computed with the "
+                    "references and cached like them: onscreen, heightfield, thick, or none")
+        ->delimiter(',')
+        ->capture_default_str();
+    sub->add_option("--thickness", o->thicknesses,
+                    "The thick oracle's slab thicknesses, in units of R (one row each)")
+        ->delimiter(',')
         ->capture_default_str();
     sub->add_option("--metrics", o->metrics, "Metrics on the AO term")->capture_default_str();
     sub->add_option("--cache", o->cache_dir, "Reference cache folder")->capture_default_str();

@@ -91,7 +91,7 @@ std::vector<ReferenceSource::Result>
 ReferenceSource::get_oracle(const View& view, const std::string& name,
                             const std::vector<double>& thickness) {
     const Oracle& oracle = find_oracle(name);
-    validate_thickness(oracle, thickness);
+    validate_thickness(oracle.info, thickness);
     const std::vector<double> variants = thickness.empty() ? std::vector<double>{0.0} : thickness;
     const std::string reference_key = reference_cache_key(scene_, view, settings_);
     std::vector<Result> out(variants.size());
@@ -127,9 +127,9 @@ ReferenceSource::get_oracle(const View& view, const std::string& name,
         a["ssaobench.kind"] = "oracle";
         a["ssaobench.oracle_version"] = std::to_string(kOracleAlgorithmVersion);
         a["oracle.name"] = oracle_label(name, variants[v]);
-        a["oracle.knows"] = oracle.knows;
-        a["oracle.loses"] = oracle.loses;
-        if (oracle.takes_thickness) {
+        a["oracle.knows"] = oracle.info.knows;
+        a["oracle.loses"] = oracle.info.loses;
+        if (oracle.info.takes_thickness) {
             a["oracle.thickness"] = std::to_string(variants[v]) + " R";
         }
         if (!r.cached.empty()) {

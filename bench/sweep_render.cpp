@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
+#include "atomic_file.h"
 #include "error.h"
 #include "gl/gl_context.h"
 #include "progress.h"
@@ -15,6 +19,7 @@
 #include "renderer.h"
 #include "scene_library.h"
 #include "ssao/registry.h"
+#include "system_info.h"
 
 namespace ssao {
 
@@ -66,6 +71,25 @@ std::string params_tag(const Params& given) {
     return tag.empty() ? "" : "-" + tag;
 }
 
+std::vector<std::string> active_oracles(const SweepOptions& o) {
+    return o.oracles.size() == 1 && o.oracles[0] == "none" ? std::vector<std::string>{} : o.oracles;
+}
+
+// The labels of the oracle rows of each view.
+std::vector<std::string> oracle_labels(const SweepOptions& o) {
+    std::vector<std::string> labels;
+    for (const std::string& name : active_oracles(o)) {
+        if (find_oracle_info(name).takes_thickness) {
+            for (double t : o.thicknesses) {
+                labels.push_back(oracle_label(name, t));
+            }
+        } else {
+            labels.push_back(name);
+        }
+    }
+    return labels;
+}
+
 void validate_options(const SweepOptions& o, const std::vector<const SsaoMethod*>& methods,
                       const std::map<std::string, Params>& params) {
     if (o.scenes.empty()) {
@@ -100,6 +124,12 @@ void validate_options(const SweepOptions& o, const std::vector<const SsaoMethod*
             throw InputError("--radius-scale " + csv_number(k) + ": expected positive scales");
         }
     }
+    for (const std::string& name : active_oracles(o)) {
+        const OracleInfo& info = find_oracle_info(name);
+        if (info.takes_thickness) {
+            validate_thickness(info, o.thicknesses);
+        }
+    }
     if (o.views < 1 || o.seeds < 1 || o.frames < 1) {
         throw InputError("--views, --seeds and --frames must be at least 1");
     }
@@ -107,14 +137,16 @@ void validate_options(const SweepOptions& o, const std::vector<const SsaoMethod*
 
 // One line per reference first used (the paper's Table 1: triangles, time
 // and rays per second, as recorded when the reference was rendered).
+// Oracles get a line each too (kind oracle-<label>: their time beside the
+// reference's).
 const std::vector<std::string> kReferenceColumns = {
     "scene",          "paper_scene", "view", "radius_scale", "triangles",
     "width",          "height",      "rays", "seconds",      "rays_per_second",
-    "embree_version", "cpu",         "file"};
+    "embree_version", "cpu",         "file", "kind"};
 
 void record_reference(const std::filesystem::path& out, const SceneCard& card, const Scene& scene,
                       const View& view, double radius_scale, const ImageChannels& ref,
-                      const std::string& file) {
+                      const std::string& file, const std::string& kind = "reference") {
     const auto attr = [&](const char* key) {
         const auto it = ref.attributes.find(key);
         return it == ref.attributes.end() ? std::string() : it->second;
@@ -125,7 +157,7 @@ void record_reference(const std::filesystem::path& out, const SceneCard& card, c
                     std::to_string(scene.triangles.size()), std::to_string(ref.width),
                     std::to_string(ref.height), rays.substr(0, rays.find(' ')),
                     attr("reference.seconds"), attr("reference.rays_per_second"),
-                    attr("embree.version"), attr("cpu.model"), file});
+                    attr("embree.version"), attr("cpu.model"), file, kind});
 }
 
 // The reference of a view inside DIR (references/<scene>-<view>-r<k>.exr and
@@ -180,6 +212,61 @@ class DirReferences {
     }
     const std::string& file() const { return file_; }
 
+    // One oracle's images of the view inside DIR (oracles/<scene>-<view>-
+    // r<k>-<label>.exr, checked by their cache keys), from the provider when
+    // any is missing; each gets a line in references.csv. Returns, per
+    // variant, its label and file (relative to DIR).
+    std::vector<std::pair<std::string, std::string>>
+    oracles(const SceneCard& card, const Scene& scene, const ReferenceSettings& settings,
+            const View& view, double radius_scale, const std::string& name,
+            const std::vector<double>& thickness) {
+        const bool thick = find_oracle_info(name).takes_thickness;
+        const std::vector<double> variants = thick ? thickness : std::vector<double>{0.0};
+        const std::string reference_key = reference_cache_key(scene, view, settings);
+        std::vector<std::pair<std::string, std::string>> files;
+        bool present = true;
+        for (double t : variants) {
+            const std::string label = oracle_label(name, t);
+            files.emplace_back(label, "oracles/" + scene.name + "-" + view.name + "-r" +
+                                          csv_number(radius_scale) + "-" + label + ".exr");
+            present = present && std::filesystem::exists(out_ / files.back().second);
+        }
+        bool all_recorded = present;
+        for (const auto& f : files) {
+            all_recorded = all_recorded && recorded().count(f.second);
+        }
+        if (all_recorded) {
+            return files; // a resumed sweep: nothing to read
+        }
+        std::vector<ImageChannels> images;
+        if (present) {
+            for (std::size_t v = 0; v < files.size(); ++v) {
+                images.push_back(read_exr(out_ / files[v].second));
+                const auto it = images.back().attributes.find("ssaobench.cache_key");
+                if (it == images.back().attributes.end() ||
+                    it->second != oracle_cache_key(reference_key, name, variants[v])) {
+                    throw InputError((out_ / files[v].second).string() +
+                                     " was made with other settings; sweep into a new folder");
+                }
+            }
+        } else {
+            images =
+                provider_.oracle(settings, view, name, thick ? thickness : std::vector<double>{});
+            std::filesystem::create_directories(out_ / "oracles");
+            for (std::size_t v = 0; v < files.size(); ++v) {
+                write_exr(images[v], out_ / files[v].second);
+            }
+        }
+        for (std::size_t v = 0; v < files.size(); ++v) {
+            if (!recorded().count(files[v].second)) {
+                record_reference(out_, card, scene, view, radius_scale, images[v], files[v].second,
+                                 oracle_row_method(files[v].first));
+                recorded_.insert(files[v].second);
+            }
+        }
+        return files;
+    }
+
   private:
     // The references listed in references.csv.
     const std::set<std::string>& recorded() {
@@ -224,6 +311,7 @@ std::size_t planned_rows(const SweepContext& c, const std::vector<SceneCard>& ca
                                                : 0;
             }
         }
+        planned += views * c.options.radius_scales.size() * oracle_labels(c.options).size();
     }
     return planned > c.done.size() ? planned - c.done.size() : 0;
 }
@@ -275,6 +363,23 @@ const std::vector<std::string>& renders_columns() {
     return k;
 }
 
+std::filesystem::path row_image_path(const std::filesystem::path& dir, const std::string& row_dir) {
+    const std::filesystem::path json = dir / row_dir / "render.json";
+    std::ifstream in(json);
+    if (!in) {
+        throw InputError(json.string() + ": missing (the render part did not finish this row)");
+    }
+    try {
+        const nlohmann::json info = nlohmann::json::parse(in);
+        if (info.value("row_kind", "method") == "oracle") {
+            return dir / info.at("image").get<std::string>();
+        }
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(json.string() + ": " + e.what());
+    }
+    return dir / row_dir / "render.exr";
+}
+
 std::string sweep_row_key(const CsvTable& t, const std::vector<std::string>& row) {
     std::string key;
     for (const std::string& c : sweep_key_columns()) {
@@ -293,6 +398,27 @@ ImageChannels CachedReferences::get(const ReferenceSettings& settings, const Vie
                          "--references-only with the same options, or ssaobench reference");
     }
     return read_exr(path);
+}
+
+std::vector<ImageChannels> CachedReferences::oracle(const ReferenceSettings& settings,
+                                                    const View& view, const std::string& name,
+                                                    const std::vector<double>& thickness) {
+    const std::string reference_key = reference_cache_key(*scene_, view, settings);
+    std::vector<ImageChannels> out;
+    for (double t : thickness.empty() ? std::vector<double>{0.0} : thickness) {
+        const std::filesystem::path path =
+            oracle_cache_path(cache_dir_, *scene_, view, oracle_label(name, t),
+                              oracle_cache_key(reference_key, name, t));
+        if (!std::filesystem::exists(path)) {
+            throw InputError("the " + oracle_label(name, t) + " oracle of " + scene_->name +
+                             " view " + view.name + " is in neither DIR/oracles nor the cache (" +
+                             path.string() +
+                             "); make it with the full build first: ssaobench sweep "
+                             "--references-only with the same options");
+        }
+        out.push_back(read_exr(path));
+    }
+    return out;
 }
 
 SweepPlan plan_sweep(const SweepOptions& o) {
@@ -394,8 +520,84 @@ bool render_row(SweepContext& c, const ViewJob& job, Renderer& renderer, const G
     return true;
 }
 
+std::vector<std::string> oracle_key(const ViewJob& job, const std::string& label) {
+    return {job.scene.name,
+            job.view.name,
+            oracle_row_method(label),
+            "",
+            "0",
+            "0",
+            csv_number(job.radius_scale)};
+}
+
+std::string joined_key(const std::vector<std::string>& fields) {
+    std::string key;
+    for (const std::string& f : fields) {
+        key += f + "|";
+    }
+    return key;
+}
+
+// One oracle row: its folder holds render.json, which names the oracle's
+// image in DIR/oracles/ (and, once scored, the row's maps).
+void write_oracle_row(SweepContext& c, const ViewJob& job, DirReferences& references,
+                      const RowSink& sink, const std::string& label, const std::string& file) {
+    const std::vector<std::string> key_fields = oracle_key(job, label);
+    const std::string row_dir = "rows/" + job.scene.name + "-" + job.view.name + "-" +
+                                oracle_row_method(label) + "-r" + csv_number(job.radius_scale);
+    references.get(job.card, job.scene, job.reference, job.view, job.radius_scale);
+    const nlohmann::json info = {{"row_kind", "oracle"},
+                                 {"oracle", label},
+                                 {"image", file},
+                                 {"width", job.reference.width},
+                                 {"height", job.reference.height},
+                                 {"ao_radius", job.reference.ao_radius_world},
+                                 {"reference_channel", "AO"},
+                                 {"code_version", code_version()}};
+    std::filesystem::create_directories(c.out / row_dir);
+    write_text_atomically(c.out / row_dir / "render.json", info.dump(2) + "\n");
+    std::vector<std::string> row = key_fields;
+    row.insert(row.end(), {row_dir, references.file(), ""});
+    append_csv_row(sink.renders_csv, row);
+    c.done.insert(joined_key(key_fields));
+    ++c.new_rows;
+    sink.bar.update(c.planned ? std::min(1.0, c.new_rows / double(c.planned)) : 1.0);
+    if (sink.on_rendered) {
+        sink.on_rendered(row);
+    }
+}
+
+// The view's oracle rows (samples 0), before its methods' rows; an oracle
+// is computed (or read) only when one of its rows is missing.
+bool render_oracle_rows(SweepContext& c, const ViewJob& job, DirReferences& references,
+                        const RowSink& sink) {
+    if (!oracle_labels(c.options).empty()) { // the reference first, in references.csv too
+        references.get(job.card, job.scene, job.reference, job.view, job.radius_scale);
+    }
+    for (const std::string& name : active_oracles(c.options)) {
+        // Cheap when the files are there and in references.csv; recomputed
+        // when they are gone, even for rows already scored.
+        const auto files = references.oracles(job.card, job.scene, job.reference, job.view,
+                                              job.radius_scale, name, c.options.thicknesses);
+        for (const auto& [label, file] : files) {
+            if (c.done.count(joined_key(oracle_key(job, label)))) {
+                continue;
+            }
+            if (c.options.max_rows >= 0 && c.new_rows >= c.options.max_rows) {
+                std::cout << "sweep: stopped after " << c.new_rows << " new rows (--max-rows)\n";
+                return false;
+            }
+            write_oracle_row(c, job, references, sink, label, file);
+        }
+    }
+    return true;
+}
+
 bool render_view(SweepContext& c, const ViewJob& job, Renderer& renderer, const GLContext& context,
                  DirReferences& references, const RowSink& sink) {
+    if (!render_oracle_rows(c, job, references, sink)) {
+        return false;
+    }
     for (const SsaoMethod* m : c.methods) {
         for (int n : c.options.samples) {
             for (int seed = 0; n >= m->min_samples && seed < c.options.seeds; ++seed) {
@@ -438,6 +640,10 @@ void render_sweep(const SweepOptions& o, const SweepPlan& plan, ReferenceProvide
                                   radius_scale};
                 if (o.references_only) {
                     references.get(card, scene, rs, job.view, radius_scale);
+                    for (const std::string& name : active_oracles(o)) {
+                        references.oracles(card, scene, rs, job.view, radius_scale, name,
+                                           o.thicknesses);
+                    }
                 } else if (!render_view(c, job, *renderer, *context, references, sink)) {
                     return;
                 }

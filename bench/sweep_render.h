@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "image.h"
+#include "oracle_catalogue.h"
 #include "reference_settings.h"
 #include "scene.h"
 #include "scene_card.h"
@@ -38,6 +39,10 @@ struct SweepOptions {
     std::string gl = "auto";
     int frames = 3;
     int limit_samples = 1024; // 0: no limit renders, no bias/variance split
+    // Oracle rows (reference/oracles/), computed with the references; "none"
+    // for none. The thick oracle gets one row per thickness (units of R).
+    std::vector<std::string> oracles{"onscreen", "heightfield", "thick"};
+    std::vector<double> thicknesses{0.1, 0.25, 0.5, 1.0, 2.0};
     std::string metrics = "rmse,ssim,flip,vdp";
     std::string cache_dir;
     std::string cards_dir;
@@ -50,6 +55,11 @@ struct SweepOptions {
 // The columns that name a row, in sweep.csv and renders.csv.
 const std::vector<std::string>& sweep_key_columns();
 std::string sweep_row_key(const CsvTable& table, const std::vector<std::string>& row);
+
+// The image a row is scored from (row_dir relative to DIR): its render.exr,
+// or for an oracle row the oracle image in DIR/oracles/ that its render.json
+// names. InputError naming the file when render.json is unreadable.
+std::filesystem::path row_image_path(const std::filesystem::path& dir, const std::string& row_dir);
 
 // renders.csv: the key columns, then the row's folder, its reference and its
 // limit (paths relative to DIR; the limit is empty without one).
@@ -67,6 +77,10 @@ class ReferenceProvider {
     virtual ~ReferenceProvider() = default;
     virtual void begin_scene(const SceneCard& card, const Scene& scene) = 0;
     virtual ImageChannels get(const ReferenceSettings& settings, const View& view) = 0;
+    // One oracle's images of the view (one per thickness for thick).
+    virtual std::vector<ImageChannels> oracle(const ReferenceSettings& settings, const View& view,
+                                              const std::string& name,
+                                              const std::vector<double>& thickness) = 0;
 };
 
 // References from the cache only (throws InputError saying how to make one).
@@ -75,6 +89,9 @@ class CachedReferences : public ReferenceProvider {
     explicit CachedReferences(std::filesystem::path cache_dir) : cache_dir_(std::move(cache_dir)) {}
     void begin_scene(const SceneCard&, const Scene& scene) override { scene_ = &scene; }
     ImageChannels get(const ReferenceSettings& settings, const View& view) override;
+    std::vector<ImageChannels> oracle(const ReferenceSettings& settings, const View& view,
+                                      const std::string& name,
+                                      const std::vector<double>& thickness) override;
 
   private:
     std::filesystem::path cache_dir_;

@@ -21,9 +21,12 @@ namespace ssao {
 
 namespace {
 
+// row_kind: "method" (an SSAO method's render) or "oracle" (an oracle's
+// image: a reference point with samples 0, not a contestant).
 const std::vector<std::string> kColumns = {"scene",
                                            "view",
                                            "method",
+                                           "row_kind",
                                            "params",
                                            "samples",
                                            "fetches",
@@ -195,8 +198,11 @@ RowScores score_images(const ImageChannels& ref, const ImageChannels& img,
     if (img.channels.count("AO_blurred")) {
         s.ao_blurred = rmse_only(ref, img, "AO", "AO_blurred");
     }
-    // Shaded: the render's own shading of the reference AO is the reference.
-    s.shaded = rmse_only(img, img, "shaded_reference", "shaded");
+    // Shaded: the render's own shading of the reference AO is the reference
+    // (an oracle's image has no shading).
+    if (img.channels.count("shaded_reference.R")) {
+        s.shaded = rmse_only(img, img, "shaded_reference", "shaded");
+    }
     if (img.channels.count("shaded_blurred.R")) {
         s.shaded_blurred = rmse_only(img, img, "shaded_reference", "shaded_blurred");
     }
@@ -238,6 +244,20 @@ void render_fields(std::map<std::string, std::string>& v, const nlohmann::json& 
     }
     v["own_channel"] = info.at("reference_channel").get<std::string>();
     v["zero_weight_samples"] = std::to_string(info.at("zero_weight_samples").get<std::uint32_t>());
+}
+
+// An oracle row's facts: no timings (it is not a render), the CPU it ran on.
+void oracle_fields(std::map<std::string, std::string>& v, const nlohmann::json& info,
+                   const ImageChannels& image) {
+    v["fetches"] = "0";
+    v["width"] = std::to_string(info.at("width").get<int>());
+    v["height"] = std::to_string(info.at("height").get<int>());
+    v["ao_radius"] = csv_number(info.at("ao_radius").get<double>());
+    v["code_version"] = info.at("code_version").get<std::string>();
+    v["cpu"] = attribute(image, "cpu.model");
+    v["isa"] = attribute(image, "cpu.isa");
+    v["timing_mode"] = "oracle (CPU, " + attribute(image, "reference.seconds") + " s)";
+    v["own_channel"] = "AO";
 }
 
 void score_fields(std::map<std::string, std::string>& v, const RowScores& s) {
@@ -324,7 +344,8 @@ void SweepScorer::score(const std::vector<std::string>& renders_row) {
     const auto field = [&](const std::string& c) { return renders.at(renders_row, c); };
     const std::filesystem::path row_dir = out_ / field("row_dir");
     const nlohmann::json info = read_json(row_dir / "render.json");
-    const ImageChannels image = read_exr(row_dir / "render.exr");
+    const bool oracle = info.value("row_kind", "method") == "oracle";
+    const ImageChannels image = read_exr(row_image_path(out_, field("row_dir")));
     const ImageChannels& ref =
         cache_->get(out_, field("reference"), cache_->reference_file, cache_->reference);
     RowScores s =
@@ -350,8 +371,13 @@ void SweepScorer::score(const std::vector<std::string>& renders_row) {
     for (const std::string& c : sweep_key_columns()) {
         v[c] = field(c);
     }
+    v["row_kind"] = oracle ? "oracle" : "method";
     try {
-        render_fields(v, info);
+        if (oracle) {
+            oracle_fields(v, info, image);
+        } else {
+            render_fields(v, info);
+        }
     } catch (const nlohmann::json::exception& e) {
         throw InputError((row_dir / "render.json").string() + ": " + e.what());
     }
@@ -368,10 +394,15 @@ void SweepScorer::score(const std::vector<std::string>& renders_row) {
     append_csv_row(out_ / "sweep.csv", row);
     done_.insert(key);
     ++new_rows_;
-    std::printf("%-16s %-6s %-16s N=%-4s seed %s: RMSE %.5f (blurred %s), frame %s ms\n",
-                v["scene"].c_str(), v["view"].c_str(), v["method"].c_str(), v["samples"].c_str(),
-                v["seed"].c_str(), s.ao.rmse->rmse, v["rmse_ao_blurred"].c_str(),
-                v["frame_ms"].c_str());
+    if (oracle) {
+        std::printf("%-16s %-6s %-22s RMSE %.5f\n", v["scene"].c_str(), v["view"].c_str(),
+                    v["method"].c_str(), s.ao.rmse->rmse);
+    } else {
+        std::printf("%-16s %-6s %-16s N=%-4s seed %s: RMSE %.5f (blurred %s), frame %s ms\n",
+                    v["scene"].c_str(), v["view"].c_str(), v["method"].c_str(),
+                    v["samples"].c_str(), v["seed"].c_str(), s.ao.rmse->rmse,
+                    v["rmse_ao_blurred"].c_str(), v["frame_ms"].c_str());
+    }
     std::fflush(stdout);
 }
 

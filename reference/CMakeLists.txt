@@ -1,7 +1,8 @@
 # The Embree path tracer that renders ambient-occlusion references, and the
 # part of it that needs no Embree (settings, cache keys, machine facts),
 # which the renderer-only build uses to find references made elsewhere.
-add_library(ssao_reference_files STATIC reference_settings.cpp reference_cache.cpp system_info.cpp)
+add_library(ssao_reference_files STATIC reference_settings.cpp reference_cache.cpp system_info.cpp
+  oracle_catalogue.cpp)
 target_include_directories(ssao_reference_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(ssao_reference_files ssaobench_version)
 target_include_directories(ssao_reference_files PRIVATE ${PROJECT_BINARY_DIR}/generated)

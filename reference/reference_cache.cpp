@@ -69,15 +69,6 @@ std::string oracle_cache_key(const std::string& reference_key, const std::string
                     reference_key + ";" + oracle + ";thickness " + exact(thickness));
 }
 
-std::string oracle_label(const std::string& oracle, double thickness) {
-    if (thickness <= 0) {
-        return oracle;
-    }
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%g", thickness);
-    return oracle + "-" + buf;
-}
-
 std::filesystem::path oracle_cache_path(const std::filesystem::path& cache_dir, const Scene& scene,
                                         const View& view, const std::string& label,
                                         const std::string& key) {

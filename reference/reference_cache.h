@@ -35,9 +35,6 @@ inline constexpr int kOracleAlgorithmVersion = 1;
 // <scene>-<view>-oracle-<label>-<key>.exr.
 std::string oracle_cache_key(const std::string& reference_key, const std::string& oracle,
                              double thickness);
-// "onscreen", "heightfield", or "thick-0.25": the oracle's name in file
-// names and in sweep rows (oracle-<label>).
-std::string oracle_label(const std::string& oracle, double thickness);
 std::filesystem::path oracle_cache_path(const std::filesystem::path& cache_dir, const Scene& scene,
                                         const View& view, const std::string& label,
                                         const std::string& key);

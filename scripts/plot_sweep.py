@@ -2,9 +2,10 @@
 """Pictures of a sweep (ssaobench sweep --out DIR): for each scene and view,
 speed against error (SSAO pass time on x, RMSE of the raw AO against the
 cosine-weighted reference on y, one curve per method over its sample counts,
-95% bootstrap intervals as error bars, the Pareto front marked), a bar
-chart of every method's RMSE at one sample count, and its bias/variance
-split at that count.
+95% bootstrap intervals as error bars, the Pareto front marked, the oracles
+as horizontal reference lines), a bar chart of every method's RMSE at one
+sample count, its bias/variance split at that count, and (with analyze's
+error_budget.csv) the error budget's stages for every method.
 
 Run with Debian's matplotlib: MPLBACKEND=Agg /usr/bin/python3 scripts/plot_sweep.py DIR
 Writes DIR/plots/*.png through temporary names."""
@@ -34,6 +35,32 @@ def rows_of(csv_path):
     return list(csv.DictReader(io.StringIO(text, newline="")))
 
 
+def is_oracle(row):
+    """Oracle rows (row_kind oracle) are reference points, not methods."""
+    return row.get("row_kind") == "oracle" or row["method"].startswith("oracle-")
+
+
+def split_rows(rows):
+    """(method rows, oracle rows)."""
+    return [r for r in rows if not is_oracle(r)], [r for r in rows if is_oracle(r)]
+
+
+ORACLE_STYLE = {"oracle-onscreen": ("0.2", "-"), "oracle-heightfield": ("tab:brown", "--")}
+
+
+def oracle_lines(ax, oracles, horizontal=True):
+    """The oracles as reference lines: onscreen, heightfield and the best
+    thickness (the others would crowd the plot)."""
+    thick = [r for r in oracles if r["method"].startswith("oracle-thick-")]
+    shown = [r for r in oracles if r["method"] in ORACLE_STYLE]
+    if thick:
+        shown.append(min(thick, key=lambda r: float(r["rmse_ao"])))
+    for r in shown:
+        colour, style = ORACLE_STYLE.get(r["method"], ("tab:olive", "-."))
+        label = f"{r['method'][7:]} oracle ({float(r['rmse_ao']):.3f})"
+        ax.axhline(float(r["rmse_ao"]), color=colour, ls=style, lw=1.2, label=label, zorder=1)
+
+
 def save(fig, path):
     tmp = path + ".tmp.png"
     fig.savefig(tmp, dpi=120, bbox_inches="tight")
@@ -52,7 +79,7 @@ def pareto(points):
     return front
 
 
-def speed_error(rows, scene, view, out_dir):
+def speed_error(rows, scene, view, out_dir, oracles=()):
     fig, ax = plt.subplots(figsize=(7.5, 5))
     points = []
     colours = plt.get_cmap("tab20").colors
@@ -71,6 +98,7 @@ def speed_error(rows, scene, view, out_dir):
             label="Pareto front")
     ax.scatter([p[0] for p in front], [p[1] for p in front], s=60, facecolors="none",
                edgecolors="k", zorder=6)
+    oracle_lines(ax, oracles)
     first = rows[0]
     ax.set_xscale("log")
     # Plain numbers at 1, 2, 5 per decade: a pass time should be readable off the axis.
@@ -86,7 +114,7 @@ def speed_error(rows, scene, view, out_dir):
     save(fig, os.path.join(out_dir, f"speed_error_{scene}_{view}.png"))
 
 
-def bars(rows, scene, view, samples, out_dir):
+def bars(rows, scene, view, samples, out_dir, oracles=()):
     mine = sorted((r for r in rows if r["samples"] == str(samples)), key=lambda r: r["method"])
     if not mine:
         return
@@ -96,6 +124,9 @@ def bars(rows, scene, view, samples, out_dir):
     lo = [max(0.0, v - float(r["rmse_ao_ci_low"])) for v, r in zip(e, mine)]
     hi = [max(0.0, float(r["rmse_ao_ci_high"]) - v) for v, r in zip(e, mine)]
     ax.bar(names, e, yerr=[lo, hi], capsize=2, color="tab:blue")
+    oracle_lines(ax, oracles)
+    if oracles:
+        ax.legend(fontsize=7)
     ax.set_ylabel("RMSE (raw AO)")
     ax.set_title(f"{scene} view {view}: every method at {samples} samples (95% intervals)", fontsize=9)
     ax.tick_params(axis="x", rotation=45, labelsize=8)
@@ -147,6 +178,47 @@ def radius_sensitivity(rows, scene, view, samples, out_dir):
     return name
 
 
+STAGES = ["onscreen", "heightfield", "thick", "limit", "raw", "blurred"]
+STAGE_COLOURS = ["0.35", "tab:brown", "tab:olive", "tab:purple", "tab:blue", "tab:cyan"]
+
+
+def stage_of(name):
+    return "thick" if name.startswith("thick-") else name
+
+
+def error_budget(budget, scene, view, samples, out_dir):
+    """Grouped bars: per method (at one count, seed 0, radius scale 1) the
+    RMSE against the reference at each stage of the chain; None without a
+    budget for the view."""
+    mine = [b for b in budget if b["scene"] == scene and b["view"] == view and b["samples"] == str(samples)
+            and b["seed"] == "0" and b["radius_scale"] == "1"]
+    if not mine:
+        return None
+    methods = sorted({b["method"] for b in mine})
+    fig, ax = plt.subplots(figsize=(9, 4))
+    width = 0.8 / len(STAGES)
+    thick = next((b["stage"] for b in mine if b["stage"].startswith("thick-")), "thick")
+    for k, stage in enumerate(STAGES):
+        xs, ys = [], []
+        for i, m in enumerate(methods):
+            row = next((b for b in mine if b["method"] == m and stage_of(b["stage"]) == stage), None)
+            if row:
+                xs.append(i + (k - len(STAGES) / 2 + 0.5) * width)
+                ys.append(float(row["stage_rmse"]))
+        label = f"{thick} (best T)" if stage == "thick" else stage
+        ax.bar(xs, ys, width, color=STAGE_COLOURS[k], label=label)
+    ax.set_xticks(range(len(methods)))
+    ax.set_xticklabels(methods, rotation=45, ha="right", fontsize=8)
+    ax.set_ylabel("RMSE against the reference")
+    ax.set_title(f"{scene} view {view}: where the error comes from, at {samples} samples "
+                 "(oracles, the method's limit, the method raw and blurred)", fontsize=9)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    ax.grid(True, axis="y", alpha=0.3)
+    name = f"error_budget_{scene}_{view}_N{samples}.png"
+    save(fig, os.path.join(out_dir, name))
+    return name
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("dir", help="sweep folder holding sweep.csv")
@@ -157,14 +229,20 @@ def main():
         sys.exit(f"plot_sweep: {args.dir}/sweep.csv has no rows")
     out_dir = os.path.join(args.dir, "plots")
     os.makedirs(out_dir, exist_ok=True)
+    budget_csv = os.path.join(args.dir, "analysis", "error_budget.csv")
+    budget = rows_of(budget_csv) if os.path.exists(budget_csv) else []
     for scene, view in sorted({(r["scene"], r["view"]) for r in rows}):
-        mine = [r for r in rows if r["scene"] == scene and r["view"] == view and r["seed"] == "0"
+        here = [r for r in rows if r["scene"] == scene and r["view"] == view and r["seed"] == "0"
                 and r["radius_scale"] == "1"]
-        speed_error(mine, scene, view, out_dir)
+        mine, oracles = split_rows(here)
+        if not mine:
+            continue
+        speed_error(mine, scene, view, out_dir, oracles)
         counts = sorted({int(r["samples"]) for r in mine})
         n = args.samples if args.samples in counts else counts[0]
-        bars(mine, scene, view, n, out_dir)
+        bars(mine, scene, view, n, out_dir, oracles)
         bias_variance(mine, scene, view, n, out_dir)
+        error_budget(budget, scene, view, n, out_dir)
 
 
 if __name__ == "__main__":

@@ -116,24 +116,34 @@ def header(rep, first):
 
 
 def table1(rep, root, paper):
-    refs = {(r["scene"], r["view"], r["radius_scale"]): r for r in read_csv(os.path.join(root, "references.csv"))}
+    lines = read_csv(os.path.join(root, "references.csv"))
+    refs = {(r["scene"], r["view"], r["radius_scale"]): r for r in lines if r.get("kind", "reference") == "reference"}
+    oracle_seconds = {}
+    for r in lines:
+        if r.get("kind", "reference") != "reference":
+            name = r["kind"][7:]
+            oracle_seconds.setdefault((r["scene"], r["view"], r["radius_scale"]), {})[
+                "thick" if name.startswith("thick-") else name] = r["seconds"]
     rep.heading("Table 1: scenes and reference times")
     t1 = paper["table1"]
     rows = []
-    for _, r in sorted(refs.items()):
+    for key, r in sorted(refs.items()):
         p = t1.get(r["paper_scene"], {})
+        o = oracle_seconds.get(key, {})
         rows.append([r["scene"], r["view"], r["triangles"], f"{r['width']}x{r['height']}", r["rays"],
                      f"{float(r['seconds'] or 0):.2f}", f"{float(r['rays_per_second'] or 0) / 1e6:.1f}",
+                     *[f"{float(o[k]):.2f}" if k in o else "-" for k in ("onscreen", "heightfield", "thick")],
                      paper_name(paper, {r["scene"]: r["paper_scene"]}, r["scene"]) if p else "",
                      str(p.get("triangles", "")), str(p.get("seconds", ""))])
     rep.table(["scene", "view", "triangles", "size", "rays per pixel (each definition)", "seconds", "M rays/s",
+               "onscreen oracle s", "heightfield oracle s", "thick oracles s (all T, one pass)",
                "paper's scene", "paper: triangles", "paper: seconds (256 spp)"], rows)
     rep.text("Each reference traces its rays twice (cosine-weighted and uniform AO); the time is that of the run "
              "that filled the cache. The paper's times are for 256 spp at 512 x 512 on its machine.")
     return {r["scene"]: r["paper_scene"] for r in refs.values()}
 
 
-def scene_sections(rep, rows, plots, wanted, paper):
+def scene_sections(rep, rows, oracles, plots, wanted, paper):
     summary = []
     for scene, view in sorted({(r["scene"], r["view"]) for r in rows if r["seed"] == "0" and r["radius_scale"] == "1"}):
         every_radius = [r for r in rows if r["scene"] == scene and r["view"] == view]
@@ -151,8 +161,9 @@ def scene_sections(rep, rows, plots, wanted, paper):
                       for m in methods]
             rep.image_row(cells)
         fig6(rep, at_n, n, paper)
-        plot_sweep.speed_error(mine, scene, view, plots)
-        plot_sweep.bars(mine, scene, view, n, plots)
+        here = [o for o in oracles if o["scene"] == scene and o["view"] == view and o["radius_scale"] == "1"]
+        plot_sweep.speed_error(mine, scene, view, plots, here)
+        plot_sweep.bars(mine, scene, view, n, plots, here)
         bv = plot_sweep.bias_variance(mine, scene, view, n, plots)
         rep.heading(f"Fig. 8: every method's RMSE at {n} samples; speed against error; bias and variance", 3)
         cells = [("RMSE", f"plots/rmse_{scene}_{view}_N{n}.png"),
@@ -290,14 +301,57 @@ def hard_cases(rep, rows, wanted):
                for r in sorted(hard, key=lambda r: (r["scene"], r["method"])) if int(r["samples"]) == n])
 
 
+def largest_step(stages):
+    """The stage whose step from the one before is largest (by RMSE)."""
+    return max(stages, key=lambda b: float(b["step_rmse"]))
+
+
+def error_budget(rep, root, plots, wanted):
+    """Where the error comes from: per scene and view, the chain's stages
+    for every method (chart), and for the method with the lowest raw RMSE a
+    table of each stage against the reference and the stage before."""
+    budget = read_csv(os.path.join(root, "analysis", "error_budget.csv"))
+    rep.heading("Where the error comes from")
+    if not budget:
+        rep.text("not in this sweep: it needs oracle rows (`sweep --oracles`, on by default) and `ssaobench analyze`.")
+        return
+    rep.text("Each stage is an image scored against the path-traced reference: the oracles (the exact AO when only "
+             "the triangles some pixel sees exist; with the depth buffer taken as solid behind its surface; with "
+             "each depth texel a slab of thickness T R, best T of the sweep's), the method's limit (the same method "
+             "at many samples: its visibility model without noise), the method at N (raw) and blurred. The step is "
+             "the RMSE between a stage and the one before it (for the limit, the nearer of the two depth-buffer "
+             "models). They are reference points, not parts that add up: a biased method can land below an oracle.")
+    for scene, view in sorted({(b["scene"], b["view"]) for b in budget}):
+        mine = [b for b in budget if b["scene"] == scene and b["view"] == view and b["seed"] == "0"
+                and b["radius_scale"] == "1"]
+        n = nearest(sorted({int(b["samples"]) for b in mine}), wanted)
+        at_n = [b for b in mine if int(b["samples"]) == n]
+        if not at_n:
+            continue
+        rep.heading(f"{scene}, view {view} at {n} samples", 3)
+        chart = plot_sweep.error_budget(budget, scene, view, n, plots)
+        if chart:
+            rep.image_row([("stages per method", f"plots/{chart}")])
+        raw = {b["method"] + "|" + b["params"]: float(b["stage_rmse"]) for b in at_n if b["stage"] == "raw"}
+        best = min(raw, key=raw.get)
+        stages = [b for b in at_n if b["method"] + "|" + b["params"] == best]
+        step = largest_step(stages)
+        rep.table(["stage", "RMSE vs reference", "95% interval", "step from", "RMSE vs that stage", "95% interval"],
+                  [[b["stage"], f4(b["stage_rmse"]), f"[{f4(b['stage_ci_low'])}, {f4(b['stage_ci_high'])}]",
+                    b["step_from"], f4(b["step_rmse"]), f"[{f4(b['step_ci_low'])}, {f4(b['step_ci_high'])}]"]
+                   for b in stages])
+        rep.text(f"Best method here: {best.split('|')[0]} (raw RMSE {raw[best]:.4f}). Its largest step is "
+                 f"{step['step_from']} -> {step['stage']} (RMSE {float(step['step_rmse']):.4f} between them).")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("dir", help="sweep folder holding sweep.csv (and analysis/ from ssaobench analyze)")
     parser.add_argument("--samples", type=int, default=24, help="the figures' sample count (the paper's 24)")
     args = parser.parse_args()
-    rows = plot_sweep.rows_of(os.path.join(args.dir, "sweep.csv"))
+    rows, oracles = plot_sweep.split_rows(plot_sweep.rows_of(os.path.join(args.dir, "sweep.csv")))
     if not rows:
-        sys.exit(f"report: {args.dir}/sweep.csv has no rows")
+        sys.exit(f"report: {args.dir}/sweep.csv has no method rows")
     with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "paper_numbers.json")) as f:
         paper = json.load(f)
     plots = os.path.join(args.dir, "plots")
@@ -305,7 +359,8 @@ def main():
     rep = Report(args.dir)
     header(rep, rows[0])
     scene_names = table1(rep, args.dir, paper)
-    scene_sections(rep, rows, plots, args.samples, paper)
+    scene_sections(rep, rows, oracles, plots, args.samples, paper)
+    error_budget(rep, args.dir, plots, args.samples)
     table2(rep, args.dir, paper, scene_names)
     significance(rep, args.dir, args.samples)
     over_views(rep, args.dir)

@@ -194,11 +194,12 @@ TEST(Oracles, DeterministicAcrossThreadCounts) {
 
 TEST(Oracles, BadKindOrThicknessIsBadInput) {
     EXPECT_THROW(find_oracle("horizon"), InputError);
-    EXPECT_THROW(validate_thickness(find_oracle("thick"), {}), InputError);
-    EXPECT_THROW(validate_thickness(find_oracle("thick"), {0.0}), InputError);
-    EXPECT_THROW(validate_thickness(find_oracle("thick"), {NAN}), InputError);
-    EXPECT_THROW(validate_thickness(find_oracle("heightfield"), {0.5}), InputError);
-    EXPECT_NO_THROW(validate_thickness(find_oracle("thick"), {0.1, 2}));
+    EXPECT_THROW(find_oracle_info("horizon"), InputError);
+    EXPECT_THROW(validate_thickness(find_oracle_info("thick"), {}), InputError);
+    EXPECT_THROW(validate_thickness(find_oracle_info("thick"), {0.0}), InputError);
+    EXPECT_THROW(validate_thickness(find_oracle_info("thick"), {NAN}), InputError);
+    EXPECT_THROW(validate_thickness(find_oracle_info("heightfield"), {0.5}), InputError);
+    EXPECT_NO_THROW(validate_thickness(find_oracle_info("thick"), {0.1, 2}));
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -97,20 +98,93 @@ TEST(Sweep, InterruptedAndResumedGivesTheSameCsv) {
     std::filesystem::remove(dir / "b" / "references.csv");
     const Result rest = ssaobench(small + " --out " + (dir / "b").string());
     ASSERT_EQ(rest.exit_code, 0) << rest.output;
-    EXPECT_NE(rest.output.find("5 new rows"), std::string::npos) << rest.output;
+    // 2 views x (2 methods x 2 counts + 7 oracle rows) = 22 rows, 3 done.
+    EXPECT_NE(rest.output.find("19 new rows"), std::string::npos) << rest.output;
     EXPECT_EQ(without_timings(dir / "a" / "sweep.csv"), without_timings(dir / "b" / "sweep.csv"));
     EXPECT_TRUE(
         std::filesystem::exists(dir / "b" / "rows" / "corner-0-hbao-N16-s0-r1" / "render.exr"));
     EXPECT_TRUE(std::filesystem::exists(dir / "b" / "references" / "plane-0-r1.png"));
-    EXPECT_EQ(lines(dir / "b" / "references.csv").size(), 3u); // header, plane, corner
+    // Header, and per view its reference and 7 oracle images.
+    EXPECT_EQ(lines(dir / "b" / "references.csv").size(), 17u);
+}
+
+// A CSV as header and rows, read through the tests' own parser.
+struct Table {
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> rows;
+    const std::string& at(const std::vector<std::string>& row, const std::string& name) const {
+        const auto c = static_cast<std::size_t>(std::find(header.begin(), header.end(), name) -
+                                                header.begin());
+        return row.at(c);
+    }
+};
+
+Table table(const std::filesystem::path& csv) {
+    const std::vector<std::string> text = lines(csv);
+    Table t;
+    for (std::size_t r = 0; r < text.size(); ++r) {
+        (r == 0 ? t.header : t.rows.emplace_back()) = csv_fields(text[r]);
+    }
+    return t;
+}
+
+// The oracle rows and the error budget: every method row gets its chain of
+// stages, the raw stage is the row's own RMSE, the limit steps from one of
+// the depth-buffer models, and each interval holds its RMSE.
+TEST(Sweep, ErrorBudgetHoldsEveryStageAndAgreesWithTheSweep) {
+    TempDir dir;
+    const std::filesystem::path out = dir / "eb";
+    const Result sweep = ssaobench(
+        "sweep --scenes corner,hard-thin-slab --methods mis,gtao --samples 16 --width 48 "
+        "--height 48 --ref-rays 64 --frames 1 --limit-samples 128 --thickness 0.05,0.5 --cache " +
+        (dir / "cache").string() + " --out " + out.string());
+    ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
+    const Result analyze = ssaobench("analyze " + out.string());
+    ASSERT_EQ(analyze.exit_code, 0) << analyze.output;
+    const Table rows = table(out / "sweep.csv");
+    const Table budget = table(out / "analysis" / "error_budget.csv");
+    // Per view: 2 methods; per method 6 stages.
+    EXPECT_EQ(budget.rows.size(), 2u * 2u * 6u);
+    std::map<std::string, double> oracle_rmse;
+    for (const auto& r : rows.rows) {
+        if (rows.at(r, "row_kind") == "oracle") {
+            EXPECT_EQ(rows.at(r, "samples"), "0");
+            oracle_rmse[rows.at(r, "scene") + "|" + rows.at(r, "method")] =
+                std::stod(rows.at(r, "rmse_ao"));
+        }
+    }
+    EXPECT_EQ(oracle_rmse.size(), 2u * 4u); // onscreen, heightfield, thick at 2 T
+    for (const auto& b : budget.rows) {
+        const std::string stage = budget.at(b, "stage");
+        if (stage == "raw") {
+            for (const auto& r : rows.rows) {
+                if (rows.at(r, "scene") == budget.at(b, "scene") &&
+                    rows.at(r, "method") == budget.at(b, "method")) {
+                    EXPECT_NEAR(std::stod(budget.at(b, "stage_rmse")),
+                                std::stod(rows.at(r, "rmse_ao")), 1e-6);
+                }
+            }
+        }
+        if (stage == "limit") {
+            const std::string from = budget.at(b, "step_from");
+            EXPECT_TRUE(from == "heightfield" || from.rfind("thick-", 0) == 0) << from;
+        }
+        const double lo = std::stod(budget.at(b, "stage_ci_low"));
+        const double hi = std::stod(budget.at(b, "stage_ci_high"));
+        EXPECT_LE(lo, std::stod(budget.at(b, "stage_rmse")) + 1e-9) << stage;
+        EXPECT_GE(hi, std::stod(budget.at(b, "stage_rmse")) - 1e-9) << stage;
+    }
+    EXPECT_EQ(oracle_rmse["corner|oracle-onscreen"], 0.0); // every triangle is seen
 }
 
 // Rows with other parameters go to folders of their own.
 TEST(Sweep, ParametersNameTheRowFolder) {
     TempDir dir;
-    const std::string small = "sweep --scenes corner --methods alchemy --samples 8 --width 16 "
-                              "--height 16 --ref-rays 16 --frames 1 --limit-samples 0 --cache " +
-                              (dir / "cache").string() + " --out " + (dir / "p").string();
+    const std::string small =
+        "sweep --scenes corner --methods alchemy --samples 8 --width 16 "
+        "--height 16 --ref-rays 16 --frames 1 --limit-samples 0 --oracles none "
+        "--cache " +
+        (dir / "cache").string() + " --out " + (dir / "p").string();
     ASSERT_EQ(ssaobench(small).exit_code, 0);
     ASSERT_EQ(ssaobench(small + " --param alchemy.sigma=0.5").exit_code, 0);
     EXPECT_EQ(lines(dir / "p" / "sweep.csv").size(), 3u);
@@ -163,10 +237,10 @@ TEST(Sweep, RenderThenScoreGivesTheSameCsv) {
 // fall (ratio 1) or a 1/N^2 fall (ratio 8).
 TEST(Sweep, NoiseFallsAsOneOverRootNAndBiasStays) {
     TempDir dir;
-    const Result r =
-        ssaobench("sweep --scenes sphere-on-plane --methods hemi-uniform --samples 8,64 --width 64 "
-                  "--height 64 --ref-rays 64 --frames 1 --metrics rmse --seeds 8 --cache " +
-                  (dir / "cache").string() + " --out " + (dir / "bv").string());
+    const Result r = ssaobench(
+        "sweep --scenes sphere-on-plane --methods hemi-uniform --samples 8,64 --width 64 "
+        "--height 64 --ref-rays 64 --frames 1 --metrics rmse --seeds 8 --oracles none --cache " +
+        (dir / "cache").string() + " --out " + (dir / "bv").string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::vector<std::string> rows = lines(dir / "bv" / "sweep.csv");
     ASSERT_EQ(rows.size(), 17u);
@@ -207,7 +281,8 @@ TEST(Sweep, NoiseFallsAsOneOverRootNAndBiasStays) {
 TEST(Sweep, CheckCatchesARegressionAndPassesAnIdenticalRun) {
     TempDir dir;
     const std::string small = "sweep --scenes corner --methods mis,hemi-uniform --samples 8 "
-                              "--width 24 --height 24 --ref-rays 16 --frames 1 --cache " +
+                              "--width 24 --height 24 --ref-rays 16 --frames 1 --oracles none "
+                              "--cache " +
                               (dir / "cache").string() + " --out " + (dir / "run").string();
     ASSERT_EQ(ssaobench(small).exit_code, 0);
     const std::filesystem::path csv = dir / "run" / "sweep.csv";
@@ -277,7 +352,8 @@ TEST(Sweep, ReproduceWritesAReportWhoseImagesExist) {
     for (const char* section :
          {"Table 1", "Fig. 5 columns", "Fig. 6", "Fig. 7 columns", "Fig. 8", "speed against error",
           "bias and variance", "RMSE, bias and speed", "Table 2", "Fig. 9", "paired bootstrap",
-          "Hard cases at 24 samples", "hard-foliage"}) {
+          "Hard cases at 24 samples", "hard-foliage", "Where the error comes from",
+          "Its largest step is", "onscreen oracle s"}) {
         EXPECT_NE(md.find(section), std::string::npos) << section;
     }
     EXPECT_EQ(md.find("not rendered in this sweep"), std::string::npos) << md;
@@ -288,8 +364,9 @@ TEST(Sweep, ReproduceWritesAReportWhoseImagesExist) {
         EXPECT_TRUE(std::filesystem::exists(dir / "rep" / path)) << path;
         ++links;
     }
-    // Two scenes: Fig. 5 (4), 6 (3), 7 (4), the three plots and Fig. 9 (5).
-    EXPECT_EQ(links, 2u * (4 + 3 + 4 + 3 + 5));
+    // Two scenes: Fig. 5 (4), 6 (3), 7 (4), the three plots, Fig. 9 (5) and
+    // the error budget's chart.
+    EXPECT_EQ(links, 2u * (4 + 3 + 4 + 3 + 5 + 1));
     std::ifstream html_in(dir / "rep" / "report.html");
     const std::string html((std::istreambuf_iterator<char>(html_in)), {});
     std::size_t images = 0;
@@ -313,7 +390,8 @@ TEST(Sweep, ReportShowsSeedSpreadAndRadiusSensitivity) {
         "0.5,1 --width 24 --height 24 --ref-rays 16 --frames 1 --limit-samples 64 --cache " +
         (dir / "cache").string() + " --out " + out.string());
     ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
-    ASSERT_EQ(lines(out / "sweep.csv").size(), 1u + 2 * 2 * 2 * 2);
+    // 2 methods x 2 counts x 2 seeds x 2 radius scales, and 7 oracle rows per radius scale.
+    ASSERT_EQ(lines(out / "sweep.csv").size(), 1u + 2 * 2 * 2 * 2 + 2 * 7);
     const Result analyze = ssaobench("analyze " + out.string());
     ASSERT_EQ(analyze.exit_code, 0) << analyze.output;
     const Result report = test::run_command("MPLBACKEND=Agg /usr/bin/python3 " SSAOBENCH_SOURCE_DIR

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ao_render.h"
+#include "oracle_catalogue.h"
 
 namespace ssao {
 
@@ -32,21 +33,13 @@ struct OracleInput {
 };
 
 struct Oracle {
-    std::string name;
-    std::string knows; // the model: what a screen-space method is taken to know
-    std::string loses; // what that model loses against the reference
-    bool takes_thickness = false;
+    const OracleInfo& info; // its name and model (oracle_catalogue.h)
     std::unique_ptr<OracleView> (*prepare)(const OracleInput&) = nullptr;
 };
-
-inline constexpr int kMaxOracleVariants = 16;
 
 const std::vector<Oracle>& oracles();
 // InputError naming the value and the valid names.
 const Oracle& find_oracle(const std::string& name);
-// InputError unless the thicknesses suit the oracle: 1 to kMaxOracleVariants,
-// each finite and > 0, for the thick oracle; none for the others.
-void validate_thickness(const Oracle& oracle, const std::vector<double>& thickness);
 
 // The oracle's images of one view, in the reference's layout: one per
 // thickness for an oracle that takes one, else one. Stats cover the whole

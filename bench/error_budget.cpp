@@ -1,0 +1,209 @@
+#include "error_budget.h"
+
+#include <iostream>
+#include <limits>
+#include <map>
+#include <optional>
+
+#include "bootstrap.h"
+#include "compare.h"
+#include "oracle_catalogue.h"
+#include "sweep_render.h"
+
+namespace ssao {
+
+namespace {
+
+struct Stage {
+    std::string name;
+    const ImageChannels* image = nullptr;
+    std::string channel = "AO";
+};
+
+struct Rmse {
+    double value = 0;
+    metrics::Interval interval;
+};
+
+// RMSE of b against a over the reference's covered pixels, and its interval.
+Rmse pair_rmse(const ImageChannels& reference, const Stage& a, const Stage& b) {
+    ImageChannels ia(reference.width, reference.height);
+    ia.channels["AO"] = a.image->channel(a.channel);
+    ia.channels["mask"] = reference.channel("mask");
+    ImageChannels ib(reference.width, reference.height);
+    ib.channels["AO"] = b.image->channel(b.channel);
+    metrics::CompareOptions o;
+    o.ssim = o.flip = o.vdp = false;
+    const metrics::LoadedPair p = metrics::pair_from_images(ia, ib, o, a.name, b.name);
+    const metrics::ErrorStats e = *metrics::score(p.pair, o).rmse;
+    return {e.rmse, metrics::rmse_interval(metrics::block_errors(p.pair, 16))};
+}
+
+// Images read once each (rows come grouped by view).
+class Images {
+  public:
+    explicit Images(std::filesystem::path dir) : dir_(std::move(dir)) {}
+    const ImageChannels& get(const std::filesystem::path& path) {
+        auto it = images_.find(path.string());
+        if (it == images_.end()) {
+            it = images_.emplace(path.string(), read_exr(path)).first;
+        }
+        return it->second;
+    }
+    // Forgets every image; only between rows, when no reference to one is held.
+    void trim() {
+        if (images_.size() > 64) {
+            images_.clear();
+        }
+    }
+    const std::filesystem::path& dir() const { return dir_; }
+
+  private:
+    std::filesystem::path dir_;
+    std::map<std::string, ImageChannels> images_;
+};
+
+struct ViewOracles {
+    std::optional<std::size_t> onscreen, heightfield, thick_best; // sweep rows
+};
+
+std::string view_key(const CsvTable& t, const std::vector<std::string>& row) {
+    return t.at(row, "scene") + "|" + t.at(row, "view") + "|" + t.at(row, "radius_scale");
+}
+
+std::map<std::string, ViewOracles> find_oracles(const CsvTable& t) {
+    std::map<std::string, ViewOracles> views;
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+        const std::string& m = t.at(t.rows[r], "method");
+        if (!is_oracle_row_method(m)) {
+            continue;
+        }
+        ViewOracles& v = views[view_key(t, t.rows[r])];
+        if (m == oracle_row_method("onscreen")) {
+            v.onscreen = r;
+        } else if (m == oracle_row_method("heightfield")) {
+            v.heightfield = r;
+        } else if (m.rfind(oracle_row_method("thick"), 0) == 0 &&
+                   (!v.thick_best || std::stod(t.at(t.rows[r], "rmse_ao")) <
+                                         std::stod(t.at(t.rows[*v.thick_best], "rmse_ao")))) {
+            v.thick_best = r;
+        }
+    }
+    return views;
+}
+
+const std::vector<std::string> kColumns = {
+    "scene",         "view",         "method",    "params",      "samples",
+    "seed",          "radius_scale", "stage",     "stage_rmse",  "stage_ci_low",
+    "stage_ci_high", "step_from",    "step_rmse", "step_ci_low", "step_ci_high"};
+
+} // namespace
+
+// renders.csv's limit file of each row (by row key).
+std::map<std::string, std::string> limits_by_row(const std::filesystem::path& dir) {
+    std::map<std::string, std::string> out;
+    if (!std::filesystem::exists(dir / "renders.csv")) {
+        return out;
+    }
+    const CsvTable renders = read_csv(dir / "renders.csv");
+    for (const auto& row : renders.rows) {
+        out[sweep_row_key(renders, row)] = renders.at(row, "limit");
+    }
+    return out;
+}
+
+// One stage of a row's chain and the stages it may follow: the step is
+// taken from the nearest of them that exists (for the limit, the nearer of
+// the two screen-space models), else from the stage before it.
+struct ChainStage {
+    Stage stage;
+    std::vector<std::string> after;
+};
+
+void add_budget_lines(CsvTable& budget, const CsvTable& t, const std::vector<std::string>& row,
+                      const ImageChannels& ref, const std::vector<ChainStage>& chain) {
+    std::map<std::string, const Stage*> present = {{chain[0].stage.name, &chain[0].stage}};
+    for (std::size_t k = 1; k < chain.size(); ++k) {
+        const Stage& s = chain[k].stage;
+        const Rmse total = pair_rmse(ref, chain[0].stage, s);
+        std::optional<Rmse> step;
+        std::string from;
+        for (const std::string& name : chain[k].after) {
+            const auto it = present.find(name);
+            if (it == present.end()) {
+                continue;
+            }
+            const Rmse r = pair_rmse(ref, *it->second, s);
+            if (!step || r.value < step->value) {
+                step = r;
+                from = name;
+            }
+        }
+        if (!step) {
+            step = pair_rmse(ref, chain[k - 1].stage, s);
+            from = chain[k - 1].stage.name;
+        }
+        std::vector<std::string> line;
+        for (const char* c :
+             {"scene", "view", "method", "params", "samples", "seed", "radius_scale"}) {
+            line.push_back(t.at(row, c));
+        }
+        line.insert(line.end(), {s.name, csv_number(total.value), csv_number(total.interval.low),
+                                 csv_number(total.interval.high), from, csv_number(step->value),
+                                 csv_number(step->interval.low), csv_number(step->interval.high)});
+        budget.rows.push_back(line);
+        present[s.name] = &s;
+    }
+}
+
+std::size_t write_error_budget(const CsvTable& t, const std::filesystem::path& dir,
+                               const std::filesystem::path& out) {
+    const std::map<std::string, ViewOracles> oracles = find_oracles(t);
+    const std::map<std::string, std::string> limits = limits_by_row(dir);
+    CsvTable budget{kColumns, {}};
+    Images images(dir);
+    for (const auto& row : t.rows) {
+        images.trim();
+        const auto it = oracles.find(view_key(t, row));
+        if (is_oracle_row_method(t.at(row, "method")) || it == oracles.end()) {
+            continue;
+        }
+        const ImageChannels& ref = images.get(dir / t.at(row, "reference"));
+        std::vector<ChainStage> chain = {{{"reference", &ref}, {}}};
+        const auto oracle = [&](const std::optional<std::size_t>& r, const char* stage) {
+            if (r) {
+                chain.push_back(
+                    {{stage, &images.get(row_image_path(dir, t.at(t.rows[*r], "row_dir")))},
+                     {"onscreen"}});
+            }
+        };
+        oracle(it->second.onscreen, "onscreen");
+        oracle(it->second.heightfield, "heightfield");
+        oracle(it->second.thick_best, "thick");
+        if (it->second.thick_best) { // name the best thickness
+            chain.back().stage.name = t.at(t.rows[*it->second.thick_best], "method").substr(7);
+        }
+        const std::string thick = it->second.thick_best ? chain.back().stage.name : "thick";
+        const std::vector<std::string> models = {"heightfield", thick};
+        const auto limit = limits.find(sweep_row_key(t, row));
+        if (limit != limits.end() && !limit->second.empty()) {
+            chain.push_back({{"limit", &images.get(dir / limit->second)}, models});
+        }
+        const ImageChannels& render = images.get(row_image_path(dir, t.at(row, "row_dir")));
+        std::vector<std::string> before_raw = {"limit"};
+        before_raw.insert(before_raw.end(), models.begin(), models.end());
+        chain.push_back({{"raw", &render}, before_raw});
+        if (render.channels.count("AO_blurred")) {
+            chain.push_back({{"blurred", &render, "AO_blurred"}, {"raw"}});
+        }
+        add_budget_lines(budget, t, row, ref, chain);
+    }
+    if (budget.rows.empty()) {
+        std::filesystem::remove(out / "error_budget.csv");
+        return 0;
+    }
+    write_csv(out / "error_budget.csv", budget);
+    return budget.rows.size();
+}
+
+} // namespace ssao

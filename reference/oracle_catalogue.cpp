@@ -1,0 +1,85 @@
+#include "oracle_catalogue.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "error.h"
+
+namespace ssao {
+
+const std::vector<OracleInfo>& oracle_catalogue() {
+    static const std::vector<OracleInfo> catalogue = {
+        {"onscreen",
+         "the triangles seen by at least one pixel of the view, traced exactly (any visibility "
+         "test a screen-space method could make, with perfect precision)",
+         "geometry the camera never sees: hidden behind other surfaces or outside the image",
+         false},
+        {"heightfield",
+         "the view's depth buffer, each texel its primary hit's tangent plane, with everything "
+         "behind the first surface solid (the horizon-based methods' model); rays marched through "
+         "every texel they cross, up to R",
+         "what lies behind the first surface (it is taken as solid), and outside the image "
+         "(nothing occludes there)",
+         false},
+        {"thick",
+         "the view's depth buffer with each texel a slab of thickness T R along the view ray's "
+         "depth (the thickness-aware methods' model); the same exact march",
+         "everything deeper than T R behind a visible surface, and outside the image", true},
+    };
+    return catalogue;
+}
+
+const OracleInfo& find_oracle_info(const std::string& name) {
+    std::string valid;
+    for (const OracleInfo& o : oracle_catalogue()) {
+        if (o.name == name) {
+            return o;
+        }
+        valid += (valid.empty() ? "" : ", ") + o.name;
+    }
+    throw InputError("oracle '" + name + "': expected one of " + valid);
+}
+
+namespace {
+
+std::string short_number(double v) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
+
+} // namespace
+
+void validate_thickness(const OracleInfo& oracle, const std::vector<double>& thickness) {
+    if (!oracle.takes_thickness) {
+        if (!thickness.empty()) {
+            throw InputError("--thickness: the " + oracle.name +
+                             " oracle takes no thickness (only thick does)");
+        }
+        return;
+    }
+    if (thickness.empty() || thickness.size() > kMaxOracleVariants) {
+        throw InputError("--thickness: the thick oracle needs 1 to " +
+                         std::to_string(kMaxOracleVariants) + " thicknesses (in units of R)");
+    }
+    for (double t : thickness) {
+        if (!std::isfinite(t) || t <= 0) {
+            throw InputError("--thickness " + short_number(t) +
+                             ": expected a finite thickness > 0, in units of the AO radius");
+        }
+    }
+}
+
+std::string oracle_label(const std::string& oracle, double thickness) {
+    return thickness > 0 ? oracle + "-" + short_number(thickness) : oracle;
+}
+
+std::string oracle_row_method(const std::string& label) {
+    return "oracle-" + label;
+}
+
+bool is_oracle_row_method(const std::string& method) {
+    return method.rfind("oracle-", 0) == 0;
+}
+
+} // namespace ssao
