@@ -253,8 +253,9 @@ Tolerance tolerance(const std::string& method) {
                 0.02,
                 0.16,
                 "slices uniform in screen angle are not uniform in azimuth about an off-axis view "
-                "vector: a grazing plane in the image's corner -0.059; the falloff (0.615 R, "
-                "without XeGTAO's radius multiplier) lifts the band (worst +0.140)"};
+                "vector: a grazing plane in the image's corner -0.055; the falloff (f = 0.615 of "
+                "R_e = 1.457 R, XeGTAO's pair) fades occluders from 0.56 R on and lifts the band "
+                "(worst +0.116; +0.140 with R_e = R, +0.04 with no falloff)"};
     }
     if (method == "mis-paper") {
         return {0.9585, 0.05, 0.05, 0.05, 0.05, "the literal reading's expectation (worst +0.017)"};

@@ -3,10 +3,14 @@
 // Algorithm 1 (ssao-variants.md section 6). S slices phi_k = pi (k + u)/S,
 // screen direction (cos phi, sin phi) (GL: y up); in each, the horizon is
 // searched on both sides over K steps at offsets ((j + u_j)/K + s_min) r'
-// pixels, s_min = 1.3 / r', r' = R S / z, u_j = frac(u + (k + jK) 0.618034).
+// pixels, s_min = 1.3 / r', r' = R_e S / z, u_j = frac(u + (k + jK) 0.618034).
 // A sample's cosine c = v.(Q - p)/|Q - p| is faded toward -1 (the paper's
-// falloff direction) with XeGTAO's weight sat(1 - (|Q - p| - (1 - f) R)/(f R)),
-// f = 0.615 (harness choice: the paper's falloff range is not read). The
+// falloff direction) with XeGTAO's weight sat(1 - (|Q - p| - (1 - f) R_e)/
+// (f R_e)). R_e = m R with XeGTAO's pair m = 1.457, f = 0.615 (parameters
+// radius_multiplier and falloff; the paper's falloff range is not read):
+// XeGTAO tuned the two together against ray-traced AO, and f without m fades
+// occluders from 0.39 R on, which left a corner's band 0.25 R to R from the
+// crease +0.12 light of V_R's closed form (+0.04 with no falloff). The
 // horizons are clamped to the normal's hemisphere and the cosine-weighted
 // inner integral is taken against the projected normal (weight |n_p|).
 // Estimates cosine-weighted AO under the heightfield assumption.
@@ -15,9 +19,10 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
     int slices = u_outer;
     int steps = u_inner;
     vec3 v = -normalize(p);
-    float radius_px = u_radius * u_proj_scale / -p.z;
+    float reach = P_radius_multiplier * u_radius; // R_e
+    float radius_px = reach * u_proj_scale / -p.z;
     float s_min = 1.3 / radius_px;
-    float falloff = 0.615;
+    float falloff = P_falloff;
     float sum = 0.0;
     for (int k = 0; k < slices; ++k) {
         float phi = PI * (float(k) + r4.x) / float(slices);
@@ -42,7 +47,7 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
                 vec3 w = q - p;
                 float len = length(w);
                 float c = dot(v, w) / max(len, 1e-20);
-                float weight = clamp(1.0 - (len - (1.0 - falloff) * u_radius) / (falloff * u_radius), 0.0, 1.0);
+                float weight = clamp(1.0 - (len - (1.0 - falloff) * reach) / (falloff * reach), 0.0, 1.0);
                 cos_h[side] = max(cos_h[side], mix(-1.0, c, weight));
             }
         }

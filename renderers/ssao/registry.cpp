@@ -110,7 +110,16 @@ std::vector<SsaoMethod> make_registry() {
          "S slices x 2 sides x K steps, K = 2^floor(log2 sqrt(N/2)), S = N / 2K",
          2,
          gtao_layout,
-         {}},
+         {{"radius_multiplier",
+           "1.457",
+           {},
+           "effective radius R_e in units of R: the search reach and the falloff's end "
+           "(XeGTAO's XE_GTAO_DEFAULT_RADIUS_MULTIPLIER, tuned against ray-traced AO with f)"},
+          {"falloff",
+           "0.615",
+           {},
+           "falloff range f in units of R_e: full weight to (1 - f) R_e, none at R_e "
+           "(XeGTAO's XE_GTAO_DEFAULT_FALLOFF_RANGE)"}}},
         {"hemi-uniform",
          "hemi_uniform.glsl",
          kHemiCitation,
