@@ -131,6 +131,10 @@ Subcommand add_sweep_command(CLI::App& app) {
                     "The thick oracle's slab thicknesses, in units of R (one row each)")
         ->delimiter(',')
         ->capture_default_str();
+    sub->add_option("--normal", o->normal,
+                    "geometric or shading: the reference's AO hemisphere and every method's "
+                    "normal (render --ssao-normal) together")
+        ->capture_default_str();
     sub->add_option("--metrics", o->metrics, "Metrics on the AO term")->capture_default_str();
     sub->add_option("--cache", o->cache_dir, "Reference cache folder")->capture_default_str();
     sub->add_option("--cards", o->cards_dir, "Folder of scene cards")->capture_default_str();

@@ -21,11 +21,22 @@ void add_reference_options(CLI::App* sub, ReferenceOptions& o) {
     sub->add_option("--seed", o.seed, "Seed of the per-pixel scrambling")->capture_default_str();
     sub->add_flag("--obscurance", o.obscurance,
                   "Also write the obscurance with falloff 1 - t^2/R^2 (closest hits: slower)");
+    sub->add_option("--normal", o.normal,
+                    "The AO rays' hemisphere: geometric (default) or shading (as Cycles; rays "
+                    "below the geometric surface count as blocked)")
+        ->capture_default_str();
     sub->add_option("--cache", o.cache_dir, "Reference cache folder")->capture_default_str();
     sub->add_flag("--no-cache", o.no_cache, "Neither read nor write the cache");
     sub->add_option("--cards", o.cards_dir, "Folder of scene cards")->capture_default_str();
     sub->add_option("--out", o.out, "Output EXR (a preview PNG of AO is written beside it)")
         ->required();
+}
+
+bool parse_normal(const std::string& normal) {
+    if (normal != "geometric" && normal != "shading") {
+        throw InputError("--normal " + normal + ": expected geometric or shading");
+    }
+    return normal == "shading";
 }
 
 ReferenceSettings reference_settings(const ReferenceOptions& o, const SceneCard& card) {
@@ -40,6 +51,7 @@ ReferenceSettings reference_settings(const ReferenceOptions& o, const SceneCard&
     s.batches = o.batches;
     s.seed = o.seed;
     s.obscurance = o.obscurance;
+    s.shading_normal = parse_normal(o.normal);
     validate(s);
     return s;
 }

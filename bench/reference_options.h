@@ -29,6 +29,7 @@ struct ReferenceOptions {
     int threads = 0;
     std::uint64_t seed = 0;
     bool obscurance = false;
+    std::string normal = "geometric";
     std::string cache_dir = default_cache_dir().string();
     bool no_cache = false;
     std::string out;
@@ -44,6 +45,9 @@ void add_reference_options(CLI::App* sub, ReferenceOptions& o);
 // The settings from the options and the card; InputError on bad values
 // (before any slow load) or an --out that is not an .exr.
 ReferenceSettings reference_settings(const ReferenceOptions& o, const SceneCard& card);
+
+// --normal: true for "shading", false for "geometric"; InputError otherwise.
+bool parse_normal(const std::string& normal);
 
 // Limits the worker threads while it lives (threads = 0: every core).
 std::unique_ptr<tbb::global_control> limit_threads(int threads);

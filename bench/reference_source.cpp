@@ -39,6 +39,8 @@ void annotate(ImageChannels& image, const SceneCard& card, const Scene& scene, c
     a["reference.definitions"] =
         "AO: cosine-weighted (1/pi) int V cos; AO_uniform: uniform (1/2pi) int V (paper Eq. 8)" +
         std::string(s.obscurance ? "; obscurance(_uniform): 1 - mean W(t), W = 1 - t^2/R^2" : "");
+    a["reference.normal"] =
+        s.shading_normal ? "shading (rays below the geometric surface blocked)" : "geometric";
     a["reference.seconds"] = std::to_string(stats.seconds);
     a["reference.rays_per_second"] = std::to_string(stats.rays_per_second());
     a["reference.threads"] = threads > 0 ? std::to_string(threads) : "all";

@@ -130,6 +130,9 @@ void validate_options(const SweepOptions& o, const std::vector<const SsaoMethod*
             validate_thickness(info, o.thicknesses);
         }
     }
+    if (o.normal != "geometric" && o.normal != "shading") {
+        throw InputError("--normal " + o.normal + ": expected geometric or shading");
+    }
     if (o.views < 1 || o.seeds < 1 || o.frames < 1) {
         throw InputError("--views, --seeds and --frames must be at least 1");
     }
@@ -457,6 +460,7 @@ ReferenceSettings reference_settings(const SweepContext& c, const SceneCard& car
     rs.obscurance = std::any_of(c.methods.begin(), c.methods.end(), [](const SsaoMethod* m) {
         return m->reference_channel.rfind("obscurance", 0) == 0;
     });
+    rs.shading_normal = c.options.normal == "shading";
     validate(rs);
     return rs;
 }
@@ -493,6 +497,7 @@ bool render_row(SweepContext& c, const ViewJob& job, Renderer& renderer, const G
     s.params = given;
     s.timed_frames = c.options.frames;
     s.radius_scale = job.radius_scale;
+    s.ssao_shading_normal = job.reference.shading_normal;
     const ImageChannels& reference =
         references.get(job.card, job.scene, job.reference, job.view, job.radius_scale);
     const std::string limit = c.options.limit_samples > 0

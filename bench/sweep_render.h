@@ -43,6 +43,9 @@ struct SweepOptions {
     // for none. The thick oracle gets one row per thickness (units of R).
     std::vector<std::string> oracles{"onscreen", "heightfield", "thick"};
     std::vector<double> thicknesses{0.1, 0.25, 0.5, 1.0, 2.0};
+    // The normal of the reference's AO hemisphere and of every method's
+    // (render --ssao-normal): "geometric" or "shading".
+    std::string normal = "geometric";
     std::string metrics = "rmse,ssim,flip,vdp";
     std::string cache_dir;
     std::string cards_dir;

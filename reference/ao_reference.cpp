@@ -96,6 +96,7 @@ class HemisphereTracer {
           rays_(s.obscurance ? 0 : 2 * s.rays), hits_(s.obscurance ? 2 * s.rays : 0),
           sobol1_reversed_(s.rays), dir_x_(s.rays), dir_y_(s.rays), dir_z_(s.rays),
           first_hit_(2 * static_cast<std::size_t>(s.rays) * static_cast<std::size_t>(variants_)),
+          below_(2 * static_cast<std::size_t>(s.rays), 0),
           batch_means_(static_cast<std::size_t>(s.batches) * kDefinitions) {
         // Dimension 0 reversed is the index itself.
         for (int i = 0; i < s.rays; ++i) {
@@ -112,6 +113,14 @@ class HemisphereTracer {
         } else {
             blocker_.occluded(rays_.data(), rays_.size(), first_hit_.data());
         }
+        if (settings_.shading_normal) {
+            for (std::size_t r = 0; r < below_.size(); ++r) {
+                for (int v = 0; below_[r] && v < variants_; ++v) {
+                    first_hit_[r * static_cast<std::size_t>(variants_) +
+                               static_cast<std::size_t>(v)] = 0.0f;
+                }
+            }
+        }
     }
 
   private:
@@ -127,17 +136,21 @@ class HemisphereTracer {
     RTCRay& ray(std::size_t i) { return settings_.obscurance ? hits_[i].ray : rays_[i]; }
 
     void generate(const SurfacePoint& sp, std::uint64_t pixel) {
-        const glm::vec3 n = sp.geometric_normal;
+        const glm::vec3 ng = sp.geometric_normal;
+        // The hemisphere: the geometric normal's (default) or the shading
+        // normal's (--normal shading, as Cycles' AO pass).
+        const glm::vec3 n = settings_.shading_normal ? sp.shading_normal : ng;
         glm::vec3 t;
         glm::vec3 b;
         sampling::orthonormal_basis(n, t, b);
         const glm::vec3 local = es_.to_local(sp.position);
-        // Offset along the normal against self-intersection, and toward the
-        // eye, which moves a point on a crease off the other surface through
-        // it (that surface would otherwise block every ray at t = 0); the
-        // segment toward the eye is free, since the eye sees the point.
+        // Offset along the geometric normal against self-intersection, and
+        // toward the eye, which moves a point on a crease off the other
+        // surface through it (that surface would otherwise block every ray
+        // at t = 0); the segment toward the eye is free, since the eye sees
+        // the point.
         const float offset = ray_offset(local);
-        const glm::vec3 origin = local + offset * (n + sp.to_eye);
+        const glm::vec3 origin = local + offset * (ng + sp.to_eye);
         std::size_t i = 0;
         for (int set = 0; set < 2; ++set) { // 0: cosine-distributed, 1: uniform
             for (int batch = 0; batch < settings_.batches; ++batch) {
@@ -150,7 +163,12 @@ class HemisphereTracer {
                     local_directions<false>(count, seed);
                 }
                 for (int k = 0; k < count; ++k, ++i) {
-                    init_ray(ray(i), origin, dir_x_[k] * t + dir_y_[k] * b + dir_z_[k] * n);
+                    const glm::vec3 w = dir_x_[k] * t + dir_y_[k] * b + dir_z_[k] * n;
+                    init_ray(ray(i), origin, w);
+                    // A ray of the shading normal's hemisphere that goes below
+                    // the geometric surface enters the surface it leaves: it
+                    // counts as blocked at t = 0 (after the blocker, below).
+                    below_[i] = settings_.shading_normal && glm::dot(w, ng) < 0.0f;
                 }
             }
         }
@@ -283,6 +301,7 @@ class HemisphereTracer {
     std::vector<std::uint32_t> sobol1_reversed_; // Sobol dimension 1, bit-reversed
     std::vector<float> dir_x_, dir_y_, dir_z_;   // one batch, local frame
     std::vector<float> first_hit_;               // ray * variants + variant
+    std::vector<std::uint8_t> below_;            // per ray: below the geometric surface
     std::vector<double> batch_means_;            // batch * kDefinitions + definition
 };
 

@@ -60,6 +60,9 @@ std::string reference_cache_key(const Scene& scene, const View& view, const Refe
          << exact(view.near) << ";far " << exact(view.far) << ";size " << s.width << "x" << s.height
          << ";radius " << exact(s.ao_radius_world) << ";rays " << s.rays << ";batches " << s.batches
          << ";seed " << s.seed << ";obscurance " << s.obscurance;
+    if (s.shading_normal) { // absent for the geometric normal: older keys stay valid
+        text << ";normal shading";
+    }
     return hex_hash(text.str());
 }
 

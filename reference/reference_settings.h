@@ -16,6 +16,10 @@ struct ReferenceSettings {
     int batches = 16; // independently scrambled batches for the standard error
     std::uint64_t seed = 0;
     bool obscurance = false;
+    // The AO rays' hemisphere: the geometric normal's (false, default) or the
+    // shading normal's; rays of the shading hemisphere below the geometric
+    // surface count as blocked.
+    bool shading_normal = false;
     bool operator==(const ReferenceSettings&) const = default;
 };
 

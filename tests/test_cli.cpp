@@ -155,6 +155,7 @@ TEST(Cli, BadInputIsAClearErrorWithExitCodeTwo) {
     expect_bad_input(dir, "--scene plane --rays 0", "rays");
     expect_bad_input(dir, "--scene plane --view 7", "view");
     expect_bad_input(dir, "--scene no-such-scene", "unknown scene");
+    expect_bad_input(dir, "--scene plane --normal bent", "--normal bent");
 }
 
 TEST(Cli, RenderBadInputIsAClearErrorWithExitCodeTwo) {

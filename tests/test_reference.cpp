@@ -9,6 +9,7 @@
 #include "builtin/builtin_scenes.h"
 #include "corner_closed_form.h"
 #include "error.h"
+#include "reference_cache.h"
 #include "scene_library.h"
 #include "test_util.h"
 
@@ -184,6 +185,42 @@ TEST(Reference, CornerMatchesNumericalIntegral) {
         EXPECT_LT(std::abs(a.mean_error), 1e-3) << channel;
         EXPECT_LT(a.outlier_share, 1e-3) << channel;
     }
+}
+
+// A plane whose vertex normals lean alpha from its face: with --normal
+// shading the hemisphere leans with them, and the rays below the surface
+// count as blocked, so an open plane's AO is the share of the leaning
+// hemisphere above it: (1 + cos alpha) / 2 cosine-weighted, 1 - alpha / pi
+// uniform. With the geometric normal it is 1, and the key tells them apart.
+TEST(Reference, ShadingNormalHemisphereMatchesItsClosedForm) {
+    Scene s;
+    MeshBuilder b(s);
+    b.quad({-50, 0, 50}, {50, 0, 50}, {50, 0, -50}, {-50, 0, -50},
+           b.material("m", glm::vec3(0.8f)));
+    const double alpha = 30.0 * M_PI / 180.0;
+    for (glm::vec3& n : s.normals) {
+        n = glm::vec3(std::sin(alpha), std::cos(alpha), 0.0);
+    }
+    finalize_geometry(s, "leaning normals");
+    ReferenceSettings st = settings(32, kStatRays, 1.0, kStatBatches);
+    const ImageChannels geometric = render(s, look_down(0.4), st);
+    EXPECT_NEAR(geometric.covered_mean("AO"), 1.0, 1e-6);
+    st.shading_normal = true;
+    const ImageChannels shading = render(s, look_down(0.4), st);
+    const std::pair<const char*, double> expected[] = {{"AO", (1 + std::cos(alpha)) / 2},
+                                                       {"AO_uniform", 1 - alpha / M_PI}};
+    for (const auto& [channel, value] : expected) {
+        const Agreement a = compare(shading, channel, kStatRays, [&](std::size_t i) {
+            return shading.channel("mask")[i] > 0 ? value : NAN;
+        });
+        EXPECT_GT(a.pixels, 500u);
+        EXPECT_LT(std::abs(a.mean_error), 1e-3) << channel;
+        EXPECT_LT(a.outlier_share, 1e-3) << channel;
+    }
+    ReferenceSettings g = st;
+    g.shading_normal = false;
+    EXPECT_NE(reference_cache_key(s, look_down(0.4), st),
+              reference_cache_key(s, look_down(0.4), g));
 }
 
 // Floor y = 0 under a ceiling at height h (a = h / R): cosine AO = a^2,

@@ -444,6 +444,15 @@ TEST(Sweep, BadInput) {
     const std::string out = " --out " + (dir / "x").string();
     EXPECT_EQ(ssaobench("sweep --scenes plane --methods nope --samples 8" + out).exit_code, 2);
     EXPECT_EQ(ssaobench("sweep --scenes plane --methods mis --samples 0" + out).exit_code, 2);
+    EXPECT_EQ(
+        ssaobench("sweep --scenes plane --methods mis --samples 8 --normal bent" + out).exit_code,
+        2);
+    EXPECT_EQ(ssaobench("sweep --scenes plane --methods mis --samples 8 --oracles horizon" + out)
+                  .exit_code,
+              2);
+    EXPECT_EQ(
+        ssaobench("sweep --scenes plane --methods mis --samples 8 --thickness 0" + out).exit_code,
+        2);
     EXPECT_EQ(ssaobench("sweep --scenes no-such-scene --methods mis --samples 8" + out).exit_code,
               2);
     EXPECT_FALSE(std::filesystem::exists(dir / "x")); // nothing written on bad input
