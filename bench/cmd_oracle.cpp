@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <iostream>
 
-#include "atomic_file.h"
 #include "commands.h"
 #include "error.h"
 #include "oracles/oracle.h"
@@ -22,20 +21,6 @@ struct OracleOptions {
     std::vector<double> thickness;
 };
 
-void write_outputs(const ReferenceSource::Result& r, const std::filesystem::path& out) {
-    if (r.cached.empty()) {
-        write_exr(r.image, out);
-    } else {
-        write_atomically(out, [&](const std::filesystem::path& tmp) {
-            std::filesystem::copy_file(r.cached, tmp,
-                                       std::filesystem::copy_options::overwrite_existing);
-        });
-    }
-    std::filesystem::path png = out;
-    write_png_grey(png.replace_extension(".png"), r.image.channel("AO"), r.image.width,
-                   r.image.height, &r.image.channel("mask"));
-}
-
 void run_view(ReferenceSource& source, const OracleOptions& o, const View& view,
               const std::filesystem::path& out, bool suffix_view) {
     const std::vector<ReferenceSource::Result> results =
@@ -49,7 +34,7 @@ void run_view(ReferenceSource& source, const OracleOptions& o, const View& view,
             suffix += (suffix.empty() ? "" : "-") + std::string(t);
         }
         const std::filesystem::path file = output_path(out, suffix);
-        write_outputs(r, file);
+        write_result(r, file);
         std::printf("oracle %s, %s view %s: %s, mean AO %.4f, mean AO_uniform %.4f\nwrote %s\n",
                     r.image.attributes.at("oracle.name").c_str(),
                     r.image.attributes.at("scene.name").c_str(), view.name.c_str(),
@@ -67,22 +52,14 @@ void run_oracle(OracleOptions o) {
     validate_thickness(oracle.info, o.thickness);
     const ReferenceOptions& ro = o.reference;
     const std::filesystem::path out(ro.out);
-    const SceneCard card = resolve_scene_card(ro.scene, ro.cards_dir);
-    const ReferenceSettings s = reference_settings(ro, card);
-    const Scene scene = load_scene(card);
-    if (const std::string note = dropped_geometry_note(scene.name, scene.stats); !note.empty()) {
-        std::cerr << note << "\n";
-    }
+    const ReferenceRun run = prepare_reference_run(ro);
     const auto limit = limit_threads(ro.threads);
-    if (!out.parent_path().empty()) {
-        std::filesystem::create_directories(out.parent_path());
-    }
-    ReferenceSource source(card, scene, s, ro.cache(), ro.threads);
+    ReferenceSource source(run.card, run.scene, run.settings, ro.cache(), ro.threads);
     if (ro.view != "all") {
-        run_view(source, o, select_view(scene, ro.view), out, false);
+        run_view(source, o, select_view(run.scene, ro.view), out, false);
         return;
     }
-    for (const View& view : scene.views) {
+    for (const View& view : run.scene.views) {
         run_view(source, o, view, out, true);
     }
 }

@@ -22,12 +22,6 @@ namespace ssao {
 
 namespace {
 
-void copy_file_atomically(const std::filesystem::path& from, const std::filesystem::path& to) {
-    write_atomically(to, [&](const std::filesystem::path& tmp) {
-        std::filesystem::copy_file(from, tmp, std::filesystem::copy_options::overwrite_existing);
-    });
-}
-
 // One scene, several views: the scene is loaded and its BVH built once.
 class ReferenceJob {
   public:
@@ -37,14 +31,7 @@ class ReferenceJob {
 
     void run(const View& view, const std::filesystem::path& out) {
         const ReferenceSource::Result r = source_.get(view);
-        if (r.cached.empty()) {
-            write_exr(r.image, out);
-        } else {
-            copy_file_atomically(r.cached, out);
-        }
-        std::filesystem::path png = out;
-        write_png_grey(png.replace_extension(".png"), r.image.channel("AO"), r.image.width,
-                       r.image.height, &r.image.channel("mask"));
+        write_result(r, out);
         if (r.cache_hit) {
             std::cout << "reference " << scene_.name << " view " << view.name << ": cache hit "
                       << r.cached.string() << "\nwrote " << out.string() << "\n";
@@ -66,22 +53,14 @@ class ReferenceJob {
 
 void run_reference(const ReferenceOptions& o) {
     const std::filesystem::path out(o.out);
-    const SceneCard card = resolve_scene_card(o.scene, o.cards_dir);
-    const ReferenceSettings s = reference_settings(o, card); // before the (possibly slow) load
-    const Scene scene = load_scene(card);
-    if (const std::string note = dropped_geometry_note(scene.name, scene.stats); !note.empty()) {
-        std::cerr << note << "\n";
-    }
+    const ReferenceRun run = prepare_reference_run(o);
     const auto limit = limit_threads(o.threads);
-    if (!out.parent_path().empty()) {
-        std::filesystem::create_directories(out.parent_path());
-    }
-    ReferenceJob job(o, card, scene, s);
+    ReferenceJob job(o, run.card, run.scene, run.settings);
     if (o.view != "all") {
-        job.run(select_view(scene, o.view), out);
+        job.run(select_view(run.scene, o.view), out);
         return;
     }
-    for (const View& view : scene.views) {
+    for (const View& view : run.scene.views) {
         job.run(view, output_path(out, view.name));
     }
 }

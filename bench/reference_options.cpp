@@ -1,5 +1,7 @@
 #include "reference_options.h"
 
+#include <iostream>
+
 #include "error.h"
 
 namespace ssao {
@@ -54,6 +56,21 @@ ReferenceSettings reference_settings(const ReferenceOptions& o, const SceneCard&
     s.shading_normal = parse_normal(o.normal);
     validate(s);
     return s;
+}
+
+ReferenceRun prepare_reference_run(const ReferenceOptions& o) {
+    ReferenceRun run{resolve_scene_card(o.scene, o.cards_dir), {}, {}};
+    run.settings = reference_settings(o, run.card);
+    run.scene = load_scene(run.card);
+    if (const std::string note = dropped_geometry_note(run.scene.name, run.scene.stats);
+        !note.empty()) {
+        std::cerr << note << "\n";
+    }
+    const std::filesystem::path out(o.out);
+    if (!out.parent_path().empty()) {
+        std::filesystem::create_directories(out.parent_path());
+    }
+    return run;
 }
 
 std::unique_ptr<tbb::global_control> limit_threads(int threads) {

@@ -13,6 +13,7 @@
 
 #include "reference_cache.h"
 #include "reference_settings.h"
+#include "scene.h"
 #include "scene_card.h"
 #include "scene_library.h"
 
@@ -45,6 +46,16 @@ void add_reference_options(CLI::App* sub, ReferenceOptions& o);
 // The settings from the options and the card; InputError on bad values
 // (before any slow load) or an --out that is not an .exr.
 ReferenceSettings reference_settings(const ReferenceOptions& o, const SceneCard& card);
+
+// What a reference or oracle run needs, from its options: the card, the
+// settings (checked before the possibly slow load) and the scene (its
+// dropped triangles reported); the output's folder is made.
+struct ReferenceRun {
+    SceneCard card;
+    ReferenceSettings settings;
+    Scene scene;
+};
+ReferenceRun prepare_reference_run(const ReferenceOptions& o);
 
 // --normal: true for "shading", false for "geometric"; InputError otherwise.
 bool parse_normal(const std::string& normal);

@@ -1,5 +1,6 @@
 #include "reference_source.h"
 
+#include "atomic_file.h"
 #include "oracles/oracle.h"
 #include "progress.h"
 #include "reference_cache.h"
@@ -80,6 +81,20 @@ ReferenceSource::Result ReferenceSource::get(const View& view) {
         write_exr(r.image, r.cached);
     }
     return r;
+}
+
+void write_result(const ReferenceSource::Result& r, const std::filesystem::path& out) {
+    if (r.cached.empty()) {
+        write_exr(r.image, out);
+    } else {
+        write_atomically(out, [&](const std::filesystem::path& tmp) {
+            std::filesystem::copy_file(r.cached, tmp,
+                                       std::filesystem::copy_options::overwrite_existing);
+        });
+    }
+    std::filesystem::path png = out;
+    write_png_grey(png.replace_extension(".png"), r.image.channel("AO"), r.image.width,
+                   r.image.height, &r.image.channel("mask"));
 }
 
 const EmbreeScene& ReferenceSource::embree() {

@@ -42,4 +42,8 @@ class ReferenceSource {
     std::unique_ptr<EmbreeScene> embree_;
 };
 
+// Writes a result to OUT (the cache file copied, or the image written, through
+// a temporary name) and its AO preview PNG beside it.
+void write_result(const ReferenceSource::Result& r, const std::filesystem::path& out);
+
 } // namespace ssao
