@@ -15,10 +15,11 @@ struct KernelDump::Impl {
 
 KernelDump::KernelDump(const SsaoMethod& method, int samples,
                        const std::map<std::string, std::string>& params)
-    : impl_(new Impl), count_(method.layout(samples).fetches) {
+    : impl_(new Impl),
+      count_(method.layout(samples, resolve_params(method, samples, params)).kernel_directions()) {
     const std::map<std::string, std::string> resolved = resolve_params(method, samples, params);
     impl_->program = gl::link_compute_program(kernel_dump_source(method, resolved));
-    const SampleLayout layout = method.layout(samples);
+    const SampleLayout layout = method.layout(samples, resolved);
     const GLuint p = impl_->program.id();
     glProgramUniform1i(p, glGetUniformLocation(p, "u_outer"), layout.outer);
     glProgramUniform1i(p, glGetUniformLocation(p, "u_inner"), layout.inner);

@@ -230,7 +230,7 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
         s.method_definition ? *s.method_definition : find_ssao_method(s.method);
     RenderOutput out;
     out.params = resolve_params(method, s.samples, s.params);
-    out.layout = method.layout(s.samples);
+    out.layout = method.layout(s.samples, out.params);
     const Camera cam(view, s.width, s.height);
     const glm::ivec2 size(s.width, s.height);
     const Targets t(s.width, s.height);

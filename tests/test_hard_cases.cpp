@@ -154,8 +154,9 @@ TEST(HardCases, EveryMethodAtItsSampleLimits) {
         for (const int n : {m.min_samples, 23, kMaxSamples}) {
             expect_finite_in_range(render_with(*context, scene, m.name, n, 16),
                                    m.name + " N=" + std::to_string(n));
-            EXPECT_LE(m.layout(n).fetches, n) << m.name;
-            EXPECT_GE(m.layout(n).fetches, 1) << m.name;
+            const SampleLayout layout = m.layout(n, resolve_params(m, n, {}));
+            EXPECT_LE(layout.fetches, n) << m.name;
+            EXPECT_GE(layout.fetches, 1) << m.name;
         }
         EXPECT_THROW(resolve_params(m, m.min_samples - 1, {}), InputError) << m.name;
     }

@@ -11,7 +11,9 @@
 #include <tbb/global_control.h>
 
 #include "error.h"
+#include "gl/gl_context.h"
 #include "oracles/oracle.h"
+#include "renderer.h"
 #include "scene_library.h"
 #include "test_util.h"
 
@@ -167,6 +169,54 @@ TEST(Oracles, HeightfieldIsDarkBehindAThinSlabAndTheRightThicknessMendsIt) {
         const MeanDifference gap = mean_difference(thick[k], height, behind);
         EXPECT_LT(std::abs(e.mean), std::abs(dark.mean) - 10 * gap.se)
             << "T = " << thickness[k] << ": " << e.mean << " against " << dark.mean;
+    }
+}
+
+// The marched methods test visibility with the thick oracle's model, so
+// their converged limit (N = 1024, 8 steps) lies much nearer that oracle
+// than the end-point test's limit does (measured: stairs 0.044 against
+// 0.096, the thin slab 0.040 to 0.042 against 0.134 at 96 x 96; the rest is
+// the march's steps, its 0.05 R bias and the texel-centre plane).
+TEST(Oracles, MarchedMethodsConvergeTowardTheThickOracle) {
+    std::unique_ptr<GLContext> gl;
+    try {
+        gl = GLContext::create(GLBackend::Auto);
+    } catch (const std::exception&) {
+        GTEST_SKIP() << "no OpenGL 4.5 context here";
+    }
+    for (const char* name : {"stairs", "hard-thin-slab"}) {
+        const Scene scene = builtin(name);
+        ReferenceSettings s = small(96, 128);
+        s.ao_radius_world = scene.ao_radius_world; // the renderer's radius (stairs: 0.5)
+        const ImageChannels thick = oracle(scene, s, "thick", {1.0}).front();
+        const auto limit_error = [&](const std::string& method, const MethodParams& params) {
+            Renderer renderer(*gl, scene);
+            RenderSettings rs;
+            rs.width = rs.height = 96;
+            rs.method = method;
+            rs.samples = 1024;
+            rs.params = params;
+            rs.blur = false;
+            rs.warmup_frames = 0;
+            rs.timed_frames = 1;
+            const ImageChannels img = renderer.render(scene.views[0], rs).image;
+            double se = 0;
+            std::size_t n = 0;
+            for (std::size_t i = 0; i < img.pixel_count(); ++i) {
+                if (thick.channel("mask")[i] > 0) {
+                    se += std::pow(double(img.channel("AO")[i]) - thick.channel("AO")[i], 2);
+                    ++n;
+                }
+            }
+            return std::sqrt(se / static_cast<double>(n));
+        };
+        for (const char* marched : {"hemi-march", "mis-march"}) {
+            const double march = limit_error(marched, {{"steps", "8"}, {"thickness", "1"}});
+            const double endpoint =
+                limit_error(std::string(marched) == "mis-march" ? "mis" : "hemi-cosine", {});
+            EXPECT_LT(march, 0.6 * endpoint)
+                << name << " " << marched << ": " << march << " against " << endpoint;
+        }
     }
 }
 

@@ -15,7 +15,7 @@
 namespace ssao {
 namespace {
 
-SampleLayout bare_layout(int n) {
+SampleLayout bare_layout(int n, const MethodParams&) {
     return {n, 1, n};
 }
 
@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
                 s.method = m.name;
                 s.samples = n;
                 const double method_ms = ssao_ms(renderer, scene, s);
-                const int fetches = m.layout(n).fetches;
+                const int fetches = m.layout(n, resolve_params(m, n, {})).fetches;
                 RenderSettings b = base;
                 b.method_definition = &bare;
                 b.samples = fetches;

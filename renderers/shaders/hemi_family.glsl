@@ -15,6 +15,42 @@ float hemi_visibility(vec3 p, vec3 w, float s) {
     return (delta > 0.05 * u_radius && abs(z_b + p.z) <= u_radius) ? 0.0 : 1.0;
 }
 
+// The marched test of hemi-march and mis-march: the direction w from p is
+// blocked when one of `steps` points q_k = p + R (k + 1 - xi) / steps w
+// (xi in [0, 1) per sample and pixel, so the last step reaches R at most)
+// lies behind the surface of its texel by more than beta = 0.05 R (the
+// end-point test's bias) and by less than the thickness T R (parameter
+// thickness). As the thick oracle does, a texel's surface is the plane of
+// its centre's position and normal, and "behind" is measured along q's view
+// ray in depth: a plane seen at a grazing angle is then no staircase, which
+// would read as occlusion. Each step reads its texel's depth and normal.
+#ifdef P_thickness
+float behind_texel(vec3 q) {
+    ivec2 texel = clamp(ivec2(floor(project(q))), ivec2(0), u_size - 1);
+    float z = texelFetch(u_depth, texel, 0).r;
+    if (z <= 0.0) {
+        return -1.0; // background: nothing there
+    }
+    vec3 surface = view_position(vec2(texel) + 0.5, z);
+    vec3 m = texelFetch(u_normal, texel, 0).xyz;
+    float mq = dot(m, q);
+    if (mq >= 0.0) {
+        return -1.0; // q's view ray misses the texel's plane in front of the eye
+    }
+    return -q.z * (1.0 - dot(m, surface) / mq);
+}
+
+float march_visibility(vec3 p, vec3 w, int steps, float xi) {
+    for (int k = 0; k < steps; ++k) {
+        float delta = behind_texel(p + u_radius * ((float(k) + 1.0 - xi) / float(steps)) * w);
+        if (delta > 0.05 * u_radius && delta < P_thickness * u_radius) {
+            return 0.0;
+        }
+    }
+    return 1.0;
+}
+#endif
+
 // The largest divisor of `count` that is <= sqrt(count): rows of a grid.
 int grid_rows(int count) {
     int rows = int(floor(sqrt(float(count)) + 1e-4));

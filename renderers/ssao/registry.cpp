@@ -10,28 +10,60 @@ namespace ssao {
 
 namespace {
 
-SampleLayout taps(int n) {
+SampleLayout taps(int n, const MethodParams&) {
     return {n, 1, n};
 }
 
 // Two halves of N (pairs, or two techniques of N/2 each).
-SampleLayout halves(int n) {
+SampleLayout halves(int n, const MethodParams&) {
     return {n / 2, 2, 2 * (n / 2)};
 }
 
 // HBAO: N_d = 2^ceil(log2 sqrt N) directions x N_s = N / N_d steps.
-SampleLayout hbao_layout(int n) {
+SampleLayout hbao_layout(int n, const MethodParams&) {
     const int directions = 1 << static_cast<int>(std::ceil(std::log2(std::sqrt(n)) - 1e-9));
     const int steps = std::max(1, n / directions);
     return {directions, steps, directions * steps};
 }
 
 // GTAO: K = 2^floor(log2 sqrt(N/2)) steps per side, S = N / (2K) slices.
-SampleLayout gtao_layout(int n) {
+SampleLayout gtao_layout(int n, const MethodParams&) {
     const int steps = 1 << static_cast<int>(std::floor(std::log2(std::sqrt(n / 2.0)) + 1e-9));
     const int slices = std::max(1, n / (2 * steps));
     return {slices, steps, 2 * slices * steps};
 }
+
+// The marched methods: K = min(steps, N) steps per direction (min(steps,
+// N/2) for mis-march's two techniques), as many directions as N allows.
+int march_steps(int n, const MethodParams& params, int techniques) {
+    const std::string& text = params.at("steps");
+    const int steps = std::atoi(text.c_str());
+    if (steps < 1 || text.find_first_not_of("0123456789") != std::string::npos) {
+        throw InputError("--param steps=" + text + ": expected a whole number of steps >= 1");
+    }
+    return std::max(1, std::min(steps, n / techniques));
+}
+
+SampleLayout hemi_march_layout(int n, const MethodParams& params) {
+    const int steps = march_steps(n, params, 1);
+    const int directions = std::max(1, n / steps);
+    return {directions, steps, directions * steps, directions};
+}
+
+SampleLayout mis_march_layout(int n, const MethodParams& params) {
+    const int steps = march_steps(n, params, 2);
+    const int per_technique = std::max(1, n / (2 * steps));
+    return {per_technique, steps, 2 * per_technique * steps, 2 * per_technique};
+}
+
+// Chosen on the built-in scenes only (never on the shared ones).
+const MethodParam kSteps{
+    "steps", "2", {}, "march steps per direction up to R (N = directions x steps)"};
+const MethodParam kThickness{"thickness",
+                             "1",
+                             {},
+                             "thickness T of every depth texel, in units of R, measured along "
+                             "the view ray as the thick oracle does"};
 
 const MethodParam kTarget{"target",
                           "cos",
@@ -168,6 +200,28 @@ std::vector<SsaoMethod> make_registry() {
          2,
          halves,
          {kDistance}},
+        {"hemi-march",
+         "hemi_march.glsl",
+         "hemi-cosine's kernel (ssao-variants.md section 7) with each direction ray-marched in "
+         "the depth buffer under a thickness model (as the visibility bitmask, Therrien, "
+         "Levesque and Gilet 2023, arXiv 2301.11376, models the depth buffer)",
+         "cosine-weighted AO under a constant-thickness depth buffer (its limit: oracle-thick-T)",
+         "AO",
+         "N / K cosine-distributed directions x K = steps march steps",
+         1,
+         hemi_march_layout,
+         {kSteps, kThickness}},
+        {"mis-march",
+         "mis_march.glsl",
+         "mis (Seed paper Section 3.2.2 with Veach's balance heuristic, corrected) with each "
+         "direction ray-marched in the depth buffer under a thickness model",
+         "cosine-weighted AO (target=cos) or uniform AO (target=uniform) under a "
+         "constant-thickness depth buffer; unbiased for it (its limit: oracle-thick-T)",
+         "",
+         "N / 2K cosine + N / 2K uniform directions (jittered grids) x K = steps march steps",
+         2,
+         mis_march_layout,
+         {kTarget, kSteps, kThickness}},
     };
 }
 

@@ -11,13 +11,19 @@
 
 namespace ssao {
 
-// How a method spends N fetches: `outer` x `inner` loop counts, and the
-// fetches it really makes (the largest count <= N its loops allow).
+// How a method spends N fetches: `outer` x `inner` loop counts, the
+// fetches it really makes (the largest count <= N its loops allow), and its
+// kernel's directions where they are fewer than its fetches (a marched
+// direction fetches once per step; 0: one direction per fetch).
 struct SampleLayout {
     int outer = 0;
     int inner = 0;
     int fetches = 0;
+    int directions = 0;
+    int kernel_directions() const { return directions > 0 ? directions : fetches; }
 };
+
+using MethodParams = std::map<std::string, std::string>;
 
 struct MethodParam {
     std::string name;
@@ -34,7 +40,8 @@ struct SsaoMethod {
     std::string reference_channel; // the reference channel holding that quantity, or ""
     std::string samples;           // how N maps onto the loops, in words
     int min_samples = 1;
-    SampleLayout (*layout)(int samples) = nullptr;
+    // From N and the resolved parameters (a marched method's steps).
+    SampleLayout (*layout)(int samples, const MethodParams& params) = nullptr;
     std::vector<MethodParam> params;
 };
 
