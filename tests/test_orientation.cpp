@@ -257,6 +257,15 @@ Tolerance tolerance(const std::string& method) {
                 "R_e = 1.457 R, XeGTAO's pair) fades occluders from 0.56 R on and lifts the band "
                 "(worst +0.116; +0.140 with R_e = R, +0.04 with no falloff)"};
     }
+    if (method == "hemi-march" || method == "mis-march") {
+        return {1.0,
+                0.07,
+                0.02,
+                0.05,
+                0.09,
+                "hemisphere directions marched in 2 steps (the default), which pass between "
+                "parts of the wall near the crease and lift the band (worst +0.067)"};
+    }
     if (method == "mis-paper") {
         return {0.9585, 0.05, 0.05, 0.05, 0.05, "the literal reading's expectation (worst +0.017)"};
     }

@@ -369,10 +369,10 @@ TEST(Renderer, KernelDirectionsFollowTheDeclaredDensities) {
     expect_uniform_after("mis", 24, 12, 24, hemisphere(Density::Uniform)); // its uniform half
     expect_uniform_after("mis-paper", 24, 0, 12, hemisphere(Density::SinUniform)); // Alg. 2
     expect_uniform_after("mis-paper", 24, 12, 24, hemisphere(Density::Uniform));   // Alg. 6
-    // The marched methods at 64 = 16 directions x 4 steps.
-    expect_uniform_after("hemi-march", 64, 0, 16, hemisphere(Density::Cosine));
-    expect_uniform_after("mis-march", 64, 0, 8, hemisphere(Density::Cosine));
-    expect_uniform_after("mis-march", 64, 8, 16, hemisphere(Density::Uniform));
+    // The marched methods at 64 = 32 directions x 2 steps (their default).
+    expect_uniform_after("hemi-march", 64, 0, 32, hemisphere(Density::Cosine));
+    expect_uniform_after("mis-march", 64, 0, 16, hemisphere(Density::Cosine));
+    expect_uniform_after("mis-march", 64, 16, 32, hemisphere(Density::Uniform));
 }
 
 // starcraft2: tap directions uniform over the normal's hemisphere (a
