@@ -172,16 +172,49 @@ TEST(Oracles, HeightfieldIsDarkBehindAThinSlabAndTheRightThicknessMendsIt) {
     }
 }
 
+GLContext* gl_context() {
+    static const std::unique_ptr<GLContext> ctx = []() -> std::unique_ptr<GLContext> {
+        try {
+            return GLContext::create(GLBackend::Auto);
+        } catch (const std::exception&) {
+            return nullptr;
+        }
+    }();
+    return ctx.get();
+}
+
+// RMSE of a method's raw AO against an image's AO, over its covered pixels.
+double render_rmse(const Scene& scene, const std::string& method, const MethodParams& params,
+                   int samples, const ImageChannels& against) {
+    Renderer renderer(*gl_context(), scene);
+    RenderSettings rs;
+    rs.width = against.width;
+    rs.height = against.height;
+    rs.method = method;
+    rs.samples = samples;
+    rs.params = params;
+    rs.blur = false;
+    rs.warmup_frames = 0;
+    rs.timed_frames = 1;
+    const ImageChannels img = renderer.render(scene.views[0], rs).image;
+    double se = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < img.pixel_count(); ++i) {
+        if (against.channel("mask")[i] > 0) {
+            se += std::pow(double(img.channel("AO")[i]) - against.channel("AO")[i], 2);
+            ++n;
+        }
+    }
+    return std::sqrt(se / static_cast<double>(n));
+}
+
 // The marched methods test visibility with the thick oracle's model, so
 // their converged limit (N = 1024, 8 steps) lies much nearer that oracle
 // than the end-point test's limit does (measured: stairs 0.044 against
 // 0.096, the thin slab 0.040 to 0.042 against 0.134 at 96 x 96; the rest is
 // the march's steps, its 0.05 R bias and the texel-centre plane).
 TEST(Oracles, MarchedMethodsConvergeTowardTheThickOracle) {
-    std::unique_ptr<GLContext> gl;
-    try {
-        gl = GLContext::create(GLBackend::Auto);
-    } catch (const std::exception&) {
+    if (!gl_context()) {
         GTEST_SKIP() << "no OpenGL 4.5 context here";
     }
     for (const char* name : {"stairs", "hard-thin-slab"}) {
@@ -189,35 +222,31 @@ TEST(Oracles, MarchedMethodsConvergeTowardTheThickOracle) {
         ReferenceSettings s = small(96, 128);
         s.ao_radius_world = scene.ao_radius_world; // the renderer's radius (stairs: 0.5)
         const ImageChannels thick = oracle(scene, s, "thick", {1.0}).front();
-        const auto limit_error = [&](const std::string& method, const MethodParams& params) {
-            Renderer renderer(*gl, scene);
-            RenderSettings rs;
-            rs.width = rs.height = 96;
-            rs.method = method;
-            rs.samples = 1024;
-            rs.params = params;
-            rs.blur = false;
-            rs.warmup_frames = 0;
-            rs.timed_frames = 1;
-            const ImageChannels img = renderer.render(scene.views[0], rs).image;
-            double se = 0;
-            std::size_t n = 0;
-            for (std::size_t i = 0; i < img.pixel_count(); ++i) {
-                if (thick.channel("mask")[i] > 0) {
-                    se += std::pow(double(img.channel("AO")[i]) - thick.channel("AO")[i], 2);
-                    ++n;
-                }
-            }
-            return std::sqrt(se / static_cast<double>(n));
-        };
         for (const char* marched : {"hemi-march", "mis-march"}) {
-            const double march = limit_error(marched, {{"steps", "8"}, {"thickness", "1"}});
+            const double march =
+                render_rmse(scene, marched, {{"steps", "8"}, {"thickness", "1"}}, 1024, thick);
             const double endpoint =
-                limit_error(std::string(marched) == "mis-march" ? "mis" : "hemi-cosine", {});
+                render_rmse(scene, std::string(marched) == "mis-march" ? "mis" : "hemi-cosine", {},
+                            1024, thick);
             EXPECT_LT(march, 0.6 * endpoint)
                 << name << " " << marched << ": " << march << " against " << endpoint;
         }
     }
+}
+
+// vbao with cosine-weighted sectors estimates the reference's AO: on the
+// corner, where a heightfield hides nothing, it is far nearer the reference
+// than gtao's horizons with their falloff (measured at 256 x 256 and 256
+// samples: 0.015 against 0.048).
+TEST(Oracles, VbaoCosineSectorsTrackTheReferenceOnTheCorner) {
+    if (!gl_context()) {
+        GTEST_SKIP() << "no OpenGL 4.5 context here";
+    }
+    const Scene scene = builtin("corner");
+    const ImageChannels ref = test::render(scene, scene.views[0], small(96, 256));
+    const double vbao = render_rmse(scene, "vbao", {{"weight", "cos"}}, 256, ref);
+    const double gtao = render_rmse(scene, "gtao", {}, 256, ref);
+    EXPECT_LT(vbao, 0.6 * gtao) << vbao << " against " << gtao;
 }
 
 TEST(Oracles, DeterministicAcrossThreadCounts) {

@@ -257,6 +257,15 @@ Tolerance tolerance(const std::string& method) {
                 "R_e = 1.457 R, XeGTAO's pair) fades occluders from 0.56 R on and lifts the band "
                 "(worst +0.116; +0.140 with R_e = R, +0.04 with no falloff)"};
     }
+    if (method == "vbao") {
+        return {1.0,
+                0.09,
+                0.02,
+                0.05,
+                0.05,
+                "exact on a plane but where a clamped fetch beyond a receding edge reads a nearer "
+                "texel, whose slab then covers sectors (worst -0.084, up-wall's top strip)"};
+    }
     if (method == "hemi-march" || method == "mis-march") {
         return {1.0,
                 0.07,

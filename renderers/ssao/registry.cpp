@@ -200,6 +200,26 @@ std::vector<SsaoMethod> make_registry() {
          2,
          halves,
          {kDistance}},
+        {"vbao",
+         "vbao.glsl",
+         "Therrien, Levesque, Gilet 2023, Screen Space Indirect Lighting with Visibility Bitmask "
+         "(arXiv 2301.11376), for AO on gtao's slices",
+         "weight=uniform (the source's): the visible fraction of each slice's angle (32 equal "
+         "sectors), neither uniform nor cosine-weighted AO; weight=cos: cosine-weighted AO "
+         "under a constant-thickness depth buffer",
+         "",
+         "S slices x 2 sides x K steps, K = 2^floor(log2 sqrt(N/2)), S = N / 2K (as gtao)",
+         2,
+         gtao_layout,
+         {{"thickness",
+           "1",
+           {},
+           "thickness T of every depth texel, in units of R, along the view ray in depth (the "
+           "thick oracle's slab); chosen as the marched methods' on the built-in scenes"},
+          {"weight",
+           "uniform",
+           {"uniform", "cos"},
+           "sectors of equal weight (the source) or weighted by their projected cosine"}}},
         {"hemi-march",
          "hemi_march.glsl",
          "hemi-cosine's kernel (ssao-variants.md section 7) with each direction ray-marched in "
@@ -293,6 +313,10 @@ std::string estimated_channel(const SsaoMethod& method,
     }
     if (!method.reference_channel.empty()) {
         return method.reference_channel;
+    }
+    const auto weight = params.find("weight"); // vbao: cosine-weighted sectors estimate AO
+    if (weight != params.end()) {
+        return weight->second == "cos" ? "AO" : "";
     }
     const auto it = params.find("target");
     if (it != params.end()) {

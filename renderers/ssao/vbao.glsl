@@ -1,0 +1,87 @@
+// vbao: Therrien, Levesque and Gilet 2023, "Screen Space Indirect Lighting
+// with Visibility Bitmask" (arXiv 2301.11376), for AO: gtao's slices and
+// horizon search (phi_k = pi (k + u)/S, K steps a side at ((j + u_j)/K +
+// s_min) r', r' = R S / z), but each slice keeps a bitmask of 32 sectors of
+// equal angle over the half-circle about the projected normal instead of two
+// horizons. A sample Q within R of p occludes the sectors between the angles
+// (from the view vector) of Q and of Q pushed back along its view ray to
+// depth + T R (parameter thickness, in units of R: the thick oracle's slab),
+// so light passes behind surfaces of constant thickness.
+//   weight=uniform (the source's): A = 1 - (occluded sectors) / 32 per slice,
+//     averaged: a visible fraction of each slice's angle, neither uniform
+//     (solid-angle) nor cosine-weighted AO;
+//   weight=cos: each free sector weighted by |n_p| int cos(theta - gamma)
+//     |sin theta| over it (gtao's inner integral), which estimates
+//     cosine-weighted AO under the thickness model.
+// N = S slices x 2 sides x K steps, as gtao.
+float slice_integral(float h, float gamma) { // int_0^h cos(t - gamma) |sin t| dt, signed by h
+    float a = 0.25 * (-cos(2.0 * h - gamma) + cos(gamma) + 2.0 * h * sin(gamma));
+    return h >= 0.0 ? a : -a;
+}
+
+// Bits of the sectors that [a, b] (in [0, 1] across the half-circle) touches.
+uint sector_bits(float a, float b) {
+    int first = int(clamp(floor(a * 32.0), 0.0, 32.0));
+    int last = int(clamp(ceil(b * 32.0), 0.0, 32.0));
+    int count = last - first;
+    if (count <= 0) {
+        return 0u;
+    }
+    return count >= 32 ? 0xffffffffu : ((1u << uint(count)) - 1u) << uint(first);
+}
+
+float ssao(ivec2 pixel, vec3 p, vec3 n) {
+    vec4 r4 = tile_random(pixel);
+    int slices = u_outer;
+    int steps = u_inner;
+    vec3 v = -normalize(p);
+    float radius_px = u_radius * u_proj_scale / -p.z;
+    float s_min = 1.3 / radius_px;
+    float sum = 0.0;
+    for (int k = 0; k < slices; ++k) {
+        float phi = PI * (float(k) + r4.x) / float(slices);
+        vec3 d = vec3(cos(phi), sin(phi), 0.0);
+        vec3 d_perp = d - dot(d, v) * v;
+        vec3 axis = normalize(cross(d_perp, v));
+        vec3 n_p = n - axis * dot(axis, n);
+        float n_p_len = length(n_p);
+        if (n_p_len < 1e-6) {
+            continue;
+        }
+        float gamma = sign(dot(d_perp, n_p)) * acos(clamp(dot(n_p, v) / n_p_len, 0.0, 1.0));
+        uint mask = 0u;
+        for (int side = 0; side < 2; ++side) {
+            float sgn = side == 0 ? 1.0 : -1.0;
+            for (int j = 0; j < steps; ++j) {
+                float u_j = fract(r4.y + float(k + j * steps) * 0.618034);
+                float s = (float(j) + u_j) / float(steps) + s_min;
+                vec2 window = floor(gl_FragCoord.xy + sgn * d.xy * s * radius_px) + 0.5;
+                vec3 q = view_position(window, depth_at(window));
+                vec3 w = q - p;
+                float len = length(w);
+                if (len > u_radius || len < 1e-6 * u_radius) {
+                    continue;
+                }
+                vec3 back = q * ((-q.z + P_thickness * u_radius) / -q.z) - p;
+                float front_angle = sgn * acos(clamp(dot(v, w) / len, -1.0, 1.0));
+                float back_angle = sgn * acos(clamp(dot(v, normalize(back)), -1.0, 1.0));
+                float a = (min(front_angle, back_angle) - gamma + 0.5 * PI) / PI;
+                float b = (max(front_angle, back_angle) - gamma + 0.5 * PI) / PI;
+                mask |= sector_bits(clamp(a, 0.0, 1.0), clamp(b, 0.0, 1.0));
+            }
+        }
+#ifdef P_weight_cos
+        float visible = 0.0;
+        for (int sector = 0; sector < 32; ++sector) {
+            if ((mask & (1u << uint(sector))) == 0u) {
+                float lo = gamma - 0.5 * PI + PI * float(sector) / 32.0;
+                visible += slice_integral(lo + PI / 32.0, gamma) - slice_integral(lo, gamma);
+            }
+        }
+        sum += n_p_len * visible;
+#else
+        sum += 1.0 - float(bitCount(mask)) / 32.0;
+#endif
+    }
+    return sum / float(slices);
+}
