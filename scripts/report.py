@@ -301,9 +301,18 @@ def hard_cases(rep, rows, wanted):
                for r in sorted(hard, key=lambda r: (r["scene"], r["method"])) if int(r["samples"]) == n])
 
 
+def own_path(stages):
+    """The stages on the method's own path: of the two depth-buffer models,
+    only the one its limit steps from (the nearer to it)."""
+    limit = next((b for b in stages if b["stage"] == "limit"), None)
+    models = {b["stage"] for b in stages if b["stage"] == "heightfield" or b["stage"].startswith("thick")}
+    dropped = models - {limit["step_from"]} if limit and limit["step_from"] in models else set()
+    return [b for b in stages if b["stage"] not in dropped]
+
+
 def largest_step(stages):
-    """The stage whose step from the one before is largest (by RMSE)."""
-    return max(stages, key=lambda b: float(b["step_rmse"]))
+    """The step along the method's own path with the largest RMSE."""
+    return max(own_path(stages), key=lambda b: float(b["step_rmse"]))
 
 
 def error_budget(rep, root, plots, wanted):
@@ -340,8 +349,9 @@ def error_budget(rep, root, plots, wanted):
                   [[b["stage"], f4(b["stage_rmse"]), f"[{f4(b['stage_ci_low'])}, {f4(b['stage_ci_high'])}]",
                     b["step_from"], f4(b["step_rmse"]), f"[{f4(b['step_ci_low'])}, {f4(b['step_ci_high'])}]"]
                    for b in stages])
-        rep.text(f"Best method here: {best.split('|')[0]} (raw RMSE {raw[best]:.4f}). Its largest step is "
-                 f"{step['step_from']} -> {step['stage']} (RMSE {float(step['step_rmse']):.4f} between them).")
+        rep.text(f"Best method here: {best.split('|')[0]} (raw RMSE {raw[best]:.4f}). The largest step on its "
+                 f"own path (through the depth-buffer model its limit is nearer to) is {step['step_from']} -> "
+                 f"{step['stage']} (RMSE {float(step['step_rmse']):.4f} between them).")
 
 
 def main():

@@ -353,7 +353,7 @@ TEST(Sweep, ReproduceWritesAReportWhoseImagesExist) {
          {"Table 1", "Fig. 5 columns", "Fig. 6", "Fig. 7 columns", "Fig. 8", "speed against error",
           "bias and variance", "RMSE, bias and speed", "Table 2", "Fig. 9", "paired bootstrap",
           "Hard cases at 24 samples", "hard-foliage", "Where the error comes from",
-          "Its largest step is", "onscreen oracle s"}) {
+          "The largest step on its own path", "onscreen oracle s"}) {
         EXPECT_NE(md.find(section), std::string::npos) << section;
     }
     EXPECT_EQ(md.find("not rendered in this sweep"), std::string::npos) << md;
