@@ -84,6 +84,14 @@ vec3 cosine_direction(vec2 xi) {
     return vec3(s * cos(2.0 * PI * xi.y), s * sin(2.0 * PI * xi.y), sqrt(max(0.0, 1.0 - xi.x)));
 }
 
+// mis's stratum j of technique 0 (cosine-distributed) or 1 (uniform), each
+// technique a jittered grid of u_outer cells turned by the tile (mis and
+// mis-march).
+vec3 mis_direction(int technique, int j, vec4 tile) {
+    vec2 xi = fract(grid_point(j, u_outer, technique * u_outer) + tile.yx);
+    return technique == 0 ? cosine_direction(xi) : uniform_direction(xi);
+}
+
 // The sample distance s of sample i of count: 1 (s=endpoint) or stratified
 // in (0, 1] (s=uniform).
 float sample_distance(int i, int count) {

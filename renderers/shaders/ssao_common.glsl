@@ -90,4 +90,17 @@ void tangent_frame(vec3 n, float alpha, out vec3 t, out vec3 b) {
     b = cross(n, t);
 }
 
+// A slice of the horizon methods (gtao, vbao): screen direction d at angle
+// phi, and the normal projected into the slice's plane (the plane of v and
+// d): its length |n_p| and its signed angle gamma from v.
+void slice_frame(vec3 v, vec3 n, float phi, out vec3 d, out float n_p_len, out float gamma) {
+    d = vec3(cos(phi), sin(phi), 0.0);
+    vec3 d_perp = d - dot(d, v) * v;
+    vec3 axis = normalize(cross(d_perp, v));
+    vec3 n_p = n - axis * dot(axis, n);
+    n_p_len = length(n_p);
+    gamma = n_p_len < 1e-6 ? 0.0
+                           : sign(dot(d_perp, n_p)) * acos(clamp(dot(n_p, v) / n_p_len, 0.0, 1.0));
+}
+
 float ssao(ivec2 pixel, vec3 p, vec3 n);

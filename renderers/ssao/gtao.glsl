@@ -26,16 +26,13 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
     float sum = 0.0;
     for (int k = 0; k < slices; ++k) {
         float phi = PI * (float(k) + r4.x) / float(slices);
-        vec3 d = vec3(cos(phi), sin(phi), 0.0);
-        vec3 d_perp = d - dot(d, v) * v;
-        vec3 axis = normalize(cross(d_perp, v));
-        vec3 n_p = n - axis * dot(axis, n);
-        float n_p_len = length(n_p);
+        vec3 d;
+        float n_p_len;
+        float gamma;
+        slice_frame(v, n, phi, d, n_p_len, gamma);
         if (n_p_len < 1e-6) {
-            sum += 0.0;
             continue;
         }
-        float gamma = sign(dot(d_perp, n_p)) * acos(clamp(dot(n_p, v) / n_p_len, 0.0, 1.0));
         float cos_h[2] = float[2](-1.0, -1.0);
         for (int side = 0; side < 2; ++side) {
             vec2 dir = (side == 0 ? 1.0 : -1.0) * d.xy;

@@ -7,12 +7,7 @@
 // A_cos = (1/2M) sum V 4 cos(theta) / (1 + 2 cos theta) (target=cos) and
 // A_uni = (1/2M) sum V 2 / (1 + 2 cos theta) (target=uniform). Unbiased:
 // each stratum's sample has density M p_t on its image. 2M = N fetches.
-// Stratum j of technique 0 (cosine-distributed) or 1 (uniform).
 #include "hemi_family.glsl"
-vec3 mis_direction(int technique, int j, vec4 tile) {
-    vec2 xi = fract(grid_point(j, u_outer, technique * u_outer) + tile.yx);
-    return technique == 0 ? cosine_direction(xi) : uniform_direction(xi);
-}
 
 // Sample i of 2M: the first M cosine-distributed, the next M uniform.
 vec3 kernel_direction(int i, vec4 tile) { return mis_direction(i / u_outer, i % u_outer, tile); }

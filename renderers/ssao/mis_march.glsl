@@ -9,10 +9,6 @@
 // steps.
 #include "hemi_family.glsl"
 
-vec3 mis_direction(int technique, int j, vec4 tile) {
-    vec2 xi = fract(grid_point(j, u_outer, technique * u_outer) + tile.yx);
-    return technique == 0 ? cosine_direction(xi) : uniform_direction(xi);
-}
 
 // Sample i of 2M: the first M cosine-distributed, the next M uniform.
 vec3 kernel_direction(int i, vec4 tile) { return mis_direction(i / u_outer, i % u_outer, tile); }
