@@ -18,6 +18,7 @@ struct Stage {
     std::string name;
     const ImageChannels* image = nullptr;
     std::string channel = "AO";
+    std::string file; // the image's path: with the channel, the stage's identity
 };
 
 struct Rmse {
@@ -120,12 +121,30 @@ struct ChainStage {
     std::vector<std::string> after;
 };
 
+// Pairs of stages already scored: a view's reference and oracles are shared
+// by every method row of the view, so each of their pairs is bootstrapped once.
+class PairScores {
+  public:
+    Rmse get(const ImageChannels& reference, const Stage& a, const Stage& b) {
+        const std::string key = a.file + "|" + a.channel + "|" + b.file + "|" + b.channel;
+        auto it = scores_.find(key);
+        if (it == scores_.end()) {
+            it = scores_.emplace(key, pair_rmse(reference, a, b)).first;
+        }
+        return it->second;
+    }
+
+  private:
+    std::map<std::string, Rmse> scores_;
+};
+
 void add_budget_lines(CsvTable& budget, const CsvTable& t, const std::vector<std::string>& row,
-                      const ImageChannels& ref, const std::vector<ChainStage>& chain) {
+                      const ImageChannels& ref, const std::vector<ChainStage>& chain,
+                      PairScores& scores) {
     std::map<std::string, const Stage*> present = {{chain[0].stage.name, &chain[0].stage}};
     for (std::size_t k = 1; k < chain.size(); ++k) {
         const Stage& s = chain[k].stage;
-        const Rmse total = pair_rmse(ref, chain[0].stage, s);
+        const Rmse total = scores.get(ref, chain[0].stage, s);
         std::optional<Rmse> step;
         std::string from;
         for (const std::string& name : chain[k].after) {
@@ -133,14 +152,14 @@ void add_budget_lines(CsvTable& budget, const CsvTable& t, const std::vector<std
             if (it == present.end()) {
                 continue;
             }
-            const Rmse r = pair_rmse(ref, *it->second, s);
+            const Rmse r = scores.get(ref, *it->second, s);
             if (!step || r.value < step->value) {
                 step = r;
                 from = name;
             }
         }
         if (!step) {
-            step = pair_rmse(ref, chain[k - 1].stage, s);
+            step = scores.get(ref, chain[k - 1].stage, s);
             from = chain[k - 1].stage.name;
         }
         std::vector<std::string> line;
@@ -162,41 +181,46 @@ std::size_t write_error_budget(const CsvTable& t, const std::filesystem::path& d
     const std::map<std::string, std::string> limits = limits_by_row(dir);
     CsvTable budget{kColumns, {}};
     Images images(dir);
+    PairScores scores;
     for (const auto& row : t.rows) {
         images.trim();
         const auto it = oracles.find(view_key(t, row));
         if (is_oracle_row_method(t.at(row, "method")) || it == oracles.end()) {
             continue;
         }
+        const auto stage = [&](const std::string& name, const std::filesystem::path& path,
+                               const std::string& channel = "AO") {
+            return Stage{name, &images.get(path), channel, path.string()};
+        };
         const ImageChannels& ref = images.get(dir / t.at(row, "reference"));
-        std::vector<ChainStage> chain = {{{"reference", &ref}, {}}};
-        const auto oracle = [&](const std::optional<std::size_t>& r, const char* stage) {
+        std::vector<ChainStage> chain = {{stage("reference", dir / t.at(row, "reference")), {}}};
+        const auto oracle = [&](const std::optional<std::size_t>& r, const std::string& name) {
             if (r) {
                 chain.push_back(
-                    {{stage, &images.get(row_image_path(dir, t.at(t.rows[*r], "row_dir")))},
-                     {"onscreen"}});
+                    {stage(name, row_image_path(dir, t.at(t.rows[*r], "row_dir"))), {"onscreen"}});
             }
         };
         oracle(it->second.onscreen, "onscreen");
         oracle(it->second.heightfield, "heightfield");
-        oracle(it->second.thick_best, "thick");
-        if (it->second.thick_best) { // name the best thickness
-            chain.back().stage.name = t.at(t.rows[*it->second.thick_best], "method").substr(7);
-        }
-        const std::string thick = it->second.thick_best ? chain.back().stage.name : "thick";
+        // The best thickness, named by its label (thick-0.5).
+        const std::string thick = it->second.thick_best
+                                      ? t.at(t.rows[*it->second.thick_best], "method").substr(7)
+                                      : "thick";
+        oracle(it->second.thick_best, thick);
         const std::vector<std::string> models = {"heightfield", thick};
         const auto limit = limits.find(sweep_row_key(t, row));
         if (limit != limits.end() && !limit->second.empty()) {
-            chain.push_back({{"limit", &images.get(dir / limit->second)}, models});
+            chain.push_back({stage("limit", dir / limit->second), models});
         }
-        const ImageChannels& render = images.get(row_image_path(dir, t.at(row, "row_dir")));
+        const std::filesystem::path render_path = row_image_path(dir, t.at(row, "row_dir"));
+        const ImageChannels& render = images.get(render_path);
         std::vector<std::string> before_raw = {"limit"};
         before_raw.insert(before_raw.end(), models.begin(), models.end());
-        chain.push_back({{"raw", &render}, before_raw});
+        chain.push_back({stage("raw", render_path), before_raw});
         if (render.channels.count("AO_blurred")) {
-            chain.push_back({{"blurred", &render, "AO_blurred"}, {"raw"}});
+            chain.push_back({stage("blurred", render_path, "AO_blurred"), {"raw"}});
         }
-        add_budget_lines(budget, t, row, ref, chain);
+        add_budget_lines(budget, t, row, ref, chain, scores);
     }
     if (budget.rows.empty()) {
         std::filesystem::remove(out / "error_budget.csv");

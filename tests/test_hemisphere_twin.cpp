@@ -10,6 +10,7 @@
 
 #include "camera.h"
 #include "gl/gl_context.h"
+#include "gl_test_context.h"
 #include "kernel_dump.h"
 #include "renderer.h"
 #include "scene_library.h"
@@ -82,21 +83,9 @@ struct TwinResult {
     std::size_t within = 0;
 };
 
-// One context for the suite (null where none can be made).
-GLContext* context() {
-    static const std::unique_ptr<GLContext> ctx = []() -> std::unique_ptr<GLContext> {
-        try {
-            return GLContext::create(GLBackend::Auto);
-        } catch (const std::exception&) {
-            return nullptr;
-        }
-    }();
-    return ctx.get();
-}
-
 TwinResult compare_with_twin(const Scene& scene, const std::string& method, int samples) {
     const View& view = scene.views[0];
-    Renderer renderer(*context(), scene);
+    Renderer renderer(*test::gl_context(), scene);
     RenderSettings s;
     s.width = s.height = kSize;
     s.method = method;
@@ -145,7 +134,7 @@ TwinResult compare_with_twin(const Scene& scene, const std::string& method, int 
 }
 
 bool has_gl() {
-    return context() != nullptr;
+    return test::gl_context() != nullptr;
 }
 
 TEST(HemisphereTwin, GlMatchesTheCpuTwinOnBuiltinScenes) {

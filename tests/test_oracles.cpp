@@ -12,6 +12,7 @@
 
 #include "error.h"
 #include "gl/gl_context.h"
+#include "gl_test_context.h"
 #include "oracles/oracle.h"
 #include "renderer.h"
 #include "scene_library.h"
@@ -172,21 +173,10 @@ TEST(Oracles, HeightfieldIsDarkBehindAThinSlabAndTheRightThicknessMendsIt) {
     }
 }
 
-GLContext* gl_context() {
-    static const std::unique_ptr<GLContext> ctx = []() -> std::unique_ptr<GLContext> {
-        try {
-            return GLContext::create(GLBackend::Auto);
-        } catch (const std::exception&) {
-            return nullptr;
-        }
-    }();
-    return ctx.get();
-}
-
 // RMSE of a method's raw AO against an image's AO, over its covered pixels.
 double render_rmse(const Scene& scene, const std::string& method, const MethodParams& params,
                    int samples, const ImageChannels& against) {
-    Renderer renderer(*gl_context(), scene);
+    Renderer renderer(*test::gl_context(), scene);
     RenderSettings rs;
     rs.width = against.width;
     rs.height = against.height;
@@ -214,7 +204,7 @@ double render_rmse(const Scene& scene, const std::string& method, const MethodPa
 // 0.096, the thin slab 0.040 to 0.042 against 0.134 at 96 x 96; the rest is
 // the march's steps, its 0.05 R bias and the texel-centre plane).
 TEST(Oracles, MarchedMethodsConvergeTowardTheThickOracle) {
-    if (!gl_context()) {
+    if (!test::gl_context()) {
         GTEST_SKIP() << "no OpenGL 4.5 context here";
     }
     for (const char* name : {"stairs", "hard-thin-slab"}) {
@@ -239,7 +229,7 @@ TEST(Oracles, MarchedMethodsConvergeTowardTheThickOracle) {
 // than gtao's horizons with their falloff (measured at 256 x 256 and 256
 // samples: 0.015 against 0.048).
 TEST(Oracles, VbaoCosineSectorsTrackTheReferenceOnTheCorner) {
-    if (!gl_context()) {
+    if (!test::gl_context()) {
         GTEST_SKIP() << "no OpenGL 4.5 context here";
     }
     const Scene scene = builtin("corner");

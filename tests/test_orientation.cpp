@@ -12,6 +12,7 @@
 #include "camera.h"
 #include "corner_closed_form.h"
 #include "gl/gl_context.h"
+#include "gl_test_context.h"
 #include "renderer.h"
 #include "scene_library.h"
 #include "ssao/registry.h"
@@ -23,17 +24,6 @@ namespace {
 constexpr int kSize = 96;
 constexpr int kSamples = 32;
 constexpr double kCornerHalfLength = 20; // orientation_corner's extent in z
-
-GLContext* context() {
-    static std::unique_ptr<GLContext> ctx = [] {
-        try {
-            return GLContext::create(GLBackend::Auto);
-        } catch (const std::exception&) {
-            return std::unique_ptr<GLContext>();
-        }
-    }();
-    return ctx.get();
-}
 
 const Scene& scene(const std::string& name) {
     static std::map<std::string, Scene> scenes;
@@ -154,7 +144,7 @@ ViewStats measure(const std::string& scene_name, const View& view, const SsaoMet
                   double unoccluded) {
     const Scene& s = scene(scene_name);
     const bool corner = scene_name == "orientation-corner";
-    Renderer renderer(*context(), s);
+    Renderer renderer(*test::gl_context(), s);
     RenderSettings rs;
     rs.width = rs.height = kSize;
     rs.method = method.name;
@@ -288,7 +278,7 @@ class Orientation : public testing::TestWithParam<std::string> {};
 // within its tolerance of the closed form, or (methods with no closed form)
 // darker than the view's far field.
 TEST_P(Orientation, PlaneAndCornerWithinToleranceUnderEveryCamera) {
-    if (!context()) {
+    if (!test::gl_context()) {
         GTEST_SKIP() << "no OpenGL 4.5 context here";
     }
     const SsaoMethod& method = find_ssao_method(GetParam());

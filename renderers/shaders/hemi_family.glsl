@@ -92,6 +92,16 @@ vec3 mis_direction(int technique, int j, vec4 tile) {
     return technique == 0 ? cosine_direction(xi) : uniform_direction(xi);
 }
 
+// mis's balance-heuristic weight of a sample in direction d (tangent frame):
+// 4 cos / (1 + 2 cos) for A_cos, 2 / (1 + 2 cos) for A_uni (target=uniform).
+float mis_weight(vec3 d) {
+#ifdef P_target_uniform
+    return 2.0 / (1.0 + 2.0 * d.z);
+#else
+    return 4.0 * d.z / (1.0 + 2.0 * d.z);
+#endif
+}
+
 // The sample distance s of sample i of count: 1 (s=endpoint) or stratified
 // in (0, 1] (s=uniform).
 float sample_distance(int i, int count) {

@@ -17,11 +17,7 @@ float mis_term(vec3 p, vec3 n, vec3 t, vec3 b, int technique, int j, vec4 tile) 
     vec3 d = mis_direction(technique, j, tile);
     float v = hemi_visibility(p, d.x * t + d.y * b + d.z * n,
                               sample_distance(j + technique * u_outer, 2 * u_outer));
-#ifdef P_target_uniform
-    return v * 2.0 / (1.0 + 2.0 * d.z);
-#else
-    return v * 4.0 * d.z / (1.0 + 2.0 * d.z);
-#endif
+    return v * mis_weight(d);
 }
 
 float ssao(ivec2 pixel, vec3 p, vec3 n) {

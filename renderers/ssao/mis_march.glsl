@@ -9,7 +9,6 @@
 // steps.
 #include "hemi_family.glsl"
 
-
 // Sample i of 2M: the first M cosine-distributed, the next M uniform.
 vec3 kernel_direction(int i, vec4 tile) { return mis_direction(i / u_outer, i % u_outer, tile); }
 
@@ -22,11 +21,7 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
     for (int i = 0; i < 2 * u_outer; ++i) {
         vec3 d = kernel_direction(i, r);
         float v = march_visibility(p, d.x * t + d.y * b + d.z * n, u_inner, fract(kernel_random(i, 3) + r.z));
-#ifdef P_target_uniform
-        sum += v * 2.0 / (1.0 + 2.0 * d.z);
-#else
-        sum += v * 4.0 * d.z / (1.0 + 2.0 * d.z);
-#endif
+        sum += v * mis_weight(d);
     }
     return sum / float(2 * u_outer);
 }
