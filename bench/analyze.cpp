@@ -32,6 +32,9 @@ struct SweepRows {
     const std::string& at(std::size_t row, const std::string& column) const {
         return table.at(table.rows[row], column);
     }
+    std::string accumulate(std::size_t row) const {
+        return key_field(table, table.rows[row], "accumulate");
+    }
 };
 
 // Rows of one (scene, method, params, samples, seed, radius scale), by view.
@@ -40,7 +43,7 @@ std::string group_key(const SweepRows& s, std::size_t r, const std::string& meth
     char samples[16];
     std::snprintf(samples, sizeof samples, "%06d", std::stoi(s.at(r, "samples")));
     return s.at(r, "scene") + "|" + method + "|" + samples + "|" + s.at(r, "seed") + "|" +
-           s.at(r, "radius_scale");
+           s.accumulate(r) + "|" + s.at(r, "radius_scale");
 }
 
 std::filesystem::path row_dir(const SweepRows& s, std::size_t r) {
@@ -109,17 +112,17 @@ std::string views_of(const SweepRows& s, const std::vector<std::size_t>& rows) {
 }
 
 void write_scene_rmse(const SweepRows& s, BlockCache& cache, const std::filesystem::path& out) {
-    CsvTable t{{"scene", "method", "params", "samples", "seed", "radius_scale", "views", "rmse_ao",
-                "ci_low", "ci_high"},
+    CsvTable t{{"scene", "method", "params", "samples", "seed", "accumulate", "radius_scale",
+                "views", "rmse_ao", "ci_low", "ci_high"},
                {}};
     for (const auto& [key, rows] : groups_by_view(s)) {
         const std::vector<metrics::BlockErrors> views = blocks_of(cache, rows);
         const metrics::Interval i = metrics::rmse_interval(views);
         const std::size_t r = rows[0];
-        t.rows.push_back({s.at(r, "scene"), s.at(r, "method"), s.at(r, "params"),
-                          s.at(r, "samples"), s.at(r, "seed"), s.at(r, "radius_scale"),
-                          views_of(s, rows), csv_number(metrics::pooled_rmse(views)),
-                          csv_number(i.low), csv_number(i.high)});
+        t.rows.push_back(
+            {s.at(r, "scene"), s.at(r, "method"), s.at(r, "params"), s.at(r, "samples"),
+             s.at(r, "seed"), s.accumulate(r), s.at(r, "radius_scale"), views_of(s, rows),
+             csv_number(metrics::pooled_rmse(views)), csv_number(i.low), csv_number(i.high)});
     }
     write_csv(out / "scene_rmse.csv", t);
 }
@@ -162,8 +165,9 @@ void common_views(const SweepRows& s, std::vector<std::size_t>& a, std::vector<s
 }
 
 void write_significance(const SweepRows& s, BlockCache& cache, const std::filesystem::path& out) {
-    CsvTable t{{"scene", "samples", "seed", "radius_scale", "method_a", "method_b", "views",
-                "rmse_a", "rmse_b", "difference", "ci_low", "ci_high", "significant", "better"},
+    CsvTable t{{"scene", "samples", "seed", "accumulate", "radius_scale", "method_a", "method_b",
+                "views", "rmse_a", "rmse_b", "difference", "ci_low", "ci_high", "significant",
+                "better"},
                {}};
     for (const auto& [ma, mb] : kComparisons) {
         const auto groups_b = rows_of_method(s, mb);
@@ -185,9 +189,9 @@ void write_significance(const SweepRows& s, BlockCache& cache, const std::filesy
             const bool significant = i.low > 0 || i.high < 0;
             const std::size_t r = rows_a[0];
             t.rows.push_back({s.at(r, "scene"), s.at(r, "samples"), s.at(r, "seed"),
-                              s.at(r, "radius_scale"), ma, mb, views_of(s, rows_a), csv_number(ra),
-                              csv_number(rb), csv_number(ra - rb), csv_number(i.low),
-                              csv_number(i.high), significant ? "yes" : "no",
+                              s.accumulate(r), s.at(r, "radius_scale"), ma, mb, views_of(s, rows_a),
+                              csv_number(ra), csv_number(rb), csv_number(ra - rb),
+                              csv_number(i.low), csv_number(i.high), significant ? "yes" : "no",
                               !significant ? "neither" : (ra < rb ? ma : mb)});
         }
     }
@@ -229,7 +233,7 @@ std::size_t write_table2(const SweepRows& s, const std::filesystem::path& out) {
                {}};
     std::map<std::string, std::pair<std::size_t, std::size_t>> found; // scene|view: mis, mittring
     for (std::size_t r = 0; r < s.table.rows.size(); ++r) {
-        if (s.at(r, "seed") != "0" || s.at(r, "radius_scale") != "1") {
+        if (s.at(r, "seed") != "0" || s.accumulate(r) != "1" || s.at(r, "radius_scale") != "1") {
             continue;
         }
         const std::string k = s.at(r, "scene") + "|" + s.at(r, "view");

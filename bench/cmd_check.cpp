@@ -48,8 +48,9 @@ int run_check(const CheckOptions& o) {
     int worse = 0;
     int missing = 0;
     std::set<std::string> seen;
-    std::printf("%-60s %-20s %12s %12s %10s\n", "row (scene|view|method|params|samples|seed)",
-                "column", "baseline", "now", "tolerance");
+    std::printf("%-60s %-20s %12s %12s %10s\n",
+                "row (scene|view|method|params|samples|seed|accumulate|radius)", "column",
+                "baseline", "now", "tolerance");
     for (const auto& row : current.rows) {
         const std::string key = sweep_row_key(current, row);
         seen.insert(key);

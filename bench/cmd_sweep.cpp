@@ -113,6 +113,11 @@ Subcommand add_sweep_command(CLI::App& app) {
         ->capture_default_str();
     sub->add_option("--views", o->views, "Views per scene (the first K)")->capture_default_str();
     sub->add_option("--seeds", o->seeds, "Seeds per (method, samples)")->capture_default_str();
+    sub->add_option("--accumulate", o->accumulate,
+                    "Frames averaged per row, as TAA with a static camera (the key column "
+                    "accumulate; frame i of seed s uses seed s K + i); a list sweeps each")
+        ->delimiter(',')
+        ->capture_default_str();
     sub->add_option("--width", o->width, "Image width (default: each card's)");
     sub->add_option("--height", o->height, "Image height (default: each card's)");
     sub->add_option("--param", o->params, "METHOD.KEY=VALUE (repeatable)");

@@ -94,9 +94,9 @@ std::map<std::string, ViewOracles> find_oracles(const CsvTable& t) {
 }
 
 const std::vector<std::string> kColumns = {
-    "scene",         "view",         "method",    "params",      "samples",
-    "seed",          "radius_scale", "stage",     "stage_rmse",  "stage_ci_low",
-    "stage_ci_high", "step_from",    "step_rmse", "step_ci_low", "step_ci_high"};
+    "scene",      "view",         "method",      "params",      "samples",      "seed",
+    "accumulate", "radius_scale", "stage",       "stage_rmse",  "stage_ci_low", "stage_ci_high",
+    "step_from",  "step_rmse",    "step_ci_low", "step_ci_high"};
 
 } // namespace
 
@@ -163,9 +163,8 @@ void add_budget_lines(CsvTable& budget, const CsvTable& t, const std::vector<std
             from = chain[k - 1].stage.name;
         }
         std::vector<std::string> line;
-        for (const char* c :
-             {"scene", "view", "method", "params", "samples", "seed", "radius_scale"}) {
-            line.push_back(t.at(row, c));
+        for (const std::string& c : sweep_key_columns()) {
+            line.push_back(key_field(t, row, c));
         }
         line.insert(line.end(), {s.name, csv_number(total.value), csv_number(total.interval.low),
                                  csv_number(total.interval.high), from, csv_number(step->value),

@@ -33,6 +33,7 @@ nlohmann::json describe_render(const RenderSettings& s, const RenderOutput& r, c
             {"loops", {r.layout.outer, r.layout.inner}},
             {"params", r.params},
             {"seed", s.seed},
+            {"accumulate", r.accumulated_frames},
             {"width", s.width},
             {"height", s.height},
             {"ao_radius", scene.ao_radius_world * s.radius_scale},

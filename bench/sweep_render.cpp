@@ -136,6 +136,11 @@ void validate_options(const SweepOptions& o, const std::vector<const SsaoMethod*
     if (o.views < 1 || o.seeds < 1 || o.frames < 1) {
         throw InputError("--views, --seeds and --frames must be at least 1");
     }
+    for (int k : o.accumulate) {
+        if (k < 1 || k > 1024) {
+            throw InputError("--accumulate " + std::to_string(k) + ": expected 1 to 1024 frames");
+        }
+    }
 }
 
 // One line per reference first used (the paper's Table 1: triangles, time
@@ -309,9 +314,10 @@ std::size_t planned_rows(const SweepContext& c, const std::vector<SceneCard>& ca
             std::min<std::size_t>(static_cast<std::size_t>(c.options.views), card.views.size());
         for (const SsaoMethod* m : c.methods) {
             for (int n : c.options.samples) {
-                planned += n >= m->min_samples ? views * static_cast<std::size_t>(c.options.seeds) *
-                                                     c.options.radius_scales.size()
-                                               : 0;
+                planned += n >= m->min_samples
+                               ? views * static_cast<std::size_t>(c.options.seeds) *
+                                     c.options.accumulate.size() * c.options.radius_scales.size()
+                               : 0;
             }
         }
         planned += views * c.options.radius_scales.size() * oracle_labels(c.options).size();
@@ -352,8 +358,8 @@ std::string ensure_limit(const SweepContext& c, Renderer& renderer, const Scene&
 } // namespace
 
 const std::vector<std::string>& sweep_key_columns() {
-    static const std::vector<std::string> k = {"scene",   "view", "method",      "params",
-                                               "samples", "seed", "radius_scale"};
+    static const std::vector<std::string> k = {"scene",   "view", "method",     "params",
+                                               "samples", "seed", "accumulate", "radius_scale"};
     return k;
 }
 
@@ -383,10 +389,15 @@ std::filesystem::path row_image_path(const std::filesystem::path& dir, const std
     return dir / row_dir / "render.exr";
 }
 
+std::string key_field(const CsvTable& t, const std::vector<std::string>& row,
+                      const std::string& column) {
+    return column == "accumulate" && t.column(column) < 0 ? "1" : t.at(row, column);
+}
+
 std::string sweep_row_key(const CsvTable& t, const std::vector<std::string>& row) {
     std::string key;
     for (const std::string& c : sweep_key_columns()) {
-        key += t.at(row, c) + "|";
+        key += key_field(t, row, c) + "|";
     }
     return key;
 }
@@ -465,10 +476,19 @@ ReferenceSettings reference_settings(const SweepContext& c, const SceneCard& car
     return rs;
 }
 
+// What tells a method's rows of one view apart.
+struct RowVariant {
+    int samples;
+    int seed;
+    int accumulate;
+};
+
 // Renders one row unless renders.csv has it; false once --max-rows is reached.
 bool render_row(SweepContext& c, const ViewJob& job, Renderer& renderer, const GLContext& context,
-                DirReferences& references, const RowSink& sink, const SsaoMethod& m, int samples,
-                int seed) {
+                DirReferences& references, const RowSink& sink, const SsaoMethod& m,
+                const RowVariant& variant) {
+    const int samples = variant.samples;
+    const int seed = variant.seed;
     const Params given = c.params.count(m.name) ? c.params.at(m.name) : Params{};
     const std::vector<std::string> key_fields = {job.scene.name,
                                                  job.view.name,
@@ -476,6 +496,7 @@ bool render_row(SweepContext& c, const ViewJob& job, Renderer& renderer, const G
                                                  params_text(resolve_params(m, samples, given)),
                                                  std::to_string(samples),
                                                  std::to_string(seed),
+                                                 std::to_string(variant.accumulate),
                                                  csv_number(job.radius_scale)};
     std::string key;
     for (const std::string& f : key_fields) {
@@ -503,10 +524,13 @@ bool render_row(SweepContext& c, const ViewJob& job, Renderer& renderer, const G
     const std::string limit = c.options.limit_samples > 0
                                   ? ensure_limit(c, renderer, job.scene, job.view, m, given, s)
                                   : std::string();
-    const RenderOutput r = renderer.render(job.view, s, &reference.channel("AO"));
-    const std::string row_dir = "rows/" + job.scene.name + "-" + job.view.name + "-" + m.name +
-                                params_tag(given) + "-N" + std::to_string(samples) + "-s" +
-                                std::to_string(seed) + "-r" + csv_number(job.radius_scale);
+    const RenderOutput r =
+        render_accumulated(renderer, job.view, s, variant.accumulate, &reference.channel("AO"));
+    const std::string row_dir =
+        "rows/" + job.scene.name + "-" + job.view.name + "-" + m.name + params_tag(given) + "-N" +
+        std::to_string(samples) + "-s" + std::to_string(seed) +
+        (variant.accumulate > 1 ? "-a" + std::to_string(variant.accumulate) : "") + "-r" +
+        csv_number(job.radius_scale);
     write_render_outputs(c.out / row_dir, r,
                          describe_render(s, r, context, m, job.scene, job.view, references.file()));
     std::vector<std::string> row = key_fields;
@@ -518,8 +542,9 @@ bool render_row(SweepContext& c, const ViewJob& job, Renderer& renderer, const G
     if (sink.on_rendered) {
         sink.on_rendered(row);
     } else {
-        std::printf("%-16s %-6s %-16s N=%-4d seed %d: frame %.2f ms\n", job.scene.name.c_str(),
-                    job.view.name.c_str(), m.name.c_str(), samples, seed, r.frame.median_ms);
+        std::printf("%-16s %-6s %-16s N=%-4d seed %d x%d: frame %.2f ms\n", job.scene.name.c_str(),
+                    job.view.name.c_str(), m.name.c_str(), samples, seed, variant.accumulate,
+                    r.frame.median_ms);
         std::fflush(stdout);
     }
     return true;
@@ -532,6 +557,7 @@ std::vector<std::string> oracle_key(const ViewJob& job, const std::string& label
             "",
             "0",
             "0",
+            "1",
             csv_number(job.radius_scale)};
 }
 
@@ -606,8 +632,11 @@ bool render_view(SweepContext& c, const ViewJob& job, Renderer& renderer, const 
     for (const SsaoMethod* m : c.methods) {
         for (int n : c.options.samples) {
             for (int seed = 0; n >= m->min_samples && seed < c.options.seeds; ++seed) {
-                if (!render_row(c, job, renderer, context, references, sink, *m, n, seed)) {
-                    return false;
+                for (int k : c.options.accumulate) {
+                    if (!render_row(c, job, renderer, context, references, sink, *m,
+                                    {n, seed, k})) {
+                        return false;
+                    }
                 }
             }
         }

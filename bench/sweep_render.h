@@ -33,6 +33,9 @@ struct SweepOptions {
     int ref_rays = 256;
     int views = 1;
     int seeds = 1;
+    // Temporal accumulation: each row also at K frames averaged
+    // (render_accumulated); 1 is a single frame.
+    std::vector<int> accumulate{1};
     std::optional<int> width;
     std::optional<int> height;
     std::vector<std::string> params; // METHOD.KEY=VALUE
@@ -55,9 +58,13 @@ struct SweepOptions {
     std::string out;
 };
 
-// The columns that name a row, in sweep.csv and renders.csv.
+// The columns that name a row, in sweep.csv and renders.csv. A table made
+// before the accumulate column existed reads as accumulate 1.
 const std::vector<std::string>& sweep_key_columns();
 std::string sweep_row_key(const CsvTable& table, const std::vector<std::string>& row);
+// One key column's value ("1" for accumulate in a table without it).
+std::string key_field(const CsvTable& table, const std::vector<std::string>& row,
+                      const std::string& column);
 
 // The image a row is scored from (row_dir relative to DIR): its render.exr,
 // or for an oracle row the oracle image in DIR/oracles/ that its render.json

@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <map>
 
 #include "camera.h"
+#include "error.h"
 #include "gl/gl_util.h"
 #include "gpu_scene.h"
 #include "shader_library.h"
@@ -342,6 +344,45 @@ Renderer::~Renderer() = default;
 RenderOutput Renderer::render(const View& view, const RenderSettings& settings,
                               const std::vector<float>* reference_ao) {
     return impl_->render(view, settings, reference_ao);
+}
+
+RenderOutput render_accumulated(Renderer& renderer, const View& view,
+                                const RenderSettings& settings, int frames,
+                                const std::vector<float>* reference_ao) {
+    if (frames < 1) {
+        throw InputError("--accumulate " + std::to_string(frames) + ": expected at least 1 frame");
+    }
+    if (frames == 1) {
+        return renderer.render(view, settings, reference_ao);
+    }
+    RenderSettings s = settings;
+    const auto k = static_cast<std::uint32_t>(frames);
+    s.seed = settings.seed * k;
+    RenderOutput out = renderer.render(view, s, reference_ao);
+    std::map<std::string, std::vector<double>> sums;
+    for (const auto& [name, values] : out.image.channels) {
+        sums[name].assign(values.begin(), values.end());
+    }
+    s.warmup_frames = 0;
+    s.timed_frames = 1;
+    for (std::uint32_t i = 1; i < k; ++i) {
+        s.seed = settings.seed * k + i;
+        const RenderOutput frame = renderer.render(view, s, reference_ao);
+        for (auto& [name, sum] : sums) {
+            const std::vector<float>& values = frame.image.channel(name);
+            for (std::size_t p = 0; p < sum.size(); ++p) {
+                sum[p] += values[p];
+            }
+        }
+    }
+    for (auto& [name, values] : out.image.channels) {
+        const std::vector<double>& sum = sums.at(name);
+        for (std::size_t p = 0; p < values.size(); ++p) {
+            values[p] = static_cast<float>(sum[p] / frames);
+        }
+    }
+    out.accumulated_frames = frames;
+    return out;
 }
 
 } // namespace ssao

@@ -57,6 +57,7 @@ struct RenderOutput {
     SampleLayout layout;
     std::map<std::string, std::string> params; // with defaults
     std::uint32_t zero_weight_samples = 0;     // per frame (mis-paper's guarded 0/0)
+    int accumulated_frames = 1;                // render_accumulated's K
 };
 
 class Renderer {
@@ -74,5 +75,16 @@ class Renderer {
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+// The steady state of temporal accumulation with a static camera (TAA's
+// running mean): the mean of K = `frames` renders with the seeds
+// seed K, ..., seed K + K - 1, so that the rows of two seeds share no frame.
+// Every channel is averaged in double, so the channels that do not change
+// between frames (G-buffer, reference shading) keep their bits; each frame
+// is clamped before the mean, as TAA averages what was displayed. Pass times
+// are the first frame's: the per-frame cost that accumulation amortises.
+RenderOutput render_accumulated(Renderer& renderer, const View& view,
+                                const RenderSettings& settings, int frames,
+                                const std::vector<float>* reference_ao = nullptr);
 
 } // namespace ssao

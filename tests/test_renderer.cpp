@@ -192,11 +192,12 @@ View look_down() {
 // (unclamped) estimate averaged over a 32 x 32 view of the unoccluded plane.
 // Pixels share each seed's kernel and differ only through the 4x4 tile, so
 // the seeds, not the pixels, are the independent replicates.
-std::pair<double, double> plane_estimate(const std::string& method, int samples, int seeds) {
+std::pair<double, double> plane_estimate(const std::string& method, int samples, int seeds,
+                                         const std::map<std::string, std::string>& params = {}) {
     const Scene plane = builtin("plane");
     std::vector<double> means;
     for (int seed = 0; seed < seeds; ++seed) {
-        const RenderOutput r = render(plane, look_down(), method, samples, 32, {},
+        const RenderOutput r = render(plane, look_down(), method, samples, 32, params,
                                       static_cast<std::uint32_t>(seed), false);
         means.push_back(r.image.covered_mean("AO"));
     }
@@ -231,6 +232,30 @@ TEST(Renderer, UnoccludedPlane) {
     EXPECT_NEAR(mis, 1.0, 4 * mis_se + 1e-3);
     const auto [paper, paper_se] = plane_estimate("mis-paper", 1024, 8);
     EXPECT_NEAR(paper, 0.9585, 4 * paper_se + 1e-3);
+}
+
+// gtao's thin-occluder compensation only fades samples sooner, so with the
+// same kernel no pixel darkens; it lightens some where occluders stand in
+// depth (the Cornell box's blocks), and leaves a flat floor as it was.
+TEST(Renderer, GtaoThinOccluderCompensationOnlyLightens) {
+    REQUIRE_GL();
+    const Scene scene = builtin("cornell-like");
+    const RenderOutput off = render(scene, scene.views.at(0), "gtao", 32, 64);
+    const RenderOutput on =
+        render(scene, scene.views.at(0), "gtao", 32, 64, {{"thin_occluder", "0.7"}});
+    const auto& a = off.image.channel("AO");
+    const auto& b = on.image.channel("AO");
+    const auto& mask = off.image.channel("mask");
+    std::size_t lighter = 0;
+    for (std::size_t p = 0; p < a.size(); ++p) {
+        if (mask[p] > 0) {
+            EXPECT_GE(b[p], a[p] - 1e-5f) << "pixel " << p;
+            lighter += b[p] > a[p] + 1e-3f;
+        }
+    }
+    EXPECT_GT(lighter, a.size() / 50) << "the compensation changed almost nothing";
+    const auto [plane, se] = plane_estimate("gtao", 24, 8, {{"thin_occluder", "0.7"}});
+    EXPECT_GE(plane, 0.99) << se;
 }
 
 TEST(Renderer, EveryMethodIsFiniteInRangeAndDeterministic) {
@@ -276,7 +301,62 @@ TEST(Renderer, BadMethodsSamplesAndParameters) {
     EXPECT_THROW(resolve_params(mis, 24, {{"colour", "red"}}), InputError);
     EXPECT_THROW(resolve_params(mis, 24, {{"target", "both"}}), InputError);
     EXPECT_NO_THROW(resolve_params(mis, 24, {{"target", "uniform"}}));
+    // Numbers: the whole text a finite number, within the parameter's range.
+    const SsaoMethod& alchemy = find_ssao_method("alchemy");
+    for (const char* bad : {"", "abc", "1e", "1.5x", "nan", "inf", "1e999", "-1", "--1"}) {
+        EXPECT_THROW(resolve_params(alchemy, 8, {{"sigma", bad}}), InputError) << bad;
+    }
+    EXPECT_NO_THROW(resolve_params(alchemy, 8, {{"sigma", "2.5e-1"}}));
+    const SsaoMethod& gtao = find_ssao_method("gtao");
+    EXPECT_THROW(resolve_params(gtao, 8, {{"falloff", "0"}}), InputError); // 1/(f R_e)
+    EXPECT_THROW(resolve_params(gtao, 8, {{"thin_occluder", "-0.5"}}), InputError);
+    EXPECT_EQ(resolve_params(gtao, 8, {{"thin_occluder", "0.5"}}).at("thin_occluder"), "0.5");
+    EXPECT_EQ(resolve_params(gtao, 8, {}).at("thin_occluder"), "0"); // off: the source's
     EXPECT_THROW(parse_gl_backend("vulkan"), InputError);
+}
+
+// Temporal accumulation is the mean of its frames, drawn with seeds s K to
+// s K + K - 1; what does not change between frames keeps its bits.
+TEST(Renderer, AccumulationIsTheMeanOfItsFrames) {
+    REQUIRE_GL();
+    const Scene scene = builtin("cornell-like");
+    const View& view = scene.views.at(0);
+    Renderer renderer(*context(), scene);
+    RenderSettings s;
+    s.width = s.height = 32;
+    s.method = "hemi-uniform";
+    s.samples = 8;
+    s.seed = 1;
+    s.warmup_frames = 0;
+    s.timed_frames = 1;
+    const RenderOutput mean = render_accumulated(renderer, view, s, 3);
+    EXPECT_EQ(mean.accumulated_frames, 3);
+    std::vector<RenderOutput> frames;
+    for (std::uint32_t seed : {3u, 4u, 5u}) {
+        RenderSettings f = s;
+        f.seed = seed;
+        frames.push_back(renderer.render(view, f));
+    }
+    double largest = 0;
+    bool changes = false;
+    for (const char* channel : {"AO", "AO_blurred", "shaded.R"}) {
+        const auto& m = mean.image.channel(channel);
+        for (std::size_t p = 0; p < m.size(); ++p) {
+            const double expected =
+                (double(frames[0].image.channel(channel)[p]) + frames[1].image.channel(channel)[p] +
+                 frames[2].image.channel(channel)[p]) /
+                3;
+            largest = std::max(largest, std::abs(m[p] - expected));
+            changes = changes ||
+                      frames[0].image.channel(channel)[p] != frames[1].image.channel(channel)[p];
+        }
+    }
+    EXPECT_LT(largest, 1e-6); // one float rounding of the mean
+    EXPECT_TRUE(changes) << "the frames' seeds did not change their noise";
+    for (const char* channel : {"depth", "mask", "Ng.X", "shaded_uniform.G"}) {
+        EXPECT_EQ(mean.image.channel(channel), frames[0].image.channel(channel)) << channel;
+    }
+    EXPECT_THROW(render_accumulated(renderer, view, s, 0), InputError);
 }
 
 } // namespace

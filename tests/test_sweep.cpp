@@ -278,6 +278,48 @@ TEST(Sweep, NoiseFallsAsOneOverRootNAndBiasStays) {
     EXPECT_NEAR(bias8, bias64, 0.1 * bias64);
 }
 
+// --accumulate: a key column and a row folder of its own; K frames of
+// independent noise divide a hemisphere estimator's noise by sqrt(K)
+// (checked over 4 seeds within 4 standard errors of the seeds' mean, as the
+// 1/sqrt(N) test above), while its bias stays.
+TEST(Sweep, AccumulatedFramesDivideTheNoiseByRootK) {
+    TempDir dir;
+    const Result r = ssaobench(
+        "sweep --scenes sphere-on-plane --methods hemi-uniform --samples 8 --accumulate 1,4 "
+        "--width 64 --height 64 --ref-rays 64 --frames 1 --metrics rmse --seeds 4 --oracles none "
+        "--cache " +
+        (dir / "cache").string() + " --out " + (dir / "acc").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Table t = table(dir / "acc" / "sweep.csv");
+    ASSERT_EQ(t.rows.size(), 8u);
+    EXPECT_TRUE(std::filesystem::exists(
+        dir / "acc" / "rows" / "sphere-on-plane-0-hemi-uniform-N8-s0-a4-r1" / "render.exr"));
+    std::map<std::string, std::map<std::string, double>> sd, bias; // seed -> accumulate -> value
+    for (const auto& row : t.rows) {
+        sd[t.at(row, "seed")][t.at(row, "accumulate")] = std::stod(t.at(row, "stddev_ao"));
+        bias[t.at(row, "seed")][t.at(row, "accumulate")] = std::stod(t.at(row, "bias_ao"));
+    }
+    std::vector<double> ratios;
+    for (const auto& [seed, by_k] : sd) {
+        ASSERT_EQ(by_k.size(), 2u) << seed;
+        ratios.push_back(by_k.at("1") / by_k.at("4"));
+        EXPECT_NEAR(bias[seed].at("4"), bias[seed].at("1"), 0.1 * bias[seed].at("1") + 1e-3);
+    }
+    double mean = 0, var = 0;
+    for (double x : ratios) {
+        mean += x / 4;
+    }
+    for (double x : ratios) {
+        var += (x - mean) * (x - mean) / 3;
+    }
+    const double se = std::sqrt(var / 4);
+    EXPECT_LT(se, 0.25); // 4 SE < 1: the band cannot reach 1 (no fall)
+    EXPECT_NEAR(mean, 2.0, 4 * se);
+    EXPECT_EQ(
+        ssaobench("sweep --scenes plane --accumulate 0 --out " + (dir / "bad").string()).exit_code,
+        2);
+}
+
 TEST(Sweep, CheckCatchesARegressionAndPassesAnIdenticalRun) {
     TempDir dir;
     const std::string small = "sweep --scenes corner --methods mis,hemi-uniform --samples 8 "

@@ -13,6 +13,10 @@
 // crease +0.12 light of V_R's closed form (+0.04 with no falloff). The
 // horizons are clamped to the normal's hemisphere and the cosine-weighted
 // inner integral is taken against the projected normal (weight |n_p|).
+// thin_occluder = c (default 0, off) is XeGTAO's own thickness heuristic: the
+// falloff reads |(w_x, w_y, (1 + c) w_z)| for w = Q - p, so a sample far
+// in front of or behind p in depth fades before one beside it (a thin pole
+// stops darkening the wall behind it); c = 0 is exactly the source's default.
 // Estimates cosine-weighted AO under the heightfield assumption.
 float ssao(ivec2 pixel, vec3 p, vec3 n) {
     vec4 r4 = tile_random(pixel);
@@ -44,7 +48,9 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
                 vec3 w = q - p;
                 float len = length(w);
                 float c = dot(v, w) / max(len, 1e-20);
-                float weight = clamp(1.0 - (len - (1.0 - falloff) * reach) / (falloff * reach), 0.0, 1.0);
+                float falloff_len = length(vec3(w.xy, w.z * (1.0 + P_thin_occluder)));
+                float weight =
+                    clamp(1.0 - (falloff_len - (1.0 - falloff) * reach) / (falloff * reach), 0.0, 1.0);
                 cos_h[side] = max(cos_h[side], mix(-1.0, c, weight));
             }
         }

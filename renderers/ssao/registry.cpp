@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "error.h"
@@ -63,7 +64,8 @@ const MethodParam kThickness{"thickness",
                              "1",
                              {},
                              "thickness T of every depth texel, in units of R, measured along "
-                             "the view ray as the thick oracle does"};
+                             "the view ray as the thick oracle does",
+                             0.0};
 
 const MethodParam kTarget{"target",
                           "cos",
@@ -122,7 +124,7 @@ std::vector<SsaoMethod> make_registry() {
          "N taps in a screen-space disk, one depth fetch each",
          1,
          taps,
-         {{"sigma", "1", {}, "intensity sigma in units of the AO radius (uncalibrated)"}}},
+         {{"sigma", "1", {}, "intensity sigma in units of the AO radius (uncalibrated)", 0.0}}},
         {"hbao",
          "hbao.glsl",
          "Bavoil, Sainz, Dimitrov 2008, Image-Space Horizon-Based Ambient Occlusion (SIGGRAPH "
@@ -146,12 +148,24 @@ std::vector<SsaoMethod> make_registry() {
            "1.457",
            {},
            "effective radius R_e in units of R: the search reach and the falloff's end "
-           "(XeGTAO's XE_GTAO_DEFAULT_RADIUS_MULTIPLIER, tuned against ray-traced AO with f)"},
+           "(XeGTAO's XE_GTAO_DEFAULT_RADIUS_MULTIPLIER, tuned against ray-traced AO with f)",
+           1e-3,
+           1e3},
           {"falloff",
            "0.615",
            {},
            "falloff range f in units of R_e: full weight to (1 - f) R_e, none at R_e "
-           "(XeGTAO's XE_GTAO_DEFAULT_FALLOFF_RANGE)"}}},
+           "(XeGTAO's XE_GTAO_DEFAULT_FALLOFF_RANGE)",
+           1e-3,
+           1.0},
+          {"thin_occluder",
+           "0",
+           {},
+           "XeGTAO's thin-occluder compensation c: a sample's falloff distance takes its "
+           "depth difference times 1 + c, so occluders far in front or behind fade sooner (0: "
+           "off, the source's default; its suggested range is 0 to 0.7)",
+           0.0,
+           1e3}}},
         {"hemi-uniform",
          "hemi_uniform.glsl",
          kHemiCitation,
@@ -215,7 +229,8 @@ std::vector<SsaoMethod> make_registry() {
            "1",
            {},
            "thickness T of every depth texel, in units of R, along the view ray in depth (the "
-           "thick oracle's slab); chosen as the marched methods' on the built-in scenes"},
+           "thick oracle's slab); chosen as the marched methods' on the built-in scenes",
+           0.0},
           {"weight",
            "uniform",
            {"uniform", "cos"},
@@ -243,6 +258,37 @@ std::vector<SsaoMethod> make_registry() {
          mis_march_layout,
          {kTarget, kSteps, kThickness}},
     };
+}
+
+std::string format_number(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", x);
+    return text;
+}
+
+// InputError unless `value` is one of the choices, or a number in range.
+void check_value(const MethodParam& param, const std::string& value) {
+    const std::string flag = "--param " + param.name + "=" + value + ": expected ";
+    if (!param.choices.empty()) {
+        if (std::find(param.choices.begin(), param.choices.end(), value) == param.choices.end()) {
+            std::string choices;
+            for (const std::string& c : param.choices) {
+                choices += (choices.empty() ? "" : ", ") + c;
+            }
+            throw InputError(flag + "one of " + choices);
+        }
+        return;
+    }
+    char* end = nullptr;
+    const double number = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || !std::isfinite(number) ||
+        value.find_first_not_of("0123456789.eE+-") != std::string::npos) {
+        throw InputError(flag + "a finite number");
+    }
+    if (number < param.lowest || number > param.highest) {
+        throw InputError(flag + "a number in [" + format_number(param.lowest) + ", " +
+                         format_number(param.highest) + "]");
+    }
 }
 
 } // namespace
@@ -286,20 +332,7 @@ std::map<std::string, std::string> resolve_params(const SsaoMethod& method, int 
                              "' has no parameter '" + key +
                              "' (it has: " + (valid.empty() ? "none" : valid) + ")");
         }
-        const bool ok =
-            it->choices.empty()
-                ? (std::strtod(value.c_str(), nullptr),
-                   !value.empty() &&
-                       value.find_first_not_of("0123456789.eE+-") == std::string::npos)
-                : std::find(it->choices.begin(), it->choices.end(), value) != it->choices.end();
-        if (!ok) {
-            std::string choices;
-            for (const std::string& c : it->choices) {
-                choices += (choices.empty() ? "" : ", ") + c;
-            }
-            throw InputError("--param " + key + "=" + value + ": expected " +
-                             (choices.empty() ? "a number" : "one of " + choices));
-        }
+        check_value(*it, value);
         out[key] = value;
     }
     return out;

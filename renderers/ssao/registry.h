@@ -30,6 +30,9 @@ struct MethodParam {
     std::string default_value;
     std::vector<std::string> choices; // empty: a number
     std::string help;
+    // A number's valid range: the values the shader stays finite for.
+    double lowest = -1e30;
+    double highest = 1e30;
 };
 
 struct SsaoMethod {
