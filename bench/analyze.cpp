@@ -22,9 +22,15 @@ namespace {
 // against the same kernel with uniform and cosine directions and with
 // stratified directions, against the paper's printed algorithm, and
 // against the paper's baseline.
+// The paper's claims (mis against the rest), then the thickness-aware
+// methods: MIS under a marched visibility test (mis-march against
+// hemi-march), the march against the end point, the bitmask against gtao.
 const std::vector<std::pair<std::string, std::string>> kComparisons = {
-    {"mis", "hemi-uniform"}, {"mis", "hemi-cosine"}, {"mis", "hemi-stratified"},
-    {"mis", "mis-paper"},    {"mis", "mittring"},    {"hemi-cosine", "hemi-uniform"}};
+    {"mis", "hemi-uniform"},       {"mis", "hemi-cosine"},
+    {"mis", "hemi-stratified"},    {"mis", "mis-paper"},
+    {"mis", "mittring"},           {"hemi-cosine", "hemi-uniform"},
+    {"mis-march", "hemi-march"},   {"mis-march", "mis"},
+    {"hemi-march", "hemi-cosine"}, {"vbao", "gtao"}};
 
 struct SweepRows {
     CsvTable table;

@@ -40,6 +40,26 @@ def is_oracle(row):
     return row.get("row_kind") == "oracle" or row["method"].startswith("oracle-")
 
 
+def label_rows(rows):
+    """Gives every row a "label": its method, plus the parameters that set it
+    apart where a sweep holds several parameter sets of one method (vbao
+    weight=cos), plus "xK" for K accumulated frames. Returns the rows."""
+    sets = {}
+    for r in rows:
+        sets.setdefault(r["method"], set()).add(r.get("params", ""))
+    for r in rows:
+        label = r["method"]
+        if len(sets[r["method"]]) > 1:
+            mine = dict(kv.split("=", 1) for kv in r.get("params", "").split(";") if "=" in kv)
+            others = [dict(kv.split("=", 1) for kv in p.split(";") if "=" in kv) for p in sets[r["method"]]]
+            differing = [k for k in sorted(mine) if any(o.get(k) != mine[k] for o in others)]
+            label += " " + ",".join(f"{k}={mine[k]}" for k in differing)
+        if r.get("accumulate", "1") not in ("", "1"):
+            label += f" x{r['accumulate']}"
+        r["label"] = label
+    return rows
+
+
 def split_rows(rows):
     """(method rows, oracle rows)."""
     return [r for r in rows if not is_oracle(r)], [r for r in rows if is_oracle(r)]
@@ -84,8 +104,8 @@ def speed_error(rows, scene, view, out_dir, oracles=()):
     points = []
     colours = plt.get_cmap("tab20").colors
     markers = "osD^v<>pPX*h"
-    for k, method in enumerate(sorted({r["method"] for r in rows})):
-        mine = sorted((r for r in rows if r["method"] == method), key=lambda r: int(r["samples"]))
+    for k, method in enumerate(sorted({r["label"] for r in rows})):
+        mine = sorted((r for r in rows if r["label"] == method), key=lambda r: int(r["samples"]))
         t = [float(r["ssao_ms"]) for r in mine]
         e = [float(r["rmse_ao"]) for r in mine]
         lo = [max(0.0, v - float(r["rmse_ao_ci_low"])) for v, r in zip(e, mine)]
@@ -115,11 +135,11 @@ def speed_error(rows, scene, view, out_dir, oracles=()):
 
 
 def bars(rows, scene, view, samples, out_dir, oracles=()):
-    mine = sorted((r for r in rows if r["samples"] == str(samples)), key=lambda r: r["method"])
+    mine = sorted((r for r in rows if r["samples"] == str(samples)), key=lambda r: r["label"])
     if not mine:
         return
     fig, ax = plt.subplots(figsize=(7.5, 3.5))
-    names = [r["method"] for r in mine]
+    names = [r["label"] for r in mine]
     e = [float(r["rmse_ao"]) for r in mine]
     lo = [max(0.0, v - float(r["rmse_ao_ci_low"])) for v, r in zip(e, mine)]
     hi = [max(0.0, float(r["rmse_ao_ci_high"]) - v) for v, r in zip(e, mine)]
@@ -137,11 +157,11 @@ def bias_variance(rows, scene, view, samples, out_dir):
     """Stacked bars: squared bias and variance of each method at one count
     (their sum is the noise-corrected MSE against the reference)."""
     mine = sorted((r for r in rows if r["samples"] == str(samples) and r.get("bias_ao")),
-                  key=lambda r: r["method"])
+                  key=lambda r: r["label"])
     if not mine:
         return None
     fig, ax = plt.subplots(figsize=(7.5, 3.5))
-    names = [r["method"] for r in mine]
+    names = [r["label"] for r in mine]
     bias2 = [float(r["bias_ao"]) ** 2 for r in mine]
     var = [float(r["stddev_ao"]) ** 2 for r in mine]
     ax.bar(names, bias2, color="tab:red", label="bias$^2$ (more samples keep it)")
@@ -164,8 +184,8 @@ def radius_sensitivity(rows, scene, view, samples, out_dir):
     if len(scales) < 2:
         return None
     fig, ax = plt.subplots(figsize=(7.5, 4))
-    for method in sorted({r["method"] for r in mine}):
-        pts = sorted((float(r["radius_scale"]), float(r["rmse_ao"])) for r in mine if r["method"] == method)
+    for method in sorted({r["label"] for r in mine}):
+        pts = sorted((float(r["radius_scale"]), float(r["rmse_ao"])) for r in mine if r["label"] == method)
         ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", ms=3, label=method)
     ax.set_xscale("log", base=2)
     ax.set_xlabel("AO radius scale (reference and render scaled together)")
@@ -194,14 +214,15 @@ def error_budget(budget, scene, view, samples, out_dir):
             and b["seed"] == "0" and b["radius_scale"] == "1"]
     if not mine:
         return None
-    methods = sorted({b["method"] for b in mine})
+    label_rows(mine)
+    methods = sorted({b["label"] for b in mine})
     fig, ax = plt.subplots(figsize=(9, 4))
     width = 0.8 / len(STAGES)
     thick = next((b["stage"] for b in mine if b["stage"].startswith("thick-")), "thick")
     for k, stage in enumerate(STAGES):
         xs, ys = [], []
         for i, m in enumerate(methods):
-            row = next((b for b in mine if b["method"] == m and stage_of(b["stage"]) == stage), None)
+            row = next((b for b in mine if b["label"] == m and stage_of(b["stage"]) == stage), None)
             if row:
                 xs.append(i + (k - len(STAGES) / 2 + 0.5) * width)
                 ys.append(float(row["stage_rmse"]))
@@ -224,7 +245,7 @@ def main():
     parser.add_argument("dir", help="sweep folder holding sweep.csv")
     parser.add_argument("--samples", type=int, default=24, help="sample count of the bar charts")
     args = parser.parse_args()
-    rows = rows_of(os.path.join(args.dir, "sweep.csv"))
+    rows = label_rows(rows_of(os.path.join(args.dir, "sweep.csv")))
     if not rows:
         sys.exit(f"plot_sweep: {args.dir}/sweep.csv has no rows")
     out_dir = os.path.join(args.dir, "plots")

@@ -149,7 +149,7 @@ def scene_sections(rep, rows, oracles, plots, wanted, paper):
         every_radius = [r for r in rows if r["scene"] == scene and r["view"] == view]
         mine = [r for r in every_radius if r["seed"] == "0" and r["radius_scale"] == "1"]
         n = nearest(sorted({int(r["samples"]) for r in mine}), wanted)
-        at_n = {r["method"]: r for r in mine if int(r["samples"]) == n}
+        at_n = {r["label"]: r for r in mine if int(r["samples"]) == n}
         rep.heading(f"{scene}, view {view}")
         ref_png = png_of(mine[0]["reference"])
         for title, methods in ((f"Fig. 5 columns at {n} samples (blurred AO)", FIG5),
@@ -190,7 +190,7 @@ def seed_spread(rep, rows, wanted):
     groups = {}
     for r in rows:
         if r["radius_scale"] == "1":
-            groups.setdefault((r["scene"], r["view"], r["method"], int(r["samples"])), []).append(float(r["rmse_ao"]))
+            groups.setdefault((r["scene"], r["view"], r["label"], int(r["samples"])), []).append(float(r["rmse_ao"]))
     several = {k: v for k, v in groups.items() if len(v) > 1}
     if not several:
         return
@@ -278,14 +278,15 @@ def significance(rep, root, wanted):
 
 
 def over_views(rep, root):
-    multi = [r for r in read_csv(os.path.join(root, "analysis", "scene_rmse.csv")) if ";" in r["views"]]
+    multi = plot_sweep.label_rows([r for r in read_csv(os.path.join(root, "analysis", "scene_rmse.csv"))
+                                   if ";" in r["views"]])
     if not multi:
         return
     rep.heading("RMSE over several views (bootstrap over views and blocks)")
     rep.table(["scene", "method", "N", "views", "RMSE", "95% interval"],
-              [[r["scene"], r["method"], r["samples"], r["views"], f4(r["rmse_ao"]),
+              [[r["scene"], r["label"], r["samples"], r["views"], f4(r["rmse_ao"]),
                 f"[{f4(r['ci_low'])}, {f4(r['ci_high'])}]"]
-               for r in sorted(multi, key=lambda r: (r["scene"], r["method"], int(r["samples"])))
+               for r in sorted(multi, key=lambda r: (r["scene"], r["label"], int(r["samples"])))
                if r["seed"] == "0" and r["radius_scale"] == "1"])
 
 
@@ -296,9 +297,9 @@ def hard_cases(rep, rows, wanted):
     n = nearest(sorted({int(r["samples"]) for r in hard}), wanted)
     rep.heading(f"Hard cases at {n} samples")
     rep.table(["hard case", "method", "RMSE", "worst error", "at (x, y)", "NaN/Inf", "share > 0.1"],
-              [[r["scene"], r["method"], f"{float(r['rmse_ao']):.4f}", f"{float(r['worst_error']):.3f}",
+              [[r["scene"], r["label"], f"{float(r['rmse_ao']):.4f}", f"{float(r['worst_error']):.3f}",
                 f"({r['worst_x']}, {r['worst_y']})", r["nonfinite"], f"{float(r['share_over_0_1']):.3f}"]
-               for r in sorted(hard, key=lambda r: (r["scene"], r["method"])) if int(r["samples"]) == n])
+               for r in sorted(hard, key=lambda r: (r["scene"], r["label"])) if int(r["samples"]) == n])
 
 
 def own_path(stages):
@@ -341,17 +342,126 @@ def error_budget(rep, root, plots, wanted):
         chart = plot_sweep.error_budget(budget, scene, view, n, plots)
         if chart:
             rep.image_row([("stages per method", f"plots/{chart}")])
-        raw = {b["method"] + "|" + b["params"]: float(b["stage_rmse"]) for b in at_n if b["stage"] == "raw"}
+        plot_sweep.label_rows(at_n)
+        raw = {b["label"]: float(b["stage_rmse"]) for b in at_n if b["stage"] == "raw"}
         best = min(raw, key=raw.get)
-        stages = [b for b in at_n if b["method"] + "|" + b["params"] == best]
+        stages = [b for b in at_n if b["label"] == best]
         step = largest_step(stages)
         rep.table(["stage", "RMSE vs reference", "95% interval", "step from", "RMSE vs that stage", "95% interval"],
                   [[b["stage"], f4(b["stage_rmse"]), f"[{f4(b['stage_ci_low'])}, {f4(b['stage_ci_high'])}]",
                     b["step_from"], f4(b["step_rmse"]), f"[{f4(b['step_ci_low'])}, {f4(b['step_ci_high'])}]"]
                    for b in stages])
-        rep.text(f"Best method here: {best.split('|')[0]} (raw RMSE {raw[best]:.4f}). The largest step on its "
+        rep.text(f"Best method here: {best} (raw RMSE {raw[best]:.4f}). The largest step on its "
                  f"own path (through the depth-buffer model its limit is nearer to) is {step['step_from']} -> "
                  f"{step['stage']} (RMSE {float(step['step_rmse']):.4f} between them).")
+
+
+THICK_AWARE = ["vbao", "hemi-march", "mis-march"]
+PAPER_METHODS = ["crytek", "mittring", "alchemy", "hbao", "mis", "mis-paper"]
+
+
+def rms(values):
+    """Views pooled as the root mean square of their RMSE (equal weights)."""
+    values = list(values)
+    return (sum(v * v for v in values) / len(values)) ** 0.5 if values else None
+
+
+def pooled_by_scene(items, key, value):
+    """{scene: {key(item): pooled value}} over the views that hold it."""
+    per_view = {}
+    for it in items:
+        per_view.setdefault(it["scene"], {}).setdefault(key(it), {})[it["view"]] = value(it)
+    views = {sc: {it["view"] for it in items if it["scene"] == sc} for sc in per_view}
+    return {sc: {k: rms(v.values()) for k, v in by_key.items() if set(v) == views[sc]}
+            for sc, by_key in per_view.items()}
+
+
+def own_oracle(method, params):
+    """The oracle under a method's own model of the depth buffer: the thick
+    oracle at its thickness, the heightfield for gtao; None for the others."""
+    if method in THICK_AWARE:
+        t = dict(kv.split("=", 1) for kv in params.split(";") if "=" in kv).get("thickness")
+        return f"oracle-thick-{float(t):g}" if t else None
+    return "oracle-heightfield" if method == "gtao" else None
+
+
+def oracle_comparison(rep, limits, label_params, oracles_by_scene):
+    """Each thickness-aware method's limit against the thick oracle at its
+    own thickness, gtao's against the heightfield oracle."""
+    table = []
+    for scene in sorted(limits):
+        mine = oracles_by_scene.get(scene, {})
+        thick = {k: v for k, v in mine.items() if k.startswith("oracle-thick-")}
+        best_t = min(thick, key=thick.get) if thick else None
+        for label, limit in sorted(limits[scene].items()):
+            oracle = own_oracle(label.split(" ")[0], label_params[label])
+            o = mine.get(oracle) if oracle else None
+            if o:
+                table.append([scene, label, oracle[7:], f"{o:.4f}", f"{limit:.4f}", f"{limit - o:+.4f}",
+                              f"{thick[best_t]:.4f} ({best_t[7:]})" if best_t else "-"])
+    rep.table(["scene", "method", "its oracle", "oracle RMSE", "method's limit RMSE",
+               "limit - oracle (the estimator's part)", "best thick oracle"], table)
+    rep.text("A method's oracle is the exact answer under its own model of the depth buffer (each texel a slab of "
+             "its thickness T R for the marched and bitmask methods; solid behind the surface for gtao): the "
+             "oracle's RMSE is what one depth layer's information costs under that model, the step from it to "
+             "the method's limit is the estimator's own error (negative where a biased estimator lands nearer to "
+             "the reference than its model). RMSE pooled over views as the root mean square of theirs.")
+
+
+def thickness_goals(rep, rows, oracles, budget):
+    """The thickness-aware methods against the oracles and the paper's
+    methods, per scene pooled over views; the goals of the issue that added
+    them, each with its count of scenes."""
+    base = [r for r in rows if r["seed"] == "0" and r["radius_scale"] == "1" and r.get("accumulate", "1") == "1"]
+    if not any(r["method"] in THICK_AWARE for r in base):
+        return
+    rep.heading("The thickness-aware methods: against their oracles and the paper's methods")
+    limit_stages = [b for b in plot_sweep.label_rows([b for b in budget if b["stage"] == "limit" and
+                                                      b["seed"] == "0" and b["radius_scale"] == "1"])]
+    limits = pooled_by_scene([b for b in limit_stages if b["method"] in THICK_AWARE + ["gtao"]],
+                             lambda b: b["label"], lambda b: float(b["stage_rmse"]))
+    oracle_rmse = pooled_by_scene([o for o in oracles if o["radius_scale"] == "1"],
+                                  lambda o: o["method"], lambda o: float(o["rmse_ao"]))
+    rmse = pooled_by_scene(base, lambda r: (r["label"], int(r["samples"]), int(r["fetches"])),
+                           lambda r: float(r["rmse_ao"]))
+    label_params = {b["label"]: b["params"] for b in limit_stages}
+    oracle_comparison(rep, limits, label_params, oracle_rmse)
+    table, met1, met2 = [], [], []
+    for scene in sorted(rmse):
+        mine = rmse[scene]
+        new_limits = {k: v for k, v in limits.get(scene, {}).items() if k.split(" ")[0] in THICK_AWARE}
+        thick = {k: v for k, v in oracle_rmse.get(scene, {}).items() if k.startswith("oracle-thick-")}
+        gtao = limits.get(scene, {}).get("gtao")
+        cheap = {k: v for k, v in mine.items() if k[0].split(" ")[0] in THICK_AWARE and k[2] <= 32}
+        top = max((k[1] for k in mine), default=0)
+        paper = {k: v for k, v in mine.items() if k[0] in PAPER_METHODS and k[1] == top}
+        if not (new_limits and thick and cheap and paper):
+            continue
+        best_limit = min(new_limits, key=new_limits.get)
+        best_t = min(thick, key=thick.get)
+        best_cheap = min(cheap, key=cheap.get)
+        best_paper = min(paper, key=paper.get)
+        ok1 = new_limits[best_limit] <= 1.15 * thick[best_t] and (gtao is None or new_limits[best_limit] < gtao)
+        ok2 = cheap[best_cheap] < paper[best_paper]
+        met1 += [scene] if ok1 else []
+        met2 += [scene] if ok2 else []
+        table.append([scene, best_limit, f"{new_limits[best_limit]:.4f}", f"{thick[best_t]:.4f} ({best_t[7:]})",
+                      f"{new_limits[best_limit] / thick[best_t]:.2f}", f4(gtao), "yes" if ok1 else "no",
+                      f"{best_cheap[0]} N={best_cheap[1]} ({best_cheap[2]} fetches)", f"{cheap[best_cheap]:.4f}",
+                      f"{best_paper[0]} N={top}", f"{paper[best_paper]:.4f}", "yes" if ok2 else "no"])
+    if not table:
+        return
+    rep.table(["scene", "best limit", "its RMSE", "best thick oracle", "ratio", "gtao's limit",
+               "within 15% and below gtao", "best at <= 32 fetches", "its RMSE", f"best paper method",
+               "its RMSE", "beats it"], table)
+    scenes = [t[0] for t in table]
+    missed1 = [sc for sc in scenes if sc not in met1]
+    missed2 = [sc for sc in scenes if sc not in met2]
+    rep.text(f"Goal 1 (the best limit within 15% of the best thick oracle and below gtao's): {len(met1)} of "
+             f"{len(scenes)} scenes" + (f"; not on {', '.join(missed1)}" if missed1 else "") + ". "
+             f"Goal 2 (at 32 fetches or fewer, below every paper method at {top}): {len(met2)} of {len(scenes)}" +
+             (f"; not on {', '.join(missed2)}" if missed2 else "") + ". "
+             "Where a goal is missed, the error budget above shows which step holds the error.")
 
 
 def main():
@@ -359,7 +469,7 @@ def main():
     parser.add_argument("dir", help="sweep folder holding sweep.csv (and analysis/ from ssaobench analyze)")
     parser.add_argument("--samples", type=int, default=24, help="the figures' sample count (the paper's 24)")
     args = parser.parse_args()
-    rows, oracles = plot_sweep.split_rows(plot_sweep.rows_of(os.path.join(args.dir, "sweep.csv")))
+    rows, oracles = plot_sweep.split_rows(plot_sweep.label_rows(plot_sweep.rows_of(os.path.join(args.dir, "sweep.csv"))))
     if not rows:
         sys.exit(f"report: {args.dir}/sweep.csv has no method rows")
     with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "paper_numbers.json")) as f:
@@ -371,6 +481,7 @@ def main():
     scene_names = table1(rep, args.dir, paper)
     scene_sections(rep, rows, oracles, plots, args.samples, paper)
     error_budget(rep, args.dir, plots, args.samples)
+    thickness_goals(rep, rows, oracles, read_csv(os.path.join(args.dir, "analysis", "error_budget.csv")))
     table2(rep, args.dir, paper, scene_names)
     significance(rep, args.dir, args.samples)
     over_views(rep, args.dir)

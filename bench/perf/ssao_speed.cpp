@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "error.h"
 #include "gl/gl_context.h"
 #include "renderer.h"
 #include "scene_library.h"
@@ -23,6 +24,35 @@ double ssao_ms(Renderer& renderer, const Scene& scene, RenderSettings s) {
     return renderer.render(scene.views.front(), s).passes.at("ssao").median_ms;
 }
 
+// A method to time: its defaults, or a variant from --param METHOD.KEY=VALUE.
+struct Variant {
+    const SsaoMethod* method;
+    MethodParams params;
+    std::string label;
+};
+
+std::vector<Variant> variants(const std::vector<std::string>& only,
+                              const std::vector<std::string>& params) {
+    std::vector<Variant> out;
+    for (const SsaoMethod& m : ssao_methods()) {
+        if (only.empty() || std::find(only.begin(), only.end(), m.name) != only.end()) {
+            out.push_back({&m, {}, m.name});
+        }
+    }
+    for (const std::string& p : params) {
+        const auto dot = p.find('.');
+        const auto eq = p.find('=');
+        if (dot == std::string::npos || eq == std::string::npos || eq < dot) {
+            throw InputError("--param " + p + ": expected METHOD.KEY=VALUE");
+        }
+        const SsaoMethod& m = find_ssao_method(p.substr(0, dot));
+        out.push_back({&m,
+                       {{p.substr(dot + 1, eq - dot - 1), p.substr(eq + 1)}},
+                       m.name + " " + p.substr(dot + 1)});
+    }
+    return out;
+}
+
 } // namespace
 } // namespace ssao
 
@@ -35,12 +65,14 @@ int main(int argc, char** argv) {
     std::string gl = "auto";
     std::vector<int> counts = {16, 32, 64, 128, 256};
     std::vector<std::string> only;
+    std::vector<std::string> params;
     app.add_option("--scene", scene_name, "Scene")->capture_default_str();
     app.add_option("--size", size, "Image width and height")->capture_default_str();
     app.add_option("--frames", frames, "Timed frames per measurement (median kept)")
         ->capture_default_str();
     app.add_option("--samples", counts, "Sample counts")->delimiter(',')->capture_default_str();
     app.add_option("--methods", only, "Methods to time (default: all)")->delimiter(',');
+    app.add_option("--param", params, "METHOD.KEY=VALUE: also time that variant (repeatable)");
     app.add_option("--gl", gl, "GL platform: auto, egl or osmesa")->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     try {
@@ -65,12 +97,10 @@ int main(int argc, char** argv) {
                     scene.name.c_str(), size, size, frames, context->renderer().c_str(),
                     context->version().c_str(), context->platform().c_str(),
                     probe.timing_mode.c_str());
-        std::printf("%-16s %7s %8s %10s %10s %7s %12s\n", "method", "samples", "fetches", "ssao_ms",
+        std::printf("%-22s %7s %8s %10s %10s %7s %12s\n", "method", "samples", "fetches", "ssao_ms",
                     "bare_ms", "ratio", "M_fetch/s");
-        for (const SsaoMethod& m : ssao_methods()) {
-            if (!only.empty() && std::find(only.begin(), only.end(), m.name) == only.end()) {
-                continue;
-            }
+        for (const Variant& v : variants(only, params)) {
+            const SsaoMethod& m = *v.method;
             for (int n : counts) {
                 if (n < m.min_samples) {
                     continue;
@@ -78,13 +108,14 @@ int main(int argc, char** argv) {
                 RenderSettings s = base;
                 s.method = m.name;
                 s.samples = n;
+                s.params = v.params;
                 const double method_ms = ssao_ms(renderer, scene, s);
-                const int fetches = m.layout(n, resolve_params(m, n, {})).fetches;
+                const int fetches = m.layout(n, resolve_params(m, n, v.params)).fetches;
                 RenderSettings b = base;
                 b.method_definition = &bare;
                 b.samples = fetches;
                 const double bare_ms = ssao_ms(renderer, scene, b);
-                std::printf("%-16s %7d %8d %10.2f %10.2f %7.2f %12.0f\n", m.name.c_str(), n,
+                std::printf("%-22s %7d %8d %10.2f %10.2f %7.2f %12.0f\n", v.label.c_str(), n,
                             fetches, method_ms, bare_ms, method_ms / bare_ms,
                             static_cast<double>(fetches) * size * size / (bare_ms * 1e3));
                 std::fflush(stdout);

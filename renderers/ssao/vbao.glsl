@@ -30,6 +30,23 @@ uint sector_bits(float a, float b) {
     return count >= 32 ? 0xffffffffu : ((1u << uint(count)) - 1u) << uint(first);
 }
 
+// The cosine-weighted integral over the free sectors, one run of adjacent
+// free sectors at a time (two integrals a run, rather than two a sector:
+// most slices hold one to three runs).
+float free_runs_integral(uint free, float gamma) {
+    float visible = 0.0;
+    float start = gamma - 0.5 * PI;
+    while (free != 0u) {
+        int first = findLSB(free);
+        uint run = free >> uint(first);
+        int length = run == 0xffffffffu ? 32 : findLSB(~run);
+        visible += slice_integral(start + PI * float(first + length) / 32.0, gamma) -
+                   slice_integral(start + PI * float(first) / 32.0, gamma);
+        free &= length == 32 ? 0u : ~(((1u << uint(length)) - 1u) << uint(first));
+    }
+    return visible;
+}
+
 float ssao(ivec2 pixel, vec3 p, vec3 n) {
     vec4 r4 = tile_random(pixel);
     int slices = u_outer;
@@ -69,14 +86,7 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
             }
         }
 #ifdef P_weight_cos
-        float visible = 0.0;
-        for (int sector = 0; sector < 32; ++sector) {
-            if ((mask & (1u << uint(sector))) == 0u) {
-                float lo = gamma - 0.5 * PI + PI * float(sector) / 32.0;
-                visible += slice_integral(lo + PI / 32.0, gamma) - slice_integral(lo, gamma);
-            }
-        }
-        sum += n_p_len * visible;
+        sum += n_p_len * free_runs_integral(~mask, gamma);
 #else
         sum += 1.0 - float(bitCount(mask)) / 32.0;
 #endif
