@@ -1,5 +1,7 @@
 #include "reference_source.h"
 
+#include <cstdio>
+
 #include "atomic_file.h"
 #include "oracles/oracle.h"
 #include "progress.h"
@@ -60,16 +62,29 @@ ReferenceSource::ReferenceSource(const SceneCard& card, const Scene& scene,
 
 ReferenceSource::~ReferenceSource() = default;
 
+namespace {
+
+// A cache entry that holds another key is rendered again and overwritten.
+void note_replaced(const std::string& mismatch) {
+    if (!mismatch.empty()) {
+        std::fprintf(stderr, "ssaobench: note: %s; rendering it again\n", mismatch.c_str());
+    }
+}
+
+} // namespace
+
 ReferenceSource::Result ReferenceSource::get(const View& view) {
     Result r;
     const std::string key = reference_cache_key(scene_, view, settings_);
     if (!cache_dir_.empty()) {
         r.cached = reference_cache_path(cache_dir_, scene_, view, key);
-        if (std::filesystem::exists(r.cached)) {
-            r.image = read_exr(r.cached); // a damaged entry is an error, not a hit
+        std::string mismatch;
+        if (auto hit = read_cache_entry(r.cached, key, mismatch)) {
+            r.image = std::move(*hit); // a damaged entry is an error, not a hit
             r.cache_hit = true;
             return r;
         }
+        note_replaced(mismatch);
     }
     ProgressBar bar("reference " + scene_.name + " view " + view.name);
     r.image =
@@ -121,11 +136,16 @@ ReferenceSource::get_oracle(const View& view, const std::string& name,
             all_cached = all_cached && std::filesystem::exists(out[v].cached);
         }
     }
+    for (std::size_t v = 0; all_cached && v < variants.size(); ++v) {
+        std::string mismatch;
+        auto hit = read_cache_entry(out[v].cached,
+                                    oracle_cache_key(reference_key, name, variants[v]), mismatch);
+        note_replaced(mismatch);
+        all_cached = hit.has_value();
+        out[v].image = hit ? std::move(*hit) : ImageChannels{};
+        out[v].cache_hit = all_cached;
+    }
     if (all_cached) {
-        for (Result& r : out) {
-            r.image = read_exr(r.cached); // a damaged entry is an error, not a hit
-            r.cache_hit = true;
-        }
         return out;
     }
     ProgressBar bar("oracle " + name + " " + scene_.name + " view " + view.name);

@@ -405,13 +405,16 @@ std::string sweep_row_key(const CsvTable& t, const std::vector<std::string>& row
 ImageChannels CachedReferences::get(const ReferenceSettings& settings, const View& view) {
     const std::filesystem::path path = reference_cache_path(
         cache_dir_, *scene_, view, reference_cache_key(*scene_, view, settings));
-    if (!std::filesystem::exists(path)) {
+    std::string mismatch;
+    auto hit = read_cache_entry(path, reference_cache_key(*scene_, view, settings), mismatch);
+    if (!hit) {
         throw InputError("the reference of " + scene_->name + " view " + view.name +
-                         " is in neither DIR/references nor the cache (" + path.string() +
+                         " is in neither DIR/references nor the cache (" +
+                         (mismatch.empty() ? path.string() : mismatch) +
                          "); make it with the full build first: ssaobench sweep "
                          "--references-only with the same options, or ssaobench reference");
     }
-    return read_exr(path);
+    return std::move(*hit);
 }
 
 std::vector<ImageChannels> CachedReferences::oracle(const ReferenceSettings& settings,
@@ -423,14 +426,16 @@ std::vector<ImageChannels> CachedReferences::oracle(const ReferenceSettings& set
         const std::filesystem::path path =
             oracle_cache_path(cache_dir_, *scene_, view, oracle_label(name, t),
                               oracle_cache_key(reference_key, name, t));
-        if (!std::filesystem::exists(path)) {
+        std::string mismatch;
+        auto hit = read_cache_entry(path, oracle_cache_key(reference_key, name, t), mismatch);
+        if (!hit) {
             throw InputError("the " + oracle_label(name, t) + " oracle of " + scene_->name +
                              " view " + view.name + " is in neither DIR/oracles nor the cache (" +
-                             path.string() +
+                             (mismatch.empty() ? path.string() : mismatch) +
                              "); make it with the full build first: ssaobench sweep "
                              "--references-only with the same options");
         }
-        out.push_back(read_exr(path));
+        out.push_back(std::move(*hit));
     }
     return out;
 }

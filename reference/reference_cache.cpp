@@ -87,4 +87,21 @@ std::filesystem::path reference_cache_path(const std::filesystem::path& cache_di
            (sanitized(scene.name) + "-" + sanitized(view.name) + "-" + key + ".exr");
 }
 
+std::optional<ImageChannels> read_cache_entry(const std::filesystem::path& path,
+                                              const std::string& key, std::string& mismatch) {
+    mismatch.clear();
+    if (!std::filesystem::exists(path)) {
+        return std::nullopt;
+    }
+    ImageChannels image = read_exr(path);
+    const auto it = image.attributes.find("ssaobench.cache_key");
+    if (it == image.attributes.end() || it->second != key) {
+        mismatch = path.string() + " holds " +
+                   (it == image.attributes.end() ? "no cache key" : "key " + it->second) +
+                   ", not " + key;
+        return std::nullopt;
+    }
+    return image;
+}
+
 } // namespace ssao

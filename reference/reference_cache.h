@@ -8,8 +8,10 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
+#include "image.h"
 #include "reference_settings.h"
 #include "scene.h"
 
@@ -38,5 +40,12 @@ std::string oracle_cache_key(const std::string& reference_key, const std::string
 std::filesystem::path oracle_cache_path(const std::filesystem::path& cache_dir, const Scene& scene,
                                         const View& view, const std::string& label,
                                         const std::string& key);
+
+// The cache entry at `path` when it exists and holds `key` (its
+// ssaobench.cache_key attribute): a file put there by hand, or another
+// scene's, is never used. Absent: nullopt, `mismatch` empty; present with
+// another key: nullopt, `mismatch` says which. A damaged file is an error.
+std::optional<ImageChannels> read_cache_entry(const std::filesystem::path& path,
+                                              const std::string& key, std::string& mismatch);
 
 } // namespace ssao

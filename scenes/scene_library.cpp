@@ -1,6 +1,8 @@
 #include "scene_library.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "builtin/builtin_scenes.h"
@@ -12,6 +14,60 @@
 #endif
 
 namespace ssao {
+
+namespace {
+
+// Positions are double in world space and float about a local origin (the
+// reference's scene centre, the rasterizer's eye): each must resolve a
+// small fraction of the AO radius, or the AO of a surface is noise of
+// rounding (far beyond that, Embree rejects the rays outright).
+constexpr double kWorldResolution = 1e-4; // of the AO radius, in double
+constexpr double kLocalResolution = 0.1; // of the AO radius, in float
+
+std::string number(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", x);
+    return text;
+}
+
+void check_precision(const Scene& scene, const std::string& source) {
+    if (scene.triangles.empty()) {
+        return;
+    }
+    const Bounds b = scene.bounds();
+    const double r = scene.ao_radius_world;
+    double world = std::max(glm::length(b.min), glm::length(b.max));
+    std::string where = "the geometry";
+    for (const View& v : scene.views) {
+        if (glm::length(v.eye) > world) {
+            world = glm::length(v.eye);
+            where = "view '" + v.name + "''s eye";
+        }
+    }
+    const double world_spacing = world * std::ldexp(1.0, -52);
+    if (!(world_spacing <= kWorldResolution * r)) {
+        throw InputError(source + ": coordinates reach " + number(world) + " (" + where +
+                         "), where double spacing (" + number(world_spacing) + ") exceeds " +
+                         number(kWorldResolution) + " of ao_radius " + number(r) + "; " +
+                         (where == "the geometry"
+                              ? "translate the scene nearer the origin (field transform.translate)"
+                              : "move the eye nearer the geometry"));
+    }
+    const double half_diagonal = 0.5 * glm::length(b.max - b.min);
+    for (const View& v : scene.views) {
+        const double local = std::max(half_diagonal, glm::length(v.eye - b.center()));
+        const double spacing = local * std::ldexp(1.0, -23);
+        if (!(spacing <= kLocalResolution * r)) {
+            throw InputError(source + ": view '" + v.name + "': the eye and geometry lie " +
+                             number(local) + " from the scene's centre, where float spacing (" +
+                             number(spacing) + ") exceeds " + number(kLocalResolution) +
+                             " of ao_radius " + number(r) +
+                             "; move the eye nearer the geometry or raise ao_radius");
+        }
+    }
+}
+
+} // namespace
 
 std::filesystem::path default_cards_dir() {
     if (const char* env = std::getenv("SSAOBENCH_CARDS")) {
@@ -97,6 +153,7 @@ Scene load_scene(const SceneCard& card) {
     scene.ao_radius_world = card.ao_radius_world;
     scene.resolution = card.resolution;
     scene.light = card.light;
+    check_precision(scene, card.source);
     return scene;
 }
 

@@ -111,5 +111,39 @@ TEST(SceneCard, TransformScalesAndTranslatesTheModel) {
     EXPECT_NEAR(b.max.y, 4.0, 1e-9); // the unit sphere's top, at y = 2, scaled
 }
 
+// Far from the origin, double then float precision run out: a card whose
+// coordinates cannot resolve the AO radius is bad input naming what to move
+// (an eye beyond about 1e18 made Embree abort), while one at 1e8 loads.
+TEST(SceneCard, CoordinatesBeyondPrecisionAreRejectedNamingWhatToMove) {
+    const auto message = [](const json& j) {
+        try {
+            load_scene(parse_scene_card(j, "card.json", "."));
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("(loaded)");
+    };
+    json far = valid_card();
+    far["transform"] = {{"translate", {1e16, 0, 0}}};
+    far["views"][0]["eye"] = {1e16, 3, 6};
+    far["views"][0]["target"] = {1e16, 0, 0};
+    EXPECT_NE(message(far).find("card.json: coordinates reach 1e+16 (the geometry)"),
+              std::string::npos)
+        << message(far);
+    EXPECT_NE(message(far).find("transform.translate"), std::string::npos);
+    json eye = valid_card();
+    eye["views"][0]["eye"] = {1e20, 3, 6};
+    EXPECT_NE(message(eye).find("view '"), std::string::npos) << message(eye);
+    EXPECT_NE(message(eye).find("move the eye"), std::string::npos) << message(eye);
+    json distant = valid_card(); // double is fine, but float about the centre is not
+    distant["views"][0]["eye"] = {1e7, 3, 6};
+    EXPECT_NE(message(distant).find("float spacing"), std::string::npos) << message(distant);
+    json near = valid_card();
+    near["transform"] = {{"translate", {1e8, 0, 0}}};
+    near["views"][0]["eye"] = {1e8, 3, 6};
+    near["views"][0]["target"] = {1e8, 0, 0};
+    EXPECT_EQ(message(near), "(loaded)");
+}
+
 } // namespace
 } // namespace ssao

@@ -215,6 +215,21 @@ TEST(Cli, ReferenceWritesExrAndPreviewAndCacheHitReturnsTheSameFile) {
     // A different seed is a different cache entry.
     const CommandResult third = ssaobench(common + " --seed 3 --out " + (dir / "c.exr").string());
     EXPECT_EQ(third.output.find("cache hit"), std::string::npos) << third.output;
+    // An entry replaced by another valid EXR (the seed-3 one) is not trusted:
+    // its stored key differs, so it is rendered again, as before.
+    std::vector<std::filesystem::path> entries;
+    for (const auto& e : std::filesystem::directory_iterator(dir / "cache" / "references")) {
+        entries.push_back(e.path());
+    }
+    ASSERT_EQ(entries.size(), 2u);
+    const std::filesystem::path seed0 =
+        read_exr(entries[0]).attributes.at("reference.seed") == "0" ? entries[0] : entries[1];
+    const std::filesystem::path seed3 = seed0 == entries[0] ? entries[1] : entries[0];
+    std::filesystem::copy_file(seed3, seed0, std::filesystem::copy_options::overwrite_existing);
+    const CommandResult replaced = ssaobench(common + " --out " + (dir / "d.exr").string());
+    ASSERT_EQ(replaced.exit_code, 0) << replaced.output;
+    EXPECT_NE(replaced.output.find("rendering it again"), std::string::npos) << replaced.output;
+    EXPECT_EQ(read_exr(dir / "d.exr").channel("AO"), img.channel("AO"));
 }
 
 } // namespace

@@ -307,6 +307,31 @@ TEST(Reference, SameBitsAtOneAndTwoThreads) {
     }
 }
 
+// Positions are double and traced about the scene's centre, so a scene moved
+// 1e8 from the origin (with its camera) gives the AO it gives at the origin.
+TEST(Reference, SceneFarFromTheOriginGivesTheSameAO) {
+    const Scene near = builtin("corner");
+    Scene far = near;
+    const glm::dvec3 offset{1e8, -3e7, 5e7};
+    for (glm::dvec3& p : far.positions) {
+        p += offset;
+    }
+    View view = near.views.at(0);
+    View far_view = view;
+    far_view.eye += offset;
+    far_view.target += offset;
+    const ReferenceSettings s = settings(48, 64, near.ao_radius_world);
+    const ImageChannels a = render(near, view, s);
+    const ImageChannels b = render(far, far_view, s);
+    EXPECT_EQ(a.channel("mask"), b.channel("mask"));
+    double difference = 0;
+    for (std::size_t i = 0; i < a.pixel_count(); ++i) {
+        difference += std::abs(a.channel("AO")[i] - b.channel("AO")[i]) / a.pixel_count();
+    }
+    EXPECT_GT(a.covered_mean("AO"), 0.0);
+    EXPECT_LT(difference, 1e-3); // rounding may turn a grazing ray or two
+}
+
 TEST(Reference, RejectsBadSettings) {
     const Scene scene = builtin("plane");
     const EmbreeScene embree(scene, 0);

@@ -334,7 +334,7 @@ std::string to_table(const LoadedPair& loaded, const CompareResult& r, const Com
     if (r.flip) {
         const FlipResult& f = *r.flip;
         char ppd[32];
-        std::snprintf(ppd, sizeof ppd, "%.0f", o.ppd);
+        std::snprintf(ppd, sizeof ppd, "%.3g", o.ppd);
         row(f.mode + " mean (" + ppd + " ppd)", fixed(f.stats.mean));
         row(f.mode + " weighted median", fixed(f.stats.weighted_median));
         row(f.mode + " quartiles (weighted)", fixed(f.stats.q1) + ", " + fixed(f.stats.q3));

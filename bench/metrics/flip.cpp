@@ -159,8 +159,10 @@ Kernels make_kernels(double ppd_d) {
         for (float v : d) {
             (v > 0.0f ? pos : neg) += v;
         }
+        // Below about 1.6 pixels per degree the detectors fit inside one
+        // pixel and a lobe's weights underflow to 0: it then detects nothing.
         for (float& v : d) {
-            v = v > 0.0f ? v / pos : v / -neg;
+            v = v > 0.0f ? (pos > 0.0f ? v / pos : 0.0f) : (neg < 0.0f ? v / -neg : 0.0f);
         }
         return d;
     };

@@ -361,6 +361,30 @@ TEST(Flip, TinyImages) {
     EXPECT_THROW(ldr_flip(solid(1, 1, 0, 0, 0), solid(1, 1, 0, 0, 0), 0.0), InputError);
 }
 
+// Below about 1.6 pixels per degree the edge and point detectors fit inside
+// a pixel (their weights underflow to 0): they detect nothing, and the
+// error is the colour term's, finite (it was NaN), never the features'.
+TEST(Flip, FewPixelsPerDegreeGiveTheColourErrorAlone) {
+    Planes edge = solid(8, 8, 0.1f, 0.1f, 0.1f);
+    for (int y = 0; y < 8; ++y) {
+        for (int x = 4; x < 8; ++x) {
+            for (auto& c : edge.c) {
+                c[static_cast<std::size_t>(y) * 8 + x] = 0.9f;
+            }
+        }
+    }
+    const Planes flat = solid(8, 8, 0.5f, 0.5f, 0.5f);
+    for (double ppd : {0.25, 0.5, 1.0, 1.5, 1.7, 3.0}) {
+        const std::vector<float> m = ldr_flip(edge, flat, ppd);
+        for (float v : m) {
+            ASSERT_TRUE(std::isfinite(v)) << ppd;
+            EXPECT_GE(v, 0.0f);
+            EXPECT_LE(v, 1.0f);
+        }
+        EXPECT_GT(mean_of(m), 0.05) << ppd;
+    }
+}
+
 TEST(Flip, HdrPairRunsWithItsNegativesCounted) {
     SKIP_WITHOUT_SHARED();
     const std::filesystem::path dir = test::shared_dir() / "metrics" / "flip-hdr-pair";
