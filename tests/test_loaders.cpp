@@ -69,6 +69,36 @@ TEST(ObjLoader, BadInputNamesTheFileAndTheProblem) {
     expect_input_error(dir / "missing.obj", "no such");
     write_text(dir / "model.ply", "ply\n");
     expect_input_error(dir / "model.ply", "unknown model format");
+    // An index beyond int was wrapped into another number.
+    write_text(dir / "huge.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999\n");
+    expect_input_error(dir / "huge.obj", "huge.obj:4: face index 99999999999 is out of range");
+    // A library named but not there was accepted without a word.
+    write_text(dir / "nomtl.obj", "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    expect_input_error(dir / "nomtl.obj", "nomtl.obj:1: material library 'gone.mtl' not found");
+}
+
+// A face of 100,000 corners took 20 s in tinyobjloader's triangulation (its
+// time grows with the square of the count): refused at once by the pre-scan,
+// naming the line; one of the largest accepted size still loads.
+TEST(ObjLoader, HugeFacesAreRefusedNamingTheLine) {
+    TempDir dir;
+    const auto polygon = [](int corners) {
+        std::string text;
+        for (int i = 0; i < corners; ++i) {
+            const double a = 6.283185307179586 * i / corners;
+            text +=
+                "v " + std::to_string(std::cos(a)) + " 0 " + std::to_string(-std::sin(a)) + "\n";
+        }
+        text += "f";
+        for (int i = 1; i <= corners; ++i) {
+            text += " " + std::to_string(i);
+        }
+        return text + "\n";
+    };
+    write_text(dir / "huge_face.obj", polygon(100000));
+    expect_input_error(dir / "huge_face.obj", "huge_face.obj:100001: a face with 100000 vertices");
+    write_text(dir / "big_face.obj", polygon(1024));
+    EXPECT_GT(load_model(dir / "big_face.obj").triangles.size(), 1000u);
 }
 
 TEST(ObjLoader, AlphaMaskFromMapD) {

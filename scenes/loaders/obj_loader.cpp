@@ -2,9 +2,12 @@
 // Materials give Kd as base colour and map_d as alpha mask (its alpha channel
 // where it has one, else its luminance; cutoff 0.5). Other maps are ignored:
 // AO needs none of them.
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
+#include <sstream>
 #include <unordered_map>
 
 #include <stb_image.h>
@@ -121,24 +124,83 @@ class ObjBuilder {
     std::unordered_map<IndexKey, std::uint32_t, IndexKeyHash> map_;
 };
 
-// tinyobjloader reads "nan" and "inf" as 0 without a word, so the vertex
-// lines are checked here first: every coordinate must be a finite number.
-void check_vertex_lines(const std::filesystem::path& path) {
+// tinyobjloader's triangulation takes time quadratic in a face's vertices
+// (two million: hours); real polygons have a few dozen.
+constexpr std::size_t kMaxFaceVertices = 1024;
+
+std::string at_line(const std::filesystem::path& path, std::size_t number) {
+    return path.string() + ":" + std::to_string(number) + ": ";
+}
+
+// Every coordinate must be a finite number: tinyobjloader reads "nan" and
+// "inf" as 0 without a word.
+void check_vertex_line(const std::filesystem::path& path, std::size_t number,
+                       const std::string& line) {
+    const char* p = line.c_str() + 2;
+    for (int axis = 0; axis < 3; ++axis) {
+        char* end = nullptr;
+        const double value = std::strtod(p, &end);
+        if (end == p || !std::isfinite(value)) {
+            throw InputError(at_line(path, number) +
+                             "vertex has a missing or non-finite coordinate: '" + line + "'");
+        }
+        p = end;
+    }
+}
+
+// At most kMaxFaceVertices corners, each index within int (tinyobjloader
+// would wrap a larger one into another number).
+void check_face_line(const std::filesystem::path& path, std::size_t number,
+                     const std::string& line) {
+    std::istringstream corners(line);
+    corners.ignore(2); // "f "
+    std::size_t count = 0;
+    for (std::string corner; corners >> corner; ++count) {
+        std::istringstream parts(corner);
+        for (std::string index; std::getline(parts, index, '/');) {
+            errno = 0;
+            const long long value = index.empty() ? 0 : std::strtoll(index.c_str(), nullptr, 10);
+            if (errno == ERANGE || value > std::numeric_limits<int>::max() ||
+                value < -std::numeric_limits<int>::max()) {
+                throw InputError(at_line(path, number) + "face index " + index +
+                                 " is out of range (at most " +
+                                 std::to_string(std::numeric_limits<int>::max()) + ")");
+            }
+        }
+    }
+    if (count > kMaxFaceVertices) {
+        throw InputError(at_line(path, number) + "a face with " + std::to_string(count) +
+                         " vertices; at most " + std::to_string(kMaxFaceVertices) +
+                         " (its triangulation takes time quadratic in the count)");
+    }
+}
+
+// A material library the file names must be there (tinyobjloader only warns).
+void check_mtllib_line(const std::filesystem::path& path, std::size_t number,
+                       const std::string& line) {
+    std::istringstream names(line);
+    names.ignore(7); // "mtllib "
+    for (std::string name; names >> name;) {
+        if (!std::filesystem::exists(path.parent_path() / name)) {
+            throw InputError(at_line(path, number) + "material library '" + name +
+                             "' not found beside the file");
+        }
+    }
+}
+
+// The checks tinyobjloader does not make, one pass over the lines first.
+void check_lines(const std::filesystem::path& path) {
     std::ifstream in(path);
     std::string line;
     for (std::size_t number = 1; std::getline(in, line); ++number) {
-        if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) {
-            continue;
-        }
-        const char* p = line.c_str() + 2;
-        for (int axis = 0; axis < 3; ++axis) {
-            char* end = nullptr;
-            const double value = std::strtod(p, &end);
-            if (end == p || !std::isfinite(value)) {
-                throw InputError(path.string() + ":" + std::to_string(number) +
-                                 ": vertex has a missing or non-finite coordinate: '" + line + "'");
+        if (line.size() >= 2 && (line[1] == ' ' || line[1] == '\t')) {
+            if (line[0] == 'v') {
+                check_vertex_line(path, number, line);
+            } else if (line[0] == 'f') {
+                check_face_line(path, number, line);
             }
-            p = end;
+        } else if (line.rfind("mtllib", 0) == 0 && line.size() > 7) {
+            check_mtllib_line(path, number, line);
         }
     }
 }
@@ -147,7 +209,7 @@ void check_vertex_lines(const std::filesystem::path& path) {
 
 Scene load_obj(const std::filesystem::path& path) {
     const std::string source = path.string();
-    check_vertex_lines(path);
+    check_lines(path);
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;
