@@ -12,6 +12,7 @@
 #include "error_budget.h"
 #include "progress.h"
 #include "sweep_csv.h"
+#include "sweep_folder.h"
 #include "sweep_render.h"
 
 namespace ssao {
@@ -288,6 +289,7 @@ std::size_t write_table2(const SweepRows& s, const std::filesystem::path& out) {
 
 void analyze_sweep(const std::filesystem::path& dir) {
     SweepRows s{read_csv(dir / "sweep.csv"), dir};
+    reject_duplicate_keys(s.table, dir / "sweep.csv");
     const std::filesystem::path out = dir / "analysis";
     std::filesystem::create_directories(out);
     BlockCache cache(s);

@@ -12,6 +12,7 @@
 #include "error.h"
 #include "reference_cache.h"
 #include "scene_library.h"
+#include "sweep_folder.h"
 #include "sweep_render.h"
 #ifndef SSAOBENCH_RENDERER_ONLY
 #include "reference_source.h"
@@ -66,6 +67,8 @@ class TracedReferences : public ReferenceProvider {
 
 void run_sweep(SweepOptions o) {
     const SweepPlan plan = plan_sweep(o); // before anything is written
+    const FolderLock lock(o.out);
+    check_manifest(o);
     CachedReferences cached(o.cache_dir);
 #ifdef SSAOBENCH_RENDERER_ONLY
     if (!o.render_only) {
@@ -80,6 +83,9 @@ void run_sweep(SweepOptions o) {
         return;
     }
     std::filesystem::create_directories(o.out);
+    // Before scoring what was rendered: a row whose files are gone is done again.
+    drop_rows_without_files(o.out, std::filesystem::path(o.out) / "renders.csv", renders_columns());
+    drop_rows_without_files(o.out, std::filesystem::path(o.out) / "sweep.csv", sweep_columns());
     SweepScorer scorer(o.out, o.metrics);
     if (std::filesystem::exists(std::filesystem::path(o.out) / "renders.csv")) {
         scorer.score_pending(); // rows rendered before an interruption
@@ -171,6 +177,9 @@ Subcommand add_score_command(CLI::App& app) {
                                      ": missing; run `ssaobench sweep` (or its "
                                      "--render-only part) into this folder first");
                 }
+                const FolderLock lock(*dir);
+                drop_rows_without_files(*dir, std::filesystem::path(*dir) / "sweep.csv",
+                                        sweep_columns());
                 SweepScorer scorer(*dir, *metrics);
                 scorer.score_pending();
                 std::cout << "score: " << scorer.new_rows() << " new rows, " << scorer.rows()

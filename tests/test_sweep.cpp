@@ -5,9 +5,12 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <fcntl.h>
 #include <map>
 #include <sstream>
+#include <sys/file.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "run_ssaobench.h"
 #include "test_util.h"
@@ -479,6 +482,76 @@ TEST(Sweep, ReportPutsThePapersNumbersBesideItsScenesOnly) {
     };
     EXPECT_TRUE(ends_with(row_after("## Table 1"), "|  |  |  |")) << row_after("## Table 1");
     EXPECT_TRUE(ends_with(row_after("## Table 2"), "|  |  |  |  |")) << row_after("## Table 2");
+}
+
+// One process per folder: while another holds DIR/sweep.lock a sweep exits
+// 2 at once naming the holder; once it is released the sweep runs.
+TEST(Sweep, AFolderInUseIsRefusedNamingItsHolder) {
+    TempDir dir;
+    const std::string small = "sweep --scenes corner --methods hbao --samples 8 --width 16 "
+                              "--height 16 --ref-rays 16 --frames 1 --limit-samples 0 "
+                              "--oracles none --metrics rmse --cache " +
+                              (dir / "cache").string() + " --out " + (dir / "s").string();
+    std::filesystem::create_directories(dir / "s");
+    {
+        const int fd = ::open((dir / "s" / "sweep.lock").c_str(), O_RDWR | O_CREAT, 0644);
+        ASSERT_GE(fd, 0);
+        ASSERT_EQ(::write(fd, "pid 12345, since now\n", 21), 21);
+        ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+        const Result busy = ssaobench(small);
+        EXPECT_EQ(busy.exit_code, 2) << busy.output;
+        EXPECT_NE(busy.output.find("in use by another sweep (pid 12345"), std::string::npos)
+            << busy.output;
+        ::close(fd);
+    }
+    const Result free = ssaobench(small);
+    EXPECT_EQ(free.exit_code, 0) << free.output;
+}
+
+// A resume keeps what a row means (the manifest) and trusts no row whose
+// files are gone: they are done again, once; tables with a key twice are
+// refused by check and analyze.
+TEST(Sweep, ResumeChecksSettingsAndFilesAndDuplicatesAreRefused) {
+    TempDir dir;
+    const std::string options = "sweep --scenes corner --methods hbao,mis --samples 8 "
+                                "--ref-rays 16 --frames 1 --limit-samples 0 --oracles onscreen "
+                                "--metrics rmse --cache " +
+                                (dir / "cache").string() + " --out " + (dir / "s").string();
+    const std::string small = options + " --width 16 --height 16";
+    ASSERT_EQ(ssaobench(small).exit_code, 0);
+    const Result wider = ssaobench(options + " --width 24 --height 16");
+    EXPECT_EQ(wider.exit_code, 2) << wider.output;
+    EXPECT_NE(wider.output.find("--width 24 (the folder's: 16)"), std::string::npos)
+        << wider.output;
+    const std::vector<std::string> before = without_timings(dir / "s" / "sweep.csv");
+    ASSERT_EQ(before.size(), 4u); // header, hbao, mis, the onscreen oracle
+    std::filesystem::remove(dir / "s" / "rows" / "corner-0-mis-N8-s0-r1" / "render.exr");
+    std::filesystem::remove_all(dir / "s" / "oracles");
+    const Result one = ssaobench(small);
+    ASSERT_EQ(one.exit_code, 0) << one.output;
+    EXPECT_NE(one.output.find("2 finished rows had lost their files"), std::string::npos)
+        << one.output;
+    // Without its references every row is done again (each is scored against one).
+    std::filesystem::remove_all(dir / "s" / "references");
+    const Result resumed = ssaobench(small);
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+    EXPECT_NE(resumed.output.find("lost their files"), std::string::npos) << resumed.output;
+    std::vector<std::string> after = without_timings(dir / "s" / "sweep.csv");
+    std::vector<std::string> sorted_before = before;
+    std::sort(sorted_before.begin() + 1, sorted_before.end());
+    std::sort(after.begin() + 1, after.end());
+    EXPECT_EQ(after, sorted_before); // the same rows, each once
+    EXPECT_TRUE(
+        std::filesystem::exists(dir / "s" / "rows" / "corner-0-mis-N8-s0-r1" / "render.exr"));
+    // A second process's rows appended to the same table: refused.
+    const std::vector<std::string> text = lines(dir / "s" / "sweep.csv");
+    std::ofstream(dir / "s" / "sweep.csv", std::ios::app) << text[1] << "\n";
+    const Result check = ssaobench("check --baseline " + (dir / "s" / "sweep.csv").string() + " " +
+                                   (dir / "s").string());
+    EXPECT_EQ(check.exit_code, 2) << check.output;
+    EXPECT_NE(check.output.find("appears twice (lines 2 and 5)"), std::string::npos)
+        << check.output;
+    EXPECT_EQ(ssaobench("analyze " + (dir / "s").string()).exit_code, 2);
 }
 
 TEST(Sweep, BadInput) {

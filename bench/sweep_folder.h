@@ -1,0 +1,46 @@
+// What keeps a sweep folder whole: one process at a time (an advisory lock
+// that the kernel releases when its holder exits or crashes), the settings
+// that fix what a row means (DIR/manifest.json, checked on every resume),
+// finished rows whose files are gone rendered again rather than trusted, and
+// no row key twice in a table that `check` or `analyze` reads.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "sweep_csv.h"
+#include "sweep_render.h"
+
+namespace ssao {
+
+class FolderLock {
+  public:
+    // Takes DIR/sweep.lock (creating DIR); InputError naming the holder when
+    // another process has it.
+    explicit FolderLock(const std::filesystem::path& dir);
+    ~FolderLock();
+    FolderLock(const FolderLock&) = delete;
+    FolderLock& operator=(const FolderLock&) = delete;
+
+  private:
+    int fd_ = -1;
+};
+
+// Writes DIR/manifest.json on the first run; on a resume, InputError listing
+// every setting that differs from it (size, reference rays, limit samples,
+// GL platform, normal, metrics). Methods, samples, seeds, radius scales,
+// oracles and the other settings that only add rows may change.
+void check_manifest(const SweepOptions& options);
+
+// Drops from `csv` (a renders.csv or sweep.csv) the rows whose files in DIR
+// are gone (render.json, the image the row is scored from, its reference
+// and its limit), rewriting
+// it atomically; returns how many, after saying so.
+std::size_t drop_rows_without_files(const std::filesystem::path& dir,
+                                    const std::filesystem::path& csv,
+                                    const std::vector<std::string>& columns);
+
+// InputError naming `path` and the first key that appears on two rows.
+void reject_duplicate_keys(const CsvTable& table, const std::filesystem::path& path);
+
+} // namespace ssao
