@@ -2,6 +2,7 @@
 // sweep's RMSE figures with a committed baseline: exit 1 with a table of the
 // rows worse by more than max(abs, rel x baseline) or missing on either side,
 // 0 otherwise; `--update` rewrites the baseline, atomically, only when asked.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -13,6 +14,7 @@
 #include "commands.h"
 #include "error.h"
 #include "sweep_csv.h"
+#include "sweep_folder.h"
 #include "sweep_render.h"
 
 namespace ssao {
@@ -31,9 +33,29 @@ struct CheckOptions {
 const std::vector<std::string> kCheckedColumns = {"rmse_ao", "rmse_ao_blurred", "rmse_shaded",
                                                   "rmse_shaded_blurred"};
 
+// An RMSE as written in a CSV: the whole field a finite number >= 0.
+double figure(const std::string& text, const std::string& file, const std::string& key,
+              const std::string& column) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (*end != '\0' || !std::isfinite(v) || v < 0) {
+        throw InputError(file + ": row " + key + ", column " + column + ": '" + text +
+                         "' is not an RMSE (a finite number >= 0)");
+    }
+    return v;
+}
+
 int run_check(const CheckOptions& o) {
+    for (const auto& [flag, value] :
+         {std::pair{"--abs-tolerance", o.abs_tolerance}, {"--rel-tolerance", o.rel_tolerance}}) {
+        if (!(value >= 0) || !std::isfinite(value)) {
+            throw InputError(std::string(flag) + " " + std::to_string(value) +
+                             ": expected a finite number >= 0");
+        }
+    }
     const std::filesystem::path current_csv = std::filesystem::path(o.dir) / "sweep.csv";
     const CsvTable current = read_csv(current_csv);
+    reject_duplicate_keys(current, current_csv);
     if (o.update) {
         write_csv(o.baseline, current); // without a line cut off mid-write
         std::cout << "check: baseline " << o.baseline << " rewritten from " << current_csv.string()
@@ -41,6 +63,7 @@ int run_check(const CheckOptions& o) {
         return 0;
     }
     const CsvTable base = read_csv(o.baseline);
+    reject_duplicate_keys(base, o.baseline);
     std::map<std::string, const std::vector<std::string>*> base_rows;
     for (const auto& row : base.rows) {
         base_rows[sweep_row_key(base, row)] = &row;
@@ -71,8 +94,13 @@ int run_check(const CheckOptions& o) {
             if (b.empty() && n.empty()) {
                 continue;
             }
-            const double bv = b.empty() ? 0 : std::stod(b);
-            const double nv = n.empty() ? 1e30 : std::stod(n);
+            if (b.empty()) { // a figure the baseline did not have
+                std::printf("%-60s %-20s %12s\n", key.c_str(), c.c_str(), "missing in baseline");
+                ++missing;
+                continue;
+            }
+            const double bv = figure(b, o.baseline, key, c);
+            const double nv = n.empty() ? 1e30 : figure(n, current_csv.string(), key, c);
             const double tol = std::max(o.abs_tolerance, o.rel_tolerance * bv);
             if (!(nv <= bv + tol)) {
                 std::printf("%-60s %-20s %12.6g %12.6g %10.3g\n", key.c_str(), c.c_str(), bv, nv,

@@ -124,6 +124,7 @@ Subcommand add_render_command(CLI::App& app) {
     sub->add_option("--width", o->width, "Image width (default: the card's)");
     sub->add_option("--height", o->height, "Image height (default: the card's)");
     sub->add_option("--seed", o->seed, "Seed of the per-pixel and per-sample random values")
+        ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     sub->add_option("--param", o->params, "Method parameter KEY=VALUE (repeatable)");
     sub->add_option("--ssao-normal", o->ssao_normal,

@@ -19,8 +19,12 @@ void add_reference_options(CLI::App* sub, ReferenceOptions& o) {
     sub->add_option("--radius", o.radius, "AO radius in world units (default: the card's)");
     sub->add_option("--width", o.width, "Image width (default: the card's)");
     sub->add_option("--height", o.height, "Image height (default: the card's)");
-    sub->add_option("--threads", o.threads, "Worker threads (0: all cores)")->capture_default_str();
-    sub->add_option("--seed", o.seed, "Seed of the per-pixel scrambling")->capture_default_str();
+    sub->add_option("--threads", o.threads, "Worker threads (0: all cores)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    sub->add_option("--seed", o.seed, "Seed of the per-pixel scrambling")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     sub->add_flag("--obscurance", o.obscurance,
                   "Also write the obscurance with falloff 1 - t^2/R^2 (closest hits: slower)");
     sub->add_option("--normal", o.normal,

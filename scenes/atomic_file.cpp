@@ -1,6 +1,8 @@
 #include "atomic_file.h"
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -8,10 +10,16 @@
 
 #include <unistd.h>
 
+#include "error.h"
+
 namespace ssao {
 
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(const std::filesystem::path&)>& write) {
+    const std::filesystem::path folder = path.parent_path();
+    if (!folder.empty() && !std::filesystem::is_directory(folder)) {
+        throw InputError(path.string() + ": the folder " + folder.string() + " does not exist");
+    }
     static std::atomic<unsigned> counter{0};
     std::filesystem::path tmp = path;
     tmp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
@@ -27,11 +35,13 @@ void write_atomically(const std::filesystem::path& path,
 
 void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
     write_atomically(path, [&](const std::filesystem::path& tmp) {
+        errno = 0;
         std::ofstream out(tmp, std::ios::binary);
         out << text;
         out.close();
         if (!out) {
-            throw std::runtime_error(path.string() + ": cannot write (disk full?)");
+            throw std::runtime_error(path.string() + ": cannot write (" +
+                                     (errno ? std::strerror(errno) : "short write") + ")");
         }
     });
 }

@@ -188,6 +188,9 @@ SceneCard parse_scene_card(const json& j, const std::string& source,
 }
 
 SceneCard read_scene_card(const std::filesystem::path& path) {
+    if (std::filesystem::is_directory(path)) {
+        throw InputError(path.string() + ": a folder, not a scene card (a .json file)");
+    }
     std::ifstream in(path);
     if (!in) {
         throw InputError(path.string() + ": cannot open scene card");
@@ -195,7 +198,7 @@ SceneCard read_scene_card(const std::filesystem::path& path) {
     json j;
     try {
         j = json::parse(in);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) { // syntax, or a number beyond double (1e999)
         throw InputError(path.string() + ": not valid JSON (" + e.what() + ")");
     }
     return parse_scene_card(j, path.string(), path.parent_path());

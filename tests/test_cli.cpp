@@ -1,8 +1,10 @@
 // The command line: exit codes, clear errors, no output left behind, cache.
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <sys/wait.h>
 
 #include "run_ssaobench.h"
@@ -156,6 +158,46 @@ TEST(Cli, BadInputIsAClearErrorWithExitCodeTwo) {
     expect_bad_input(dir, "--scene plane --view 7", "view");
     expect_bad_input(dir, "--scene no-such-scene", "unknown scene");
     expect_bad_input(dir, "--scene plane --normal bent", "--normal bent");
+    // Found by trying what a hostile but fair user would (results/reliability/).
+    expect_bad_input(dir, "--scene " + dir.path().string(), "a folder, not a scene card");
+    write_text(dir / "overflow.json", R"({"name": "o", "builtin": "plane", "ao_radius": 1e999,
+        "views": [{"eye": [0, 3, 6], "target": [0, 0, 0], "fov_y_deg": 60, "near": 0.05, "far": 100}]})");
+    expect_bad_input(dir, "--scene " + (dir / "overflow.json").string(), "number overflow");
+    expect_bad_input(dir, "--scene plane --seed -1", "--seed");
+    expect_bad_input(dir, "--scene plane --threads -2", "--threads");
+}
+
+// check: tolerances must be numbers >= 0, and a baseline figure that is not
+// a number is an error naming the file, row and column (it was read as 0).
+TEST(Cli, CheckRefusesBadTolerancesAndBaselineFigures) {
+    TempDir dir;
+    const std::string sweep = "sweep --scenes corner --methods hbao --samples 8 --width 16 "
+                              "--height 16 --ref-rays 16 --frames 1 --limit-samples 0 "
+                              "--oracles none --metrics rmse --cache " +
+                              (dir / "cache").string() + " --out " + (dir / "s").string();
+    ASSERT_EQ(ssaobench(sweep).exit_code, 0);
+    const std::string base = (dir / "base.csv").string();
+    ASSERT_EQ(ssaobench("check --update --baseline " + base + " " + (dir / "s").string()).exit_code,
+              0);
+    const CommandResult nowhere = ssaobench("check --update --baseline " +
+                                            (dir / "gone" / "b.csv").string() + " " +
+                                            (dir / "s").string());
+    EXPECT_EQ(nowhere.exit_code, 2) << nowhere.output; // was "cannot write (disk full?)"
+    EXPECT_NE(nowhere.output.find("does not exist"), std::string::npos) << nowhere.output;
+    const std::string check = "check --baseline " + base + " " + (dir / "s").string();
+    EXPECT_EQ(ssaobench(check).exit_code, 0);
+    for (const char* bad : {" --abs-tolerance -1", " --rel-tolerance nan"}) {
+        const CommandResult r = ssaobench(check + bad);
+        EXPECT_EQ(r.exit_code, 2) << bad << r.output;
+    }
+    // A baseline from before the accumulate column (read as 1), with a word
+    // where a figure should be.
+    write_text(dir / "base.csv",
+               "scene,view,method,params,samples,seed,radius_scale,rmse_ao,rmse_ao_blurred,"
+               "rmse_shaded,rmse_shaded_blurred\ncorner,0,hbao,,8,0,1,abc,0.1,0.1,0.1\n");
+    const CommandResult r = ssaobench(check);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("column rmse_ao: 'abc' is not an RMSE"), std::string::npos) << r.output;
 }
 
 TEST(Cli, RenderBadInputIsAClearErrorWithExitCodeTwo) {
