@@ -231,6 +231,19 @@ TEST(Sweep, RenderThenScoreGivesTheSameCsv) {
     EXPECT_EQ(ssaobench("score " + (dir / "nothing").string()).exit_code, 2);
 }
 
+// The mean of independent estimates and its standard error.
+std::pair<double, double> mean_and_standard_error(const std::vector<double>& xs) {
+    const double n = static_cast<double>(xs.size());
+    double mean = 0, var = 0;
+    for (double x : xs) {
+        mean += x / n;
+    }
+    for (double x : xs) {
+        var += (x - mean) * (x - mean) / (n - 1);
+    }
+    return {mean, std::sqrt(var / n)};
+}
+
 // The bias/variance split: a hemisphere estimator's variance falls as 1/N,
 // so its noise at 8 samples is sqrt(8) times that at 64. One image's
 // estimate is noisy (every pixel shares the seed's kernel, so the errors are
@@ -261,14 +274,7 @@ TEST(Sweep, NoiseFallsAsOneOverRootNAndBiasStays) {
         bias8 += value(1 + seed, "bias_ao") / 8;
         bias64 += value(9 + seed, "bias_ao") / 8;
     }
-    double mean = 0, var = 0;
-    for (double x : ratios) {
-        mean += x / 8;
-    }
-    for (double x : ratios) {
-        var += (x - mean) * (x - mean) / 7;
-    }
-    const double se = std::sqrt(var / 8);
+    const auto [mean, se] = mean_and_standard_error(ratios);
     EXPECT_LT(se, 0.45); // 4 SE < 1.8: the band cannot reach 1 or 8
     EXPECT_NEAR(mean, std::sqrt(8.0), 4 * se);
     // bias^2 + sd^2 is the noise-corrected MSE.
@@ -308,14 +314,7 @@ TEST(Sweep, AccumulatedFramesDivideTheNoiseByRootK) {
         ratios.push_back(by_k.at("1") / by_k.at("4"));
         EXPECT_NEAR(bias[seed].at("4"), bias[seed].at("1"), 0.1 * bias[seed].at("1") + 1e-3);
     }
-    double mean = 0, var = 0;
-    for (double x : ratios) {
-        mean += x / 4;
-    }
-    for (double x : ratios) {
-        var += (x - mean) * (x - mean) / 3;
-    }
-    const double se = std::sqrt(var / 4);
+    const auto [mean, se] = mean_and_standard_error(ratios);
     EXPECT_LT(se, 0.25); // 4 SE < 1: the band cannot reach 1 (no fall)
     EXPECT_NEAR(mean, 2.0, 4 * se);
     EXPECT_EQ(
