@@ -69,6 +69,8 @@ void run_sweep(SweepOptions o) {
     const SweepPlan plan = plan_sweep(o); // before anything is written
     const FolderLock lock(o.out);
     check_manifest(o);
+    // Before anything is scored or rendered: a row whose files are gone is done again.
+    drop_rows_without_files(o.out, std::filesystem::path(o.out) / "renders.csv", renders_columns());
     CachedReferences cached(o.cache_dir);
 #ifdef SSAOBENCH_RENDERER_ONLY
     if (!o.render_only) {
@@ -83,8 +85,6 @@ void run_sweep(SweepOptions o) {
         return;
     }
     std::filesystem::create_directories(o.out);
-    // Before scoring what was rendered: a row whose files are gone is done again.
-    drop_rows_without_files(o.out, std::filesystem::path(o.out) / "renders.csv", renders_columns());
     drop_rows_without_files(o.out, std::filesystem::path(o.out) / "sweep.csv", sweep_columns());
     SweepScorer scorer(o.out, o.metrics);
     if (std::filesystem::exists(std::filesystem::path(o.out) / "renders.csv")) {

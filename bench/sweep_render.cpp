@@ -19,7 +19,6 @@
 #include "renderer.h"
 #include "scene_library.h"
 #include "ssao/registry.h"
-#include "sweep_folder.h"
 #include "system_info.h"
 
 namespace ssao {
@@ -658,7 +657,6 @@ void render_sweep(const SweepOptions& o, const SweepPlan& plan, ReferenceProvide
     const std::vector<SceneCard>& cards = plan.cards;
     std::filesystem::create_directories(c.out / "rows");
     const std::filesystem::path renders_csv = c.out / "renders.csv";
-    drop_rows_without_files(c.out, renders_csv, renders_columns());
     const CsvTable renders = open_csv(renders_csv, renders_columns());
     for (const auto& row : renders.rows) {
         c.done.insert(sweep_row_key(renders, row));
