@@ -17,6 +17,19 @@ option(SSAOBENCH_RENDERER_ONLY "Build only the scene code and the GL renderer" O
 if(SSAOBENCH_RENDERER_ONLY)
   set(SSAOBENCH_BUILD_TESTS OFF)
 endif()
+# The libFuzzer harnesses of fuzz/ (scripts/fuzz.sh): clang, with the scene
+# code and the metrics instrumented by ASan and UBSan, and nothing else built.
+option(SSAOBENCH_FUZZ "Build only the fuzz harnesses (clang, sanitizers)" OFF)
+if(SSAOBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SSAOBENCH_FUZZ needs clang (libFuzzer); got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  set(SSAOBENCH_BUILD_TESTS OFF)
+  set(SSAOBENCH_BUILD_PERF OFF)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Warnings on for our own targets only; third-party headers come in as SYSTEM.
 add_library(ssaobench_warnings INTERFACE)
@@ -46,11 +59,16 @@ add_custom_target(ssaobench_version
           -DOUT=${PROJECT_BINARY_DIR}/generated/version.h -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
   BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/version.h)
 
-if(SSAOBENCH_BUILD_TESTS)
+if(SSAOBENCH_BUILD_TESTS OR SSAOBENCH_FUZZ)
   enable_testing() # before the subdirectories, so that their tests are registered too
 endif()
 
 add_subdirectory(scenes)
+if(SSAOBENCH_FUZZ)
+  add_subdirectory(bench/metrics)
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(reference)
 add_subdirectory(renderers)
 add_subdirectory(bench)

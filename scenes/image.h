@@ -36,6 +36,13 @@ void write_exr(const ImageChannels& image, const std::filesystem::path& path);
 // naming the file when it is missing or not a readable EXR.
 ImageChannels read_exr(const std::filesystem::path& path);
 
+// The checks read_exr makes before OpenEXR reads the header (OpenEXR
+// allocates what a header declares): every attribute's size fits in the file,
+// channels are full-resolution of a known pixel type, and the data window
+// holds no more values than such a file can (1024 a byte, at least 2^20, at
+// most 2^30). InputError naming the file and the attribute if not.
+void check_exr_header(const std::filesystem::path& path);
+
 } // namespace ssao
 
 namespace ssao {

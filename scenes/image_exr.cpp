@@ -64,20 +64,19 @@ ImageChannels read_exr(const std::filesystem::path& path) {
     if (!std::filesystem::exists(path)) {
         throw InputError(path.string() + ": no such file");
     }
+    if (std::filesystem::is_directory(path)) {
+        throw InputError(path.string() + ": a folder, not an OpenEXR file");
+    }
+    check_exr_header(path); // before OpenEXR allocates what the header declares
     try {
         Imf::InputFile file(path.c_str());
         const Imath::Box2i window = file.header().dataWindow();
+        const Imf::ChannelList& channels = file.header().channels();
         ImageChannels image(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1);
         Imf::FrameBuffer frame;
-        for (auto it = file.header().channels().begin(); it != file.header().channels().end();
-             ++it) {
+        for (auto it = channels.begin(); it != channels.end(); ++it) {
             std::vector<float>& data = image.add_channel(it.name());
-            char* origin =
-                reinterpret_cast<char*>(data.data()) -
-                (static_cast<std::ptrdiff_t>(window.min.y) * image.width + window.min.x) *
-                    static_cast<std::ptrdiff_t>(sizeof(float));
-            frame.insert(it.name(), Imf::Slice(Imf::FLOAT, origin, sizeof(float),
-                                               sizeof(float) * image.width));
+            frame.insert(it.name(), Imf::Slice::Make(Imf::FLOAT, data.data(), window));
         }
         file.setFrameBuffer(frame);
         file.readPixels(window.min.y, window.max.y);

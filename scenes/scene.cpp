@@ -173,6 +173,13 @@ void finalize_geometry(Scene& scene, const std::string& source) {
     if (!scene.uvs.empty() && scene.uvs.size() != scene.positions.size()) {
         throw InputError(source + ": texture coordinates do not match the vertex count");
     }
+    for (std::size_t i = 0; i < scene.uvs.size(); ++i) {
+        // an alpha-mask lookup would turn a non-finite one into a texel index
+        if (!std::isfinite(scene.uvs[i].x) || !std::isfinite(scene.uvs[i].y)) {
+            throw InputError(source + ": vertex " + std::to_string(i) +
+                             " has a texture coordinate that is not a finite number");
+        }
+    }
     drop_degenerate(scene);
     if (scene.triangles.empty()) {
         throw InputError(source + ": no usable triangles");

@@ -1,9 +1,12 @@
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <limits>
 
 #include <gtest/gtest.h>
 
 #include "error.h"
+#include "image.h"
 #include "loaders/model_loader.h"
 #include "test_util.h"
 
@@ -91,7 +94,8 @@ TEST(ObjLoader, HugeFacesAreRefusedNamingTheLine) {
         }
         text += "f";
         for (int i = 1; i <= corners; ++i) {
-            text += " " + std::to_string(i);
+            text += ' ';
+            text += std::to_string(i); // (" " + s: GCC 12's false -Wrestrict)
         }
         return text + "\n";
     };
@@ -203,6 +207,116 @@ TEST(GltfLoader, BadInputNamesTheFileAndTheProblem) {
     write_text(dir / "broken.glb", "glTF garbage");
     expect_input_error(dir / "broken.glb", "not a valid glTF");
     expect_input_error(dir / "absent.glb", "no such");
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+// Found by fuzz/fuzz_gltf: float indices were NaN (undefined behaviour when
+// printed), a count near 2^64 wrapped the bounds check (then bad_alloc,
+// "failure", exit 1), and a material index was not checked.
+TEST(GltfLoader, IndicesCountsAndMaterialIndicesAreChecked) {
+    TempDir dir;
+    const std::string good = gltf({0, 0, 0, 1, 0, 0, 0, 0, -1}, {0, 1, 2});
+    write_text(dir / "float.gltf", replaced(good, "5125", "5126"));
+    expect_input_error(dir / "float.gltf", "must be scalars of unsigned byte, short or int");
+    write_text(dir / "wrap.gltf", replaced(good, R"("count": 3, "type": "SCALAR")",
+                                           R"("count": 4611686018427387904, "type": "SCALAR")"));
+    expect_input_error(dir / "wrap.gltf", "reads past its buffer");
+    // a material index past the list was read out of bounds
+    write_text(dir / "material.gltf", replaced(good, R"("material": 0)", R"("material": 5)"));
+    expect_input_error(dir / "material.gltf", "refers to missing material 5 (1 materials)");
+}
+
+// An alpha-mask lookup turned a NaN texture coordinate into a texel index.
+TEST(Geometry, NonFiniteTextureCoordinatesAreRefused) {
+    Scene s;
+    s.positions = {{0, 0, 0}, {1, 0, 0}, {0, 0, -1}};
+    s.triangles = {{0, 1, 2}};
+    s.uvs = {{0, 0}, {std::numeric_limits<float>::infinity(), 0}, {0, 1}};
+    try {
+        finalize_geometry(s, "model.x");
+        FAIL() << "a texture coordinate of inf was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("model.x: vertex 1 has a texture coordinate"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+void expect_exr_error(const std::filesystem::path& path, const std::string& fragment) {
+    try {
+        read_exr(path);
+        FAIL() << "no error for " << path;
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    }
+}
+
+// The bytes of `path`, and the same with the data window's maximum corner
+// set to (x, y) (a box2i attribute: four int32, min then max).
+std::string read_bytes(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::string with_data_window_max(std::string bytes, std::int32_t x, std::int32_t y) {
+    const std::string tag = std::string("dataWindow") + '\0' + "box2i" + '\0';
+    const std::size_t at = bytes.find(tag);
+    EXPECT_NE(at, std::string::npos);
+    const std::int32_t corner[2] = {x, y};
+    std::memcpy(bytes.data() + at + tag.size() + 4 + 8, corner, 8); // after the size, past min
+    return bytes;
+}
+
+// Found by fuzz/fuzz_exr_compare: a 4 KB file declaring a 2 GB string
+// attribute made OpenEXR allocate 2 GB before it failed.
+TEST(ExrReader, AnAttributeLongerThanTheFileIsRefusedBeforeOpenExrAllocatesIt) {
+    TempDir dir;
+    ImageChannels image(4, 3);
+    image.add_channel("AO", 0.5f);
+    image.attributes["note"] = "seven b";
+    write_exr(image, dir / "a.exr");
+    EXPECT_EQ(read_exr(dir / "a.exr").attributes.at("note"), "seven b");
+    std::string bytes = read_bytes(dir / "a.exr");
+    const std::string tag = std::string("note") + '\0' + "string" + '\0';
+    const std::size_t at = bytes.find(tag);
+    ASSERT_NE(at, std::string::npos);
+    bytes.replace(at + tag.size(), 4, "\xff\xff\xff\x7f"); // 2^31 - 1 bytes
+    write_text(dir / "lie.exr", bytes);
+    expect_exr_error(dir / "lie.exr", "attribute 'note' declares 2147483647 bytes");
+}
+
+// A header may declare any data window, and OpenEXR allocated its line
+// buffers and offset table (and read_exr the pixels) before finding the
+// pixels missing; an inverted window gave a negative size.
+TEST(ExrReader, AnEmptyOrHugeDataWindowOrASubsampledChannelIsAClearError) {
+    TempDir dir;
+    ImageChannels image(4, 3);
+    image.add_channel("AO", 0.5f);
+    write_exr(image, dir / "a.exr");
+    const std::string bytes = read_bytes(dir / "a.exr");
+    write_text(dir / "empty.exr", with_data_window_max(bytes, -5, 2));
+    expect_exr_error(dir / "empty.exr", "its data window is empty (-4 x 3 pixels)");
+    // 3 million floats from a few hundred bytes: above the 2^20 floor
+    write_text(dir / "big.exr", with_data_window_max(bytes, 999999, 2));
+    expect_exr_error(dir / "big.exr", "1000000 x 3 pixels of 1 channels from");
+    expect_exr_error(dir / "big.exr", "its pixel data cannot be there");
+    std::string sampled = bytes;
+    const std::string entry = std::string("AO") + '\0';
+    const std::size_t at = sampled.find(entry, sampled.find("chlist"));
+    ASSERT_NE(at, std::string::npos);
+    const std::int32_t sampling = 0x96969696;
+    std::memcpy(sampled.data() + at + entry.size() + 8, &sampling, 4); // x sampling
+    write_text(dir / "sampled.exr", sampled);
+    expect_exr_error(dir / "sampled.exr", "channel 'AO' is subsampled");
+    expect_exr_error(dir / "absent.exr", "no such file");
+    std::filesystem::create_directory(dir / "folder.exr");
+    expect_exr_error(dir / "folder.exr", "a folder, not an OpenEXR file");
 }
 
 } // namespace

@@ -51,6 +51,13 @@ double component_value(const unsigned char* p, int type, bool normalized) {
     }
 }
 
+// Whether `count` elements of `elem` bytes, `stride` apart, fit in
+// `available` bytes; written so that no product overflows (a count near 2^64
+// wrapped the old sum past the check).
+bool elements_fit(std::size_t count, std::size_t elem, std::size_t stride, std::size_t available) {
+    return count == 0 || (elem <= available && count - 1 <= (available - elem) / stride);
+}
+
 // Reads an accessor as doubles (count * components), with bounds checks.
 std::vector<double> read_accessor(const GltfContext& ctx, int index, const std::string& what) {
     const tinygltf::Model& m = ctx.model;
@@ -80,11 +87,12 @@ std::vector<double> read_accessor(const GltfContext& ctx, int index, const std::
     }
     const std::size_t elem = static_cast<std::size_t>(comps) * comp_size;
     const std::size_t stride = view.byteStride ? view.byteStride : elem;
-    const std::size_t begin = view.byteOffset + acc.byteOffset;
-    if (acc.count > 0 && (begin + stride * (acc.count - 1) + elem > data.size() ||
-                          acc.byteOffset + stride * (acc.count - 1) + elem > view.byteLength)) {
+    if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset ||
+        acc.byteOffset > view.byteLength ||
+        !elements_fit(acc.count, elem, stride, view.byteLength - acc.byteOffset)) {
         fail(ctx, what + ": accessor " + std::to_string(index) + " reads past its buffer");
     }
+    const std::size_t begin = view.byteOffset + acc.byteOffset;
     std::vector<double> out(acc.count * comps);
     for (std::size_t i = 0; i < acc.count; ++i) {
         const unsigned char* p = data.data() + begin + i * stride;
@@ -101,6 +109,23 @@ int attribute(const tinygltf::Primitive& prim, const char* name) {
     return it == prim.attributes.end() ? -1 : it->second;
 }
 
+// glTF indices are scalars of unsigned byte, short or int (a float accessor
+// gave NaN indices).
+void check_index_accessor(const GltfContext& ctx, int index, const std::string& what) {
+    if (index < 0 || static_cast<std::size_t>(index) >= ctx.model.accessors.size()) {
+        return; // read_accessor names the missing accessor
+    }
+    const tinygltf::Accessor& acc = ctx.model.accessors[index];
+    const int t = acc.componentType;
+    if (acc.type != TINYGLTF_TYPE_SCALAR || (t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                                             t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                                             t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
+        fail(ctx, what + ": the indices accessor " + std::to_string(index) +
+                      " must be scalars of unsigned byte, short or int (type " +
+                      std::to_string(acc.type) + ", component type " + std::to_string(t) + ")");
+    }
+}
+
 std::vector<std::uint32_t> primitive_indices(const GltfContext& ctx,
                                              const tinygltf::Primitive& prim,
                                              std::size_t vertex_count, const std::string& what) {
@@ -111,9 +136,10 @@ std::vector<std::uint32_t> primitive_indices(const GltfContext& ctx,
             idx[i] = static_cast<std::uint32_t>(i);
         }
     } else {
+        check_index_accessor(ctx, prim.indices, what);
         for (double v : read_accessor(ctx, prim.indices, what + " indices")) {
-            if (!(v >= 0 && v < static_cast<double>(vertex_count))) {
-                fail(ctx, what + ": index " + std::to_string(static_cast<long long>(v)) +
+            if (!(v < static_cast<double>(vertex_count))) { // integers >= 0 (checked above)
+                fail(ctx, what + ": index " + std::to_string(static_cast<std::uint64_t>(v)) +
                               " is out of range (" + std::to_string(vertex_count) + " vertices)");
             }
             idx.push_back(static_cast<std::uint32_t>(v));
@@ -209,6 +235,10 @@ void add_primitive(GltfContext& ctx, const tinygltf::Primitive& prim, const glm:
         fail(ctx, what + ": NORMAL count differs from POSITION count");
     }
     Scene& s = ctx.scene;
+    if (prim.material >= static_cast<int>(ctx.model.materials.size())) {
+        fail(ctx, what + " refers to missing material " + std::to_string(prim.material) + " (" +
+                      std::to_string(ctx.model.materials.size()) + " materials)");
+    }
     const std::uint32_t material = prim.material >= 0
                                        ? static_cast<std::uint32_t>(prim.material)
                                        : static_cast<std::uint32_t>(s.materials.size() - 1);

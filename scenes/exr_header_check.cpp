@@ -1,0 +1,154 @@
+// The checks read_exr makes on an OpenEXR header before OpenEXR reads it.
+// OpenEXR allocates what a header declares before it finds the file too short
+// for it: a 4 KB file declaring a 2 GB string attribute made it allocate 2 GB,
+// and a 2 KB one with a garbage channel sampling 2 GB of line buffers (both
+// found by fuzz/fuzz_exr_compare). The header is a list of attributes (name,
+// type, int32 size, value) ended by an empty name; a multi-part file has one
+// per part and ends with an empty header. A file without the EXR magic is left
+// to OpenEXR, whose message says so.
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include "error.h"
+#include "image.h"
+
+namespace ssao {
+
+namespace {
+
+std::int32_t int32_at(const std::string& bytes, std::size_t at) {
+    std::uint32_t v = 0;
+    for (int i = 3; i >= 0; --i) {
+        v = v << 8 | static_cast<unsigned char>(bytes[at + i]);
+    }
+    return static_cast<std::int32_t>(v);
+}
+
+// How many float values read_exr allocates for a file: pixel data cannot be
+// compressed beyond about 1000:1 (zlib's limit; PIZ and RLE stay near it on
+// images with content), so 4096 bytes of floats for each byte of the file, and
+// always 2^20 values, refuse no real image; 2^30 is a hard cap.
+std::int64_t value_budget(std::int64_t file_bytes) {
+    return std::min<std::int64_t>(std::int64_t(1) << 30,
+                                  std::max<std::int64_t>(std::int64_t(1) << 20, file_bytes * 1024));
+}
+
+struct HeaderWalk {
+    const std::filesystem::path& path;
+    std::ifstream in;
+    std::int64_t file_bytes;
+    std::int64_t channels = -1; // -1: no channel list seen yet
+    std::int64_t width = 0, height = 0;
+
+    [[noreturn]] void fail(const std::string& what) const {
+        throw InputError(path.string() + ": not a readable OpenEXR file (" + what + ")");
+    }
+
+    std::string read_name() {
+        std::string out;
+        for (char c; in.get(c) && out.size() <= 255;) {
+            if (c == '\0') {
+                return out;
+            }
+            out += c;
+        }
+        fail("an attribute name or type runs past 255 characters or the end of the file");
+    }
+
+    // Channel entries: name, int32 pixel type, 4 bytes, int32 x and y sampling.
+    void read_channel_list(const std::string& v) {
+        channels = 0;
+        for (std::size_t at = 0; at < v.size() && v[at] != '\0'; ++channels) {
+            const std::size_t end = v.find('\0', at);
+            if (end == std::string::npos || end + 17 > v.size()) {
+                fail("its channel list is cut short");
+            }
+            const std::string name = v.substr(at, end - at);
+            const std::int32_t type = int32_at(v, end + 1);
+            if (type < 0 || type > 2) {
+                fail("channel '" + name + "' has pixel type " + std::to_string(type));
+            }
+            if (int32_at(v, end + 9) != 1 || int32_at(v, end + 13) != 1) {
+                fail("channel '" + name +
+                     "' is subsampled; ssaobench reads full-resolution "
+                     "channels only");
+            }
+            at = end + 17;
+        }
+    }
+
+    void read_data_window(const std::string& v) {
+        if (v.size() != 16) {
+            fail("its dataWindow is not a box2i");
+        }
+        width = std::int64_t(int32_at(v, 8)) - int32_at(v, 0) + 1;
+        height = std::int64_t(int32_at(v, 12)) - int32_at(v, 4) + 1;
+    }
+
+    void check_size() const {
+        if (width <= 0 || height <= 0) {
+            fail("its data window is empty (" + std::to_string(width) + " x " +
+                 std::to_string(height) + " pixels)");
+        }
+        const std::int64_t budget = value_budget(file_bytes);
+        const std::int64_t c = std::max<std::int64_t>(channels, 1);
+        if (width > budget || height > budget || width * height * c > budget) {
+            throw InputError(path.string() + ": " + std::to_string(width) + " x " +
+                             std::to_string(height) + " pixels of " + std::to_string(channels) +
+                             " channels from " + std::to_string(file_bytes) +
+                             " bytes is more than the " + std::to_string(budget) +
+                             " values ssaobench reads from a file of that size (1024 a byte, at "
+                             "least 2^20, at most 2^30): its pixel data cannot be there");
+        }
+    }
+
+    // One attribute; false at the empty name that ends a header.
+    bool read_attribute() {
+        const std::string name = read_name();
+        if (name.empty()) {
+            return false;
+        }
+        const std::string type = read_name();
+        char size_bytes[4];
+        if (!in.read(size_bytes, 4)) {
+            fail("its header is cut short");
+        }
+        const std::int32_t size = int32_at(std::string(size_bytes, 4), 0);
+        const std::int64_t left = file_bytes - static_cast<std::int64_t>(in.tellg());
+        if (size < 0 || size > left) {
+            fail("attribute '" + name + "' declares " + std::to_string(size) +
+                 " bytes; the file has " + std::to_string(left) + " left");
+        }
+        if ((name == "channels" && type == "chlist") || (name == "dataWindow" && type == "box2i")) {
+            std::string value(static_cast<std::size_t>(size), '\0');
+            in.read(value.data(), size);
+            name == "channels" ? read_channel_list(value) : read_data_window(value);
+        } else {
+            in.seekg(size, std::ios::cur);
+        }
+        return true;
+    }
+};
+
+} // namespace
+
+void check_exr_header(const std::filesystem::path& path) {
+    HeaderWalk walk{path, std::ifstream(path, std::ios::binary),
+                    static_cast<std::int64_t>(std::filesystem::file_size(path))};
+    char head[8];
+    if (!walk.in.read(head, 8) || std::memcmp(head, "\x76\x2f\x31\x01", 4) != 0) {
+        return;
+    }
+    const bool multipart = (static_cast<unsigned char>(head[5]) & 0x10) != 0; // flag bit 12
+    do {
+        walk.channels = -1;
+        walk.width = walk.height = 0;
+        while (walk.read_attribute()) {
+        }
+        walk.check_size();
+    } while (multipart && walk.in.peek() != 0 && walk.in.peek() != EOF);
+}
+
+} // namespace ssao
