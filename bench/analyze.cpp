@@ -10,7 +10,9 @@
 #include "compare.h"
 #include "error.h"
 #include "error_budget.h"
+#include "metric_image.h"
 #include "progress.h"
+#include "rmse.h"
 #include "sweep_csv.h"
 #include "sweep_folder.h"
 #include "sweep_render.h"
@@ -229,15 +231,90 @@ Table2Scores score_against(const ImageChannels& target, const std::string& targe
     return {*r.rmse, r.vdp.value_or(metrics::VdpResult{})};
 }
 
+// RMSE of `test` against `target` in one channel or RGB layer, over the
+// target's covered pixels; with `tone_mapped`, of both after Reinhard (the
+// display form, as the PNGs).
+double rmse_against(const ImageChannels& target, const ImageChannels& test,
+                    const std::string& channel, bool tone_mapped = false) {
+    metrics::CompareOptions o;
+    o.channel = channel;
+    o.ssim = o.flip = o.vdp = false;
+    metrics::LoadedPair p = metrics::pair_from_images(target, test, o, "target", "test");
+    if (tone_mapped) {
+        p.pair.reference = metrics::reinhard(p.pair.reference);
+        p.pair.test = metrics::reinhard(p.pair.test);
+    }
+    return metrics::error_stats(p.pair).rmse;
+}
+
+// Table 2's columns: the paper scores mis@16 against mittring@128 without
+// saying of which image; each definition is here (the shaded ones are the
+// HDR frame: Phong with the AO as ambient, shaded_blurred the one shown).
+const std::vector<std::string> kTable2Columns = {"scene",
+                                                 "view",
+                                                 "fps_mittring128",
+                                                 "fps_mis16",
+                                                 "speedup",
+                                                 "rmse_vs_mittring128",
+                                                 "rmse_vs_mittring128_raw",
+                                                 "rmse_vs_mittring128_shaded_hdr",
+                                                 "rmse_vs_mittring128_shaded_hdr_unblurred",
+                                                 "rmse_vs_mittring128_shaded_reinhard",
+                                                 "rmse_vs_reference",
+                                                 "rmse_vs_reference_raw",
+                                                 "mittring128_rmse_vs_reference",
+                                                 "vdp_share_075_vs_mittring128",
+                                                 "vdp_share_075_vs_reference",
+                                                 "timing_mode",
+                                                 "gl_renderer",
+                                                 "mis16_row_dir",
+                                                 "mittring128_row_dir",
+                                                 "reference",
+                                                 "fig9_vs_mittring128",
+                                                 "fig9_vs_reference"};
+
+// One view's Table 2 row (mis@16 in row `mis`, mittring@128 in `mittring`),
+// with its Fig. 9 maps written under out/fig9.
+std::vector<std::string> table2_row(const SweepRows& s, std::size_t mis, std::size_t mittring,
+                                    const std::filesystem::path& out) {
+    const ImageChannels a = read_exr(row_dir(s, mis) / "render.exr");
+    const ImageChannels b = read_exr(row_dir(s, mittring) / "render.exr");
+    const ImageChannels ref = read_exr(reference_path(s, mis));
+    const std::string name = s.at(mis, "scene") + "-" + s.at(mis, "view");
+    const Table2Scores vs_b =
+        score_against(b, "AO_blurred", a, "AO_blurred", out / "fig9" / (name + "-vs-mittring128"));
+    const Table2Scores vs_ref =
+        score_against(ref, "AO", a, "AO_blurred", out / "fig9" / (name + "-vs-reference"));
+    const double fps_a = std::stod(s.at(mis, "fps"));
+    const double fps_b = std::stod(s.at(mittring, "fps"));
+    return {s.at(mis, "scene"),
+            s.at(mis, "view"),
+            csv_number(fps_b),
+            csv_number(fps_a),
+            csv_number(fps_b > 0 ? fps_a / fps_b : 0),
+            csv_number(vs_b.rmse.rmse),
+            csv_number(rmse_against(b, a, "AO")),
+            csv_number(rmse_against(b, a, "shaded_blurred")),
+            csv_number(rmse_against(b, a, "shaded")),
+            csv_number(rmse_against(b, a, "shaded_blurred", true)),
+            csv_number(vs_ref.rmse.rmse),
+            s.at(mis, "rmse_ao"),
+            s.at(mittring, "rmse_ao_blurred"),
+            csv_number(vs_b.vdp.share_075),
+            csv_number(vs_ref.vdp.share_075),
+            s.at(mis, "timing_mode"),
+            s.at(mis, "gl_renderer"),
+            s.at(mis, "row_dir"),
+            s.at(mittring, "row_dir"),
+            s.at(mis, "reference"),
+            "analysis/fig9/" + name + "-vs-mittring128",
+            "analysis/fig9/" + name + "-vs-reference"};
+}
+
 // The paper's Table 2 and Fig. 9, per view (seed 0, radius scale 1); the
 // number of views it holds (none: nothing is written).
 std::size_t write_table2(const SweepRows& s, const std::filesystem::path& out) {
-    CsvTable t{{"scene", "view", "fps_mittring128", "fps_mis16", "speedup", "rmse_vs_mittring128",
-                "rmse_vs_mittring128_raw", "rmse_vs_reference", "rmse_vs_reference_raw",
-                "mittring128_rmse_vs_reference", "vdp_share_075_vs_mittring128",
-                "vdp_share_075_vs_reference", "timing_mode", "gl_renderer", "mis16_row_dir",
-                "mittring128_row_dir", "reference", "fig9_vs_mittring128", "fig9_vs_reference"},
-               {}};
+    CsvTable t{kTable2Columns, {}};
     std::map<std::string, std::pair<std::size_t, std::size_t>> found; // scene|view: mis, mittring
     for (std::size_t r = 0; r < s.table.rows.size(); ++r) {
         if (s.at(r, "seed") != "0" || s.accumulate(r) != "1" || s.at(r, "radius_scale") != "1") {
@@ -254,30 +331,9 @@ std::size_t write_table2(const SweepRows& s, const std::filesystem::path& out) {
         }
     }
     for (const auto& [k, rows] : found) {
-        const auto [mis, mittring] = rows;
-        if (mis == SIZE_MAX || mittring == SIZE_MAX) {
-            continue;
+        if (rows.first != SIZE_MAX && rows.second != SIZE_MAX) {
+            t.rows.push_back(table2_row(s, rows.first, rows.second, out));
         }
-        const ImageChannels a = read_exr(row_dir(s, mis) / "render.exr");
-        const ImageChannels b = read_exr(row_dir(s, mittring) / "render.exr");
-        const ImageChannels ref = read_exr(reference_path(s, mis));
-        const std::string name = s.at(mis, "scene") + "-" + s.at(mis, "view");
-        const Table2Scores vs_b = score_against(b, "AO_blurred", a, "AO_blurred",
-                                                out / "fig9" / (name + "-vs-mittring128"));
-        const Table2Scores vs_b_raw = score_against(b, "AO", a, "AO", {});
-        const Table2Scores vs_ref =
-            score_against(ref, "AO", a, "AO_blurred", out / "fig9" / (name + "-vs-reference"));
-        const double fps_a = std::stod(s.at(mis, "fps"));
-        const double fps_b = std::stod(s.at(mittring, "fps"));
-        t.rows.push_back({s.at(mis, "scene"), s.at(mis, "view"), csv_number(fps_b),
-                          csv_number(fps_a), csv_number(fps_b > 0 ? fps_a / fps_b : 0),
-                          csv_number(vs_b.rmse.rmse), csv_number(vs_b_raw.rmse.rmse),
-                          csv_number(vs_ref.rmse.rmse), s.at(mis, "rmse_ao"),
-                          s.at(mittring, "rmse_ao_blurred"), csv_number(vs_b.vdp.share_075),
-                          csv_number(vs_ref.vdp.share_075), s.at(mis, "timing_mode"),
-                          s.at(mis, "gl_renderer"), s.at(mis, "row_dir"), s.at(mittring, "row_dir"),
-                          s.at(mis, "reference"), "analysis/fig9/" + name + "-vs-mittring128",
-                          "analysis/fig9/" + name + "-vs-reference"});
     }
     if (!t.rows.empty()) {
         write_csv(out / "table2.csv", t);

@@ -263,6 +263,10 @@ class DirReferences {
             std::filesystem::create_directories(out_ / "oracles");
             for (std::size_t v = 0; v < files.size(); ++v) {
                 write_exr(images[v], out_ / files[v].second);
+                // a preview beside it, as a reference has (the report's viewer shows it)
+                std::filesystem::path png = out_ / files[v].second;
+                write_png_grey(png.replace_extension(".png"), images[v].channel("AO"),
+                               images[v].width, images[v].height, &images[v].channel("mask"));
             }
         }
         for (std::size_t v = 0; v < files.size(); ++v) {

@@ -69,6 +69,8 @@ const std::vector<std::string> kColumns = {"scene",
                                            "noise_floor",
                                            "rmse_ao_corrected",
                                            "mae_ao",
+                                           "mean_ao",
+                                           "mean_ao_reference",
                                            "psnr_ao",
                                            "ssim_ao",
                                            "flip_ao",
@@ -140,6 +142,7 @@ struct Scored {
 
 struct RowScores {
     WorstPixel worst;
+    double mean_ao = 0, mean_ao_reference = 0; // over the reference's covered pixels
     metrics::CompareResult ao;
     metrics::Interval ao_interval; // 95%, block bootstrap (bootstrap.h)
     std::optional<Scored> ao_blurred, shaded, shaded_blurred, own;
@@ -181,6 +184,22 @@ metrics::BiasVariance split_against_limit(const ImageChannels& ref, const ImageC
     return metrics::split_bias_variance(in);
 }
 
+// The mean of `values` over the reference's covered pixels. The means show a
+// constant offset that the RMSE hides (the printed MIS's 0.958 on an
+// unoccluded plane).
+double covered_mean_under(const ImageChannels& ref, const std::vector<float>& values) {
+    const std::vector<float>& mask = ref.channel("mask");
+    double sum = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < mask.size() && i < values.size(); ++i) {
+        if (mask[i] > 0) {
+            sum += values[i];
+            ++n;
+        }
+    }
+    return n ? sum / static_cast<double>(n) : 1.0;
+}
+
 RowScores score_images(const ImageChannels& ref, const ImageChannels& img,
                        const std::string& metric_list, const std::string& own_channel,
                        const std::filesystem::path& maps_dir) {
@@ -190,6 +209,8 @@ RowScores score_images(const ImageChannels& ref, const ImageChannels& img,
     o.rmse = true;
     o.channel = "AO";
     s.worst = worst_pixel(ref, img);
+    s.mean_ao = covered_mean_under(ref, img.channel("AO"));
+    s.mean_ao_reference = ref.covered_mean("AO");
     const metrics::LoadedPair loaded =
         metrics::pair_from_images(ref, img, o, "reference", "render");
     s.ao = metrics::score(loaded.pair, o);
@@ -272,6 +293,8 @@ void score_fields(std::map<std::string, std::string>& v, const RowScores& s) {
     v["noise_floor"] = csv_number(e.noise_floor);
     v["rmse_ao_corrected"] = csv_number(e.corrected_rmse);
     v["mae_ao"] = csv_number(e.mae);
+    v["mean_ao"] = csv_number(s.mean_ao);
+    v["mean_ao_reference"] = csv_number(s.mean_ao_reference);
     v["psnr_ao"] = csv_number(e.psnr_db);
     v["ssim_ao"] = s.ao.ssim && s.ao.ssim->computed ? csv_number(s.ao.ssim->mean) : "";
     v["flip_ao"] = s.ao.flip ? csv_number(s.ao.flip->stats.mean) : "";

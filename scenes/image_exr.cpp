@@ -61,10 +61,11 @@ void write_exr(const ImageChannels& image, const std::filesystem::path& path) {
 }
 
 ImageChannels read_exr(const std::filesystem::path& path) {
-    if (!std::filesystem::exists(path)) {
-        throw InputError(path.string() + ": no such file");
+    std::error_code ec; // a path the system cannot look up (too long) is not found either
+    if (!std::filesystem::exists(path, ec)) {
+        throw InputError(path.string() + ": no such file" + (ec ? " (" + ec.message() + ")" : ""));
     }
-    if (std::filesystem::is_directory(path)) {
+    if (std::filesystem::is_directory(path, ec)) {
         throw InputError(path.string() + ": a folder, not an OpenEXR file");
     }
     check_exr_header(path); // before OpenEXR allocates what the header declares

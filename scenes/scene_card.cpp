@@ -188,7 +188,8 @@ SceneCard parse_scene_card(const json& j, const std::string& source,
 }
 
 SceneCard read_scene_card(const std::filesystem::path& path) {
-    if (std::filesystem::is_directory(path)) {
+    std::error_code ec; // a path the system cannot look up fails to open below
+    if (std::filesystem::is_directory(path, ec)) {
         throw InputError(path.string() + ": a folder, not a scene card (a .json file)");
     }
     std::ifstream in(path);

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Copies a report out of its sweep folder into a small folder that can be
 committed (results/...): report.md, report.html, the CSVs (sweep.csv,
-references.csv, analysis/*.csv) and exactly the images the report links, at
+references.csv, analysis/*.csv, the tables' tables/*.csv), the image viewer
+(viewer.html, viewer/*.js) and exactly the images the report links, at
 the same relative paths, so that the copy opens in a browser like the
 original. Render EXRs, limits and unlinked pictures stay behind. With
 --max-size N the rendered images (not the plots, whose text must stay
@@ -48,9 +49,12 @@ def main():
     with open(md_path) as f:
         images = linked_images(f.read())
     files = ["report.md", "report.html", "sweep.csv", "references.csv"]
-    analysis = os.path.join(args.dir, "analysis")
-    if os.path.isdir(analysis):
-        files += [os.path.join("analysis", n) for n in sorted(os.listdir(analysis)) if n.endswith(".csv")]
+    for folder, ending in (("analysis", ".csv"), ("tables", ".csv"), ("viewer", ".js")):
+        if os.path.isdir(os.path.join(args.dir, folder)):
+            files += [os.path.join(folder, n) for n in sorted(os.listdir(os.path.join(args.dir, folder)))
+                      if n.endswith(ending)]
+    if os.path.exists(os.path.join(args.dir, "viewer.html")):
+        files.append("viewer.html")
     missing = [p for p in files + images if not os.path.exists(os.path.join(args.dir, p))]
     if missing:
         sys.exit(f"publish_report: linked or listed files are missing under {args.dir}: {', '.join(missing[:5])}")

@@ -14,6 +14,7 @@ several views; the spread over seeds and the sensitivity to the AO radius
 
 Run with Debian's Python: MPLBACKEND=Agg /usr/bin/python3 scripts/report.py DIR"""
 import argparse
+import csv
 import html
 import json
 import os
@@ -21,6 +22,8 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plot_sweep  # noqa: E402
+import report_verdicts  # noqa: E402
+import report_viewer  # noqa: E402
 
 FIG5 = ["mittring", "hemi-uniform", "mis"]
 FIG7 = ["mittring", "alchemy", "hbao", "mis"]
@@ -40,51 +43,94 @@ def nearest(counts, wanted):
 
 
 class Report:
+    """Markdown and HTML side by side. Level-2 headings make the table of
+    contents; `fold` opens a <details> block (HTML only) that the next
+    `unfold` closes; a table given a csv_name is also written to
+    tables/NAME.csv and linked under it, for sorting."""
+
     def __init__(self, root):
         self.root = root
         self.md = []
         self.html = []
         self.images = []
+        self.toc = []
+        self.tables = {}
 
     def heading(self, text, level=2):
+        anchor = "s" + str(len(self.toc) + len(self.html))
+        if level == 2:
+            self.toc.append((anchor, text))
         self.md.append("#" * level + " " + text + "\n")
-        self.html.append(f"<h{level}>{html.escape(text)}</h{level}>")
+        self.html.append(f"<h{level} id='{anchor}'>{html.escape(text)}</h{level}>")
 
     def text(self, text):
         self.md.append(text + "\n")
         self.html.append(f"<p>{html.escape(text)}</p>")
 
+    def link(self, before, text, href, after=""):
+        self.md.append(f"{before}[{text}]({href}){after}\n")
+        self.html.append(f"<p>{html.escape(before)}<a href='{html.escape(href)}'>{html.escape(text)}</a>"
+                         f"{html.escape(after)}</p>")
+
+    def fold(self, summary):
+        self.html.append(f"<details><summary>{html.escape(summary)}</summary>")
+
+    def unfold(self):
+        self.html.append("</details>")
+
     def image_row(self, cells):
-        """cells: (caption, relative path); missing files are listed, not linked."""
+        """cells: (caption, relative path); missing files are listed, not linked.
+        Plots are shown large, renders at 192 pixels; a click opens the file."""
         present = [(c, p) for c, p in cells if os.path.exists(os.path.join(self.root, p))]
         missing = [c for c, p in cells if not os.path.exists(os.path.join(self.root, p))]
         self.md.append(" ".join(f"![{c}]({p})" for c, p in present) + "\n")
         self.md.append("| " + " | ".join(c for c, _ in present) + " |\n|" + "---|" * len(present) + "\n")
         self.html.append("<table><tr>" + "".join(
-            f"<td><img src='{html.escape(p)}' width='192'><br>{html.escape(c)}</td>" for c, p in present) +
-            "</tr></table>")
+            f"<td><a href='{html.escape(p)}'><img src='{html.escape(p)}' "
+            f"width='{480 if p.startswith('plots/') else 192}'></a><br>{html.escape(c)}</td>"
+            for c, p in present) + "</tr></table>")
         self.images += [p for _, p in present]
         if missing:
             self.text("not rendered in this sweep: " + ", ".join(missing))
 
-    def table(self, header, rows):
+    def table(self, header, rows, csv_name=None):
         self.md.append("| " + " | ".join(header) + " |\n|" + "---|" * len(header) + "\n" +
                        "".join("| " + " | ".join(r) + " |\n" for r in rows))
         self.html.append("<table border='1' cellspacing='0' cellpadding='3'><tr>" +
                          "".join(f"<th>{html.escape(h)}</th>" for h in header) + "</tr>" +
                          "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r) + "</tr>"
                                  for r in rows) + "</table>")
+        if csv_name:
+            name = csv_name + (f"-{len(self.tables)}" if csv_name in self.tables else "")
+            self.tables[name] = [header] + rows
+            self.md.append(f"[{name}.csv](tables/{name}.csv)\n")
+            self.html.append(f"<p><a href='tables/{name}.csv'>{name}.csv</a></p>")
 
     def write(self):
-        for name, body in (("report.md", "\n".join(self.md)),
+        os.makedirs(os.path.join(self.root, "tables"), exist_ok=True)
+        for name, rows in self.tables.items():
+            path = os.path.join(self.root, "tables", name + ".csv")
+            with open(path + ".tmp", "w", newline="") as f:
+                csv.writer(f).writerows(rows)
+            os.replace(path + ".tmp", path)
+        toc_md = "Contents: " + " · ".join(f"[{t}](#{a})" for a, t in self.toc) + "\n"
+        toc_html = "<nav><b>Contents</b><ol>" + "".join(
+            f"<li><a href='#{a}'>{html.escape(t)}</a></li>" for a, t in self.toc) + "</ol></nav>"
+        md = self.md[:2] + [toc_md] + self.md[2:]
+        body = self.html[:2] + [toc_html] + self.html[2:]
+        for name, text in (("report.md", "\n".join(md)),
                            ("report.html", "<!doctype html><meta charset='utf-8'><title>ssaobench report</title>"
-                                           "<body style='font-family:sans-serif'>" + "\n".join(self.html) +
-                                           "</body>")):
+                                           f"<style>{STYLE}</style><body>" + "\n".join(body) + "</body>")):
             path = os.path.join(self.root, name)
             with open(path + ".tmp", "w") as f:
-                f.write(body)
+                f.write(text)
             os.replace(path + ".tmp", path)
             print(f"wrote {path}")
+
+
+STYLE = ("body{font-family:sans-serif;max-width:1400px;margin:1em auto;padding:0 1em}"
+         "table{border-collapse:collapse;margin:.5em 0}td,th{vertical-align:top;font-size:90%}"
+         "details{margin:.3em 0}summary{cursor:pointer;font-weight:bold}nav ol{columns:2}")
 
 
 def read_csv(path):
@@ -137,7 +183,7 @@ def table1(rep, root, paper):
                      str(p.get("triangles", "")), str(p.get("seconds", ""))])
     rep.table(["scene", "view", "triangles", "size", "rays per pixel (each definition)", "seconds", "M rays/s",
                "onscreen oracle s", "heightfield oracle s", "thick oracles s (all T, one pass)",
-               "paper's scene", "paper: triangles", "paper: seconds (256 spp)"], rows)
+               "paper's scene", "paper: triangles", "paper: seconds (256 spp)"], rows, csv_name="table1")
     rep.text("Each reference traces its rays twice (cosine-weighted and uniform AO); the time is that of the run "
              "that filled the cache. The paper's times are for 256 spp at 512 x 512 on its machine.")
     return {r["scene"]: r["paper_scene"] for r in refs.values()}
@@ -150,11 +196,12 @@ def scene_sections(rep, rows, oracles, plots, wanted, paper):
         mine = [r for r in every_radius if r["seed"] == "0" and r["radius_scale"] == "1"]
         n = nearest(sorted({int(r["samples"]) for r in mine}), wanted)
         at_n = {r["label"]: r for r in mine if int(r["samples"]) == n}
-        rep.heading(f"{scene}, view {view}")
+        rep.fold(f"{scene}, view {view}: Fig. 5, 6, 7 and 8 columns, speed against error")
+        rep.heading(f"{scene}, view {view}", 3)
         ref_png = png_of(mine[0]["reference"])
         for title, methods in ((f"Fig. 5 columns at {n} samples (blurred AO)", FIG5),
                                (f"Fig. 7 columns at {n} samples (blurred AO)", FIG7)):
-            rep.heading(title, 3)
+            rep.heading(title, 4)
             cells = [("reference", ref_png)] if methods is FIG5 else []
             cells += [(f"{m} (RMSE {float(at_n[m]['rmse_ao_blurred']):.4f})" if m in at_n else m,
                        row_dir(at_n[m]) + "/ao_blurred.png" if m in at_n else f"rows/missing-{m}")
@@ -165,12 +212,13 @@ def scene_sections(rep, rows, oracles, plots, wanted, paper):
         plot_sweep.speed_error(mine, scene, view, plots, here)
         plot_sweep.bars(mine, scene, view, n, plots, here)
         bv = plot_sweep.bias_variance(mine, scene, view, n, plots)
-        rep.heading(f"Fig. 8: every method's RMSE at {n} samples; speed against error; bias and variance", 3)
+        rep.heading(f"Fig. 8: every method's RMSE at {n} samples; speed against error; bias and variance", 4)
         cells = [("RMSE", f"plots/rmse_{scene}_{view}_N{n}.png"),
                  ("speed against error (Pareto front dashed)", f"plots/speed_error_{scene}_{view}.png")]
         radius = plot_sweep.radius_sensitivity(every_radius, scene, view, n, plots)
         rep.image_row(cells + ([("bias and variance", f"plots/{bv}")] if bv else []) +
                       ([("sensitivity to the AO radius", f"plots/{radius}")] if radius else []))
+        rep.unfold()
         for m in sorted(at_n):
             r = at_n[m]
             summary.append([scene, view, m, r["samples"], f4(r["rmse_ao"]),
@@ -179,7 +227,7 @@ def scene_sections(rep, rows, oracles, plots, wanted, paper):
                             f"{float(r['ssao_ms']):.2f}", f1(r["fps"])])
     rep.heading(f"RMSE, bias and speed at the figures' sample count")
     rep.table(["scene", "view", "method", "N", "RMSE", "95% interval", "RMSE blurred", "bias", "noise (sd)",
-               "reference noise floor", "SSAO ms", "FPS"], summary)
+               "reference noise floor", "SSAO ms", "FPS"], summary, csv_name="rmse_bias_speed")
     rep.text("bias and noise split the noise-corrected RMSE (bias^2 + sd^2 = RMSE^2 - floor^2) against each "
              "variant's own limit at many samples (bias_variance.h): bias is what more samples cannot remove. "
              "From one image the noise figure scatters by about a third between seeds.")
@@ -203,7 +251,7 @@ def seed_spread(rep, rows, wanted):
             sd = (sum((x - mean) ** 2 for x in v) / (len(v) - 1)) ** 0.5
             table.append([scene, view, method, str(samples), str(len(v)), f"{mean:.4f}", f"{sd:.4f}",
                           f"{min(v):.4f}", f"{max(v):.4f}"])
-    rep.table(["scene", "view", "method", "N", "seeds", "mean RMSE", "sd over seeds", "min", "max"], table)
+    rep.table(["scene", "view", "method", "N", "seeds", "mean RMSE", "sd over seeds", "min", "max"], table, csv_name="seed_spread")
 
 
 def fig6(rep, at_n, n, paper):
@@ -217,14 +265,14 @@ def fig6(rep, at_n, n, paper):
     for m in ("mittring", "mis"):
         if m in at_n:
             cells.append((f"{m} ({float(at_n[m]['fps']):.1f} FPS)", row_dir(at_n[m]) + "/shaded_blurred.png"))
-    rep.heading(f"Fig. 6: Phong shading at {n} samples with FPS", 3)
+    rep.heading(f"Fig. 6: Phong shading at {n} samples with FPS", 4)
     rep.image_row(cells)
     p = paper["fig6"]
     rep.text(f"The paper's Fig. 6 (one unnamed scene, GTX 1070): uniform {p['uniform']}, mittring {p['mittring']}, "
              f"mis {p['mis']} FPS. Ours: {mis['timing_mode'].split(' (')[0]} on {mis['gl_renderer']}.")
 
 
-def table2(rep, root, paper, scene_names):
+def table2(rep, root, paper, scene_names, best_definition):
     t2 = read_csv(os.path.join(root, "analysis", "table2.csv"))
     rep.heading("Table 2: mis at 16 samples against mittring at 128")
     if not t2:
@@ -235,15 +283,19 @@ def table2(rep, root, paper, scene_names):
         name = scene_names.get(r["scene"], "")
         p = paper["table2"].get(name, {})
         rows.append([r["scene"], r["view"], f1(r["fps_mittring128"]), f1(r["fps_mis16"]), f"{float(r['speedup']):.2f}",
-                     f4(r["rmse_vs_mittring128"]), f4(r["rmse_vs_reference"]), f4(r["mittring128_rmse_vs_reference"]),
+                     *[f4(r.get(column)) for column, _ in report_verdicts.TABLE2_DEFINITIONS],
+                     f4(r["rmse_vs_reference"]), f4(r["mittring128_rmse_vs_reference"]),
                      paper_name(paper, scene_names, r["scene"]) if p else "",
                      str(p.get("fps_mittring128", "")), str(p.get("fps_mis16", "")),
                      str(p.get("rmse_vs_mittring128", ""))])
-    rep.table(["scene", "view", "FPS mittring@128", "FPS mis@16", "speed-up", "RMSE vs mittring@128 (paper's)",
-               "RMSE vs reference", "mittring@128 vs reference", "paper's scene", "paper: FPS mittring@128",
-               "paper: FPS mis@16", "paper: RMSE vs mittring@128"], rows)
-    rep.text("RMSE of the blurred AO (the images the paper shows) over covered pixels. The paper's definition "
-             "scores mis@16 against mittring@128; against the path-traced reference the two can rank differently.")
+    rep.table(["scene", "view", "FPS mittring@128", "FPS mis@16", "speed-up",
+               *[f"RMSE vs mittring@128: {words}" for _, words in report_verdicts.TABLE2_DEFINITIONS],
+               "RMSE vs reference (blurred AO)", "mittring@128 vs reference", "paper's scene",
+               "paper: FPS mittring@128", "paper: FPS mis@16", "paper: RMSE vs mittring@128"], rows, csv_name="table2")
+    rep.text("The paper scores mis@16 against mittring@128 without saying of which image; every definition is here, "
+             "over covered pixels (the shaded ones over R, G and B of the HDR frame: Phong with the AO as ambient)."
+             + (f" The paper's figures match the {best_definition} image best." if best_definition else "") +
+             " Against the path-traced reference the two methods can rank differently.")
     rep.heading("Fig. 9: VDP-style maps of mis at 16 samples", 2)
     for r in t2:
         rep.heading(f"{r['scene']}, view {r['view']}", 3)
@@ -267,14 +319,16 @@ def significance(rep, root, wanted):
         c = counts.setdefault((r["method_a"], r["method_b"]), {"a": 0, "b": 0, "neither": 0})
         c["a" if r["better"] == r["method_a"] else "b" if r["better"] == r["method_b"] else "neither"] += 1
     rep.table(["A", "B", "A significantly better", "B significantly better", "not significant"],
-              [[a, b, str(c["a"]), str(c["b"]), str(c["neither"])] for (a, b), c in sorted(counts.items())])
+              [[a, b, str(c["a"]), str(c["b"]), str(c["neither"])] for (a, b), c in sorted(counts.items())],
+              csv_name="significance_counts")
     n = nearest(sorted({int(r["samples"]) for r in sig}), wanted)
     rep.text(f"Counted over every scene, sample count, seed and radius scale. At {n} samples, seed 0:")
     rep.table(["scene", "N", "A", "B", "RMSE A", "RMSE B", "A - B", "95% interval", "significant", "better"],
               [[r["scene"], r["samples"], r["method_a"], r["method_b"], f4(r["rmse_a"]), f4(r["rmse_b"]),
                 f"{float(r['difference']):+.4f}", f"[{float(r['ci_low']):+.4f}, {float(r['ci_high']):+.4f}]",
                 r["significant"], r["better"]]
-               for r in sig if int(r["samples"]) == n and r["seed"] == "0" and r["radius_scale"] == "1"])
+               for r in sig if int(r["samples"]) == n and r["seed"] == "0" and r["radius_scale"] == "1"],
+              csv_name="significance")
 
 
 def over_views(rep, root):
@@ -296,10 +350,13 @@ def hard_cases(rep, rows, wanted):
         return
     n = nearest(sorted({int(r["samples"]) for r in hard}), wanted)
     rep.heading(f"Hard cases at {n} samples")
+    rep.fold("every hard case and method")
     rep.table(["hard case", "method", "RMSE", "worst error", "at (x, y)", "NaN/Inf", "share > 0.1"],
               [[r["scene"], r["label"], f"{float(r['rmse_ao']):.4f}", f"{float(r['worst_error']):.3f}",
                 f"({r['worst_x']}, {r['worst_y']})", r["nonfinite"], f"{float(r['share_over_0_1']):.3f}"]
-               for r in sorted(hard, key=lambda r: (r["scene"], r["label"])) if int(r["samples"]) == n])
+               for r in sorted(hard, key=lambda r: (r["scene"], r["label"])) if int(r["samples"]) == n],
+              csv_name="hard_cases")
+    rep.unfold()
 
 
 def own_path(stages):
@@ -338,6 +395,7 @@ def error_budget(rep, root, plots, wanted):
         at_n = [b for b in mine if int(b["samples"]) == n]
         if not at_n:
             continue
+        rep.fold(f"{scene}, view {view}: the error budget at {n} samples")
         rep.heading(f"{scene}, view {view} at {n} samples", 3)
         chart = plot_sweep.error_budget(budget, scene, view, n, plots)
         if chart:
@@ -354,6 +412,7 @@ def error_budget(rep, root, plots, wanted):
         rep.text(f"Best method here: {best} (raw RMSE {raw[best]:.4f}). The largest step on its "
                  f"own path (through the depth-buffer model its limit is nearer to) is {step['step_from']} -> "
                  f"{step['stage']} (RMSE {float(step['step_rmse']):.4f} between them).")
+        rep.unfold()
 
 
 THICK_AWARE = ["vbao", "hemi-march", "mis-march"]
@@ -446,14 +505,16 @@ def thickness_goals(rep, rows, oracles, budget):
         met1 += [scene] if ok1 else []
         met2 += [scene] if ok2 else []
         table.append([scene, best_limit, f"{new_limits[best_limit]:.4f}", f"{thick[best_t]:.4f} ({best_t[7:]})",
-                      f"{new_limits[best_limit] / thick[best_t]:.2f}", f4(gtao), "yes" if ok1 else "no",
+                      # an exact oracle (RMSE 0, as on the open plane) has no ratio
+                      f"{new_limits[best_limit] / thick[best_t]:.2f}" if thick[best_t] > 0 else "-",
+                      f4(gtao), "yes" if ok1 else "no",
                       f"{best_cheap[0]} N={best_cheap[1]} ({best_cheap[2]} fetches)", f"{cheap[best_cheap]:.4f}",
                       f"{best_paper[0]} N={top}", f"{paper[best_paper]:.4f}", "yes" if ok2 else "no"])
     if not table:
         return
     rep.table(["scene", "best limit", "its RMSE", "best thick oracle", "ratio", "gtao's limit",
                "within 15% and below gtao", "best at <= 32 fetches", "its RMSE", f"best paper method",
-               "its RMSE", "beats it"], table)
+               "its RMSE", "beats it"], table, csv_name="thickness_goals")
     scenes = [t[0] for t in table]
     missed1 = [sc for sc in scenes if sc not in met1]
     missed2 = [sc for sc in scenes if sc not in met2]
@@ -469,7 +530,8 @@ def main():
     parser.add_argument("dir", help="sweep folder holding sweep.csv (and analysis/ from ssaobench analyze)")
     parser.add_argument("--samples", type=int, default=24, help="the figures' sample count (the paper's 24)")
     args = parser.parse_args()
-    rows, oracles = plot_sweep.split_rows(plot_sweep.label_rows(plot_sweep.rows_of(os.path.join(args.dir, "sweep.csv"))))
+    all_rows = plot_sweep.label_rows(plot_sweep.rows_of(os.path.join(args.dir, "sweep.csv")))
+    rows, oracles = plot_sweep.split_rows(all_rows)
     if not rows:
         sys.exit(f"report: {args.dir}/sweep.csv has no method rows")
     with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "paper_numbers.json")) as f:
@@ -478,11 +540,19 @@ def main():
     os.makedirs(plots, exist_ok=True)
     rep = Report(args.dir)
     header(rep, rows[0])
-    scene_names = table1(rep, args.dir, paper)
+    scene_names = {r["scene"]: r["paper_scene"] for r in read_csv(os.path.join(args.dir, "references.csv"))}
+    best_definition = report_verdicts.verdicts(rep, args.dir, rows, paper, scene_names, args.samples)
+    report_verdicts.leaderboard(rep, args.dir, rows)
+    views = report_viewer.build_viewer(args.dir, rows, oracles)
+    rep.link("Look at the images: ", "the image viewer", "viewer.html",
+             f" ({views} views: the reference, the oracles and every method at every sample count, with a slider, "
+             "the error map and the values under the cursor).")
+    table1(rep, args.dir, paper)
+    rep.heading("Per view: the paper's figures and speed against error")
     scene_sections(rep, rows, oracles, plots, args.samples, paper)
     error_budget(rep, args.dir, plots, args.samples)
     thickness_goals(rep, rows, oracles, read_csv(os.path.join(args.dir, "analysis", "error_budget.csv")))
-    table2(rep, args.dir, paper, scene_names)
+    table2(rep, args.dir, paper, scene_names, best_definition)
     significance(rep, args.dir, args.samples)
     over_views(rep, args.dir)
     seed_spread(rep, rows, args.samples)

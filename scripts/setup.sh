@@ -12,7 +12,7 @@ packages=(
   libopenimageio-dev zlib1g-dev
   libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri python3-glad
   python3-matplotlib
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev chromium
 )
 
 missing=()

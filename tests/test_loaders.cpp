@@ -78,6 +78,13 @@ TEST(ObjLoader, BadInputNamesTheFileAndTheProblem) {
     // A library named but not there was accepted without a word.
     write_text(dir / "nomtl.obj", "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     expect_input_error(dir / "nomtl.obj", "nomtl.obj:1: material library 'gone.mtl' not found");
+    // Found by fuzz/fuzz_obj: a name longer than the system allows threw
+    // filesystem_error ("failure", exit 1); so did a model path of that kind.
+    const std::string long_name(300, 'm');
+    write_text(dir / "longmtl.obj",
+               "mtllib " + long_name + "\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    expect_input_error(dir / "longmtl.obj", "not found beside the file (File name too long)");
+    expect_input_error(dir / (long_name + ".obj"), "no such model file (File name too long)");
 }
 
 // A face of 100,000 corners took 20 s in tinyobjloader's triangulation (its

@@ -402,11 +402,19 @@ TEST(Sweep, ReproduceWritesAReportWhoseImagesExist) {
     }
     EXPECT_EQ(md.find("not rendered in this sweep"), std::string::npos) << md;
     EXPECT_EQ(md.find("not in this sweep"), std::string::npos) << md;
+    // Every link resolves (the contents' #anchors aside); images are those after '!'.
     std::size_t links = 0;
     for (std::size_t at = md.find("]("); at != std::string::npos; at = md.find("](", at + 2)) {
         const std::string path = md.substr(at + 2, md.find(')', at) - at - 2);
+        if (path.front() == '#') {
+            continue;
+        }
         EXPECT_TRUE(std::filesystem::exists(dir / "rep" / path)) << path;
-        ++links;
+        const std::size_t open = md.rfind('[', at);
+        links += open != std::string::npos && open > 0 && md[open - 1] == '!';
+    }
+    for (const char* table : {"verdicts", "leaderboard", "table1", "table2", "significance"}) {
+        EXPECT_NE(md.find(std::string("(tables/") + table + ".csv)"), std::string::npos) << table;
     }
     // Two scenes: Fig. 5 (4), 6 (3), 7 (4), the three plots, Fig. 9 (5) and
     // the error budget's chart.
@@ -421,6 +429,32 @@ TEST(Sweep, ReproduceWritesAReportWhoseImagesExist) {
         ++images;
     }
     EXPECT_EQ(images, links);
+}
+
+// The report as a reader opens it, in headless Chromium: no script error and
+// no broken image in report.html; the viewer flips, maps and splits
+// (scripts/browser_check.sh, which also writes the first screen).
+TEST(Sweep, TheReportAndItsViewerWorkInABrowser) {
+    if (test::run_command("command -v chromium").exit_code != 0) {
+        GTEST_SKIP() << "chromium is not installed (scripts/setup.sh installs it)";
+    }
+    TempDir dir;
+    const Result r = ssaobench("reproduce --quick --scenes corner --samples 16 --size 32 --cache " +
+                               (dir / "cache").string() + " --out " + (dir / "rep").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Result check = test::run_command(SSAOBENCH_SOURCE_DIR "/scripts/browser_check.sh " +
+                                           (dir / "rep").string());
+    EXPECT_EQ(check.exit_code, 0) << check.output;
+    EXPECT_NE(check.output.find("0 broken"), std::string::npos) << check.output;
+    EXPECT_NE(check.output.find("slider: changed"), std::string::npos) << check.output;
+    EXPECT_GT(std::filesystem::file_size(dir / "rep" / "first-screen.png"), 1000u);
+    // A broken link is caught: the check is not vacuous.
+    std::filesystem::remove(dir / "rep" / "plots" / "speed_error_corner_0.png");
+    const Result broken = test::run_command(SSAOBENCH_SOURCE_DIR "/scripts/browser_check.sh " +
+                                            (dir / "rep").string());
+    EXPECT_EQ(broken.exit_code, 1) << broken.output;
+    EXPECT_NE(broken.output.find("1 broken plots/speed_error_corner_0.png"), std::string::npos)
+        << broken.output;
 }
 
 // A sweep over seeds and radius scales, analysed and reported: the report

@@ -14,8 +14,9 @@ namespace ssao::metrics {
 namespace {
 
 ImageChannels read_with_oiio(const std::filesystem::path& path) {
-    if (!std::filesystem::exists(path)) {
-        throw InputError(path.string() + ": no such file");
+    std::error_code ec; // a path the system cannot look up (too long) is not found either
+    if (!std::filesystem::exists(path, ec)) {
+        throw InputError(path.string() + ": no such file" + (ec ? " (" + ec.message() + ")" : ""));
     }
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1); // no alpha compositing: values as stored

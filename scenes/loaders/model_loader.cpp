@@ -8,8 +8,10 @@
 namespace ssao {
 
 Scene load_model(const std::filesystem::path& path) {
-    if (!std::filesystem::is_regular_file(path)) {
-        throw InputError(path.string() + ": no such model file");
+    std::error_code ec; // a path the system cannot look up (too long) is not a file either
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        throw InputError(path.string() + ": no such model file" +
+                         (ec ? " (" + ec.message() + ")" : ""));
     }
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),

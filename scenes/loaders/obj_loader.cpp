@@ -181,9 +181,10 @@ void check_mtllib_line(const std::filesystem::path& path, std::size_t number,
     std::istringstream names(line);
     names.ignore(7); // "mtllib "
     for (std::string name; names >> name;) {
-        if (!std::filesystem::exists(path.parent_path() / name)) {
+        std::error_code ec; // a name the system cannot look up (too long) is not found either
+        if (!std::filesystem::exists(path.parent_path() / name, ec)) {
             throw InputError(at_line(path, number) + "material library '" + name +
-                             "' not found beside the file");
+                             "' not found beside the file" + (ec ? " (" + ec.message() + ")" : ""));
         }
     }
 }

@@ -1,0 +1,81 @@
+"""The report's image viewer: DIR/viewer.html (a copy of scripts/viewer.html)
+and, per view, DIR/viewer/SCENE-VIEW.js holding the reference, the oracles and
+each method at each sample count (raw AO, seed 0, radius scale 1) as PNG data
+scaled to at most --size pixels a side, with DIR/viewer/index.js listing the
+views. The data travel as scripts because a page opened from a file may not
+read the pixels of separate image files. Used by report.py."""
+import base64
+import io
+import json
+import os
+import shutil
+
+import plot_sweep
+
+
+def png_data(path, size):
+    """A grey-and-alpha PNG of the image, scaled down to `size`, as a data URI."""
+    from PIL import Image  # Debian's python3-pil, which matplotlib depends on
+    with Image.open(path) as im:
+        im = im.convert("LA")
+        im.thumbnail((size, size), Image.LANCZOS)
+        out = io.BytesIO()
+        im.save(out, format="PNG", optimize=True)
+        return "data:image/png;base64," + base64.b64encode(out.getvalue()).decode(), im.size
+
+
+def view_images(root, rows, oracles, scene, view):
+    """(group, label, PNG path) for the view, the reference first."""
+    mine = [r for r in rows if r["scene"] == scene and r["view"] == view and r["seed"] == "0"
+            and r["radius_scale"] == "1" and r.get("accumulate", "1") == "1"]
+    if not mine:
+        return []
+    out = [("reference", "path traced", mine[0]["reference"][:-len(".exr")] + ".png")]
+    for o in sorted((o for o in oracles if o["scene"] == scene and o["view"] == view and o["radius_scale"] == "1"),
+                    key=lambda o: o["method"]):
+        exr = next((r["file"] for r in read_refs(root) if r["kind"] == o["method"] and r["scene"] == scene
+                    and r["view"] == view and r["radius_scale"] == "1"), None)
+        if exr:
+            out.append(("oracles", o["method"][len("oracle-"):], exr[:-len(".exr")] + ".png"))
+    for r in sorted(mine, key=lambda r: (r["label"], int(r["samples"]))):
+        out.append((r["label"], r["samples"], r["row_dir"] + "/ao.png"))
+    return [(g, lab, p) for g, lab, p in out if os.path.exists(os.path.join(root, p))]
+
+
+_refs_cache = {}
+
+
+def read_refs(root):
+    if root not in _refs_cache:
+        path = os.path.join(root, "references.csv")
+        _refs_cache[root] = plot_sweep.rows_of(path) if os.path.exists(path) else []
+    return _refs_cache[root]
+
+
+def write_atomic(path, text):
+    with open(path + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)
+
+
+def build_viewer(root, rows, oracles, size=128):
+    """Writes the viewer; returns the number of views it holds."""
+    folder = os.path.join(root, "viewer")
+    os.makedirs(folder, exist_ok=True)
+    views = []
+    for scene, view in sorted({(r["scene"], r["view"]) for r in rows}):
+        images = view_images(root, rows, oracles, scene, view)
+        if len(images) < 2:
+            continue
+        data = {"id": f"{scene}-{view}", "images": []}
+        for group, label, path in images:
+            uri, (w, h) = png_data(os.path.join(root, path), size)
+            data["images"].append({"group": group, "label": label, "png": uri})
+            data["width"], data["height"] = w, h
+        name = f"{scene}-{view}.js"
+        write_atomic(os.path.join(folder, name), "ssaoViewerData(" + json.dumps(data) + ");\n")
+        views.append({"id": data["id"], "title": f"{scene}, view {view}", "file": "viewer/" + name})
+    write_atomic(os.path.join(folder, "index.js"), "window.SSAO_VIEWS = " + json.dumps(views, indent=1) + ";\n")
+    shutil.copyfile(os.path.join(os.path.dirname(os.path.abspath(__file__)), "viewer.html"),
+                    os.path.join(root, "viewer.html"))
+    return len(views)
