@@ -3,7 +3,8 @@
 #   run_fuzzer.sh replay HARNESS CORPUS [MORE]  every file of CORPUS (and of MORE,
 #                                              when it exists) once
 #   run_fuzzer.sh run HARNESS CORPUS RUNS SEED [MORE]  RUNS inputs from seed SEED
-#   run_fuzzer.sh long HARNESS CORPUS SECONDS SEED NEW   for SECONDS; new inputs go to NEW
+#   run_fuzzer.sh long HARNESS CORPUS SECONDS SEED NEW [MORE]  for SECONDS; new
+#                                              inputs go to NEW
 # New inputs of `run` go to a temporary folder that is removed, so that the
 # committed corpus changes only when someone copies a long run's finds into it.
 # Inputs that fail are kept in the working folder (crash-*, leak-*, timeout-*,
@@ -32,7 +33,9 @@ run)
   ;;
 long)
   mkdir -p "$6"
-  exec "$harness" "${limits[@]}" -max_total_time="$4" -seed="$5" "$6" "$corpus"
+  more=()
+  [[ -n ${7:-} && -d $7 ]] && more=("$7")
+  exec "$harness" "${limits[@]}" -max_total_time="$4" -seed="$5" "$6" "$corpus" "${more[@]}"
   ;;
 *)
   echo "run_fuzzer.sh: unknown mode '$mode' (replay, run or long)" >&2

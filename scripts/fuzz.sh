@@ -5,8 +5,11 @@
 #                                   fixed number of inputs from a fixed seed (CTest;
 #                                   what CI runs; FUZZ_RUNS overrides the count)
 #   scripts/fuzz.sh long SECONDS DIR  fuzzes each harness for SECONDS, two at a time,
-#                                   from seed 1: logs, new inputs and any failing
-#                                   input under DIR/NAME/ (results/reliability/fuzz-long)
+#                                   from seed 1, starting from the seeds and what
+#                                   earlier runs found: logs, new inputs (DIR/NAME/new)
+#                                   and any failing input under DIR/NAME/. To keep
+#                                   what a run found, merge it into
+#                                   results/reliability/fuzz-corpus/NAME (fuzz/README.md).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 harnesses=(gltf obj card exr_compare)
@@ -34,7 +37,8 @@ run_one() {
   mkdir -p "$dir"
   # failing inputs (crash-*, leak-*, ...) land in the working folder, DIR/NAME
   (cd "$dir" && "$root/fuzz/run_fuzzer.sh" long "$root/build-fuzz/fuzz/fuzz_$name" \
-    "$root/fuzz/corpus/$name" "$seconds" 1 new >log.txt 2>&1) && echo "$name: done" ||
+    "$root/fuzz/corpus/$name" "$seconds" 1 new "$root/results/reliability/fuzz-corpus/$name" \
+    >log.txt 2>&1) && echo "$name: done" ||
     echo "$name: FAILED (exit $?; see $dir/log.txt)"
 }
 for ((i = 0; i < ${#harnesses[@]}; i += jobs)); do
