@@ -232,8 +232,15 @@ def leaderboard(rep, root, rows):
     if not scene_rmse:
         rep.text("not in this sweep (run `ssaobench analyze DIR`).")
         return
+    # A scene swept for a few methods only (the erratum's plane) would be no
+    # race: only scenes holding every method the sweep has take part.
+    labels = {r["label"] for r in scene_rmse}
+    every = {sc for sc in {r["scene"] for r in scene_rmse}
+             if {r["label"] for r in scene_rmse if r["scene"] == sc} == labels}
+    left_out = sorted({r["scene"] for r in scene_rmse} - every)
+    scene_rmse = [r for r in scene_rmse if r["scene"] in every]
     table, fronts = [], []
-    scenes = sorted({r["scene"] for r in scene_rmse})
+    scenes = sorted(every)
     for scene in scenes + ["all scenes"]:
         here = scene_rmse if scene == "all scenes" else [r for r in scene_rmse if r["scene"] == scene]
         cells = [scene]
@@ -249,7 +256,8 @@ def leaderboard(rep, root, rows):
     rep.text("Each cell: the method with the lowest raw-AO RMSE among its rows of at most that many depth fetches "
              "(per pixel), its RMSE with the 95% interval over views and blocks, and its margin over the next "
              "method. 'all scenes' is the root mean square of the scenes' RMSE, for methods swept on every scene "
-             "(no interval). Methods only; the oracles are not candidates.")
+             "(no interval). Methods only; the oracles are not candidates." +
+             (f" Left out, swept for some methods only: {', '.join(left_out)}." if left_out else ""))
     rep.heading("Pareto front of SSAO time against error, per scene", 3)
     rep.table(["scene", "front, fastest first: method@samples (SSAO ms, RMSE)"], fronts, csv_name="pareto")
 
