@@ -60,6 +60,14 @@ def label_rows(rows):
     return rows
 
 
+def is_base(r, single_frame=False):
+    """Seed 0 at radius scale 1 (and, with single_frame, one frame, not an
+    accumulated mean): the rows most figures and tables are made of. Works
+    on sweep.csv rows and on analyze's tables alike."""
+    return (r["seed"] == "0" and r["radius_scale"] == "1" and
+            (not single_frame or r.get("accumulate", "1") == "1"))
+
+
 def split_rows(rows):
     """(method rows, oracle rows)."""
     return [r for r in rows if not is_oracle(r)], [r for r in rows if is_oracle(r)]
@@ -211,7 +219,7 @@ def error_budget(budget, scene, view, samples, out_dir):
     RMSE against the reference at each stage of the chain; None without a
     budget for the view."""
     mine = [b for b in budget if b["scene"] == scene and b["view"] == view and b["samples"] == str(samples)
-            and b["seed"] == "0" and b["radius_scale"] == "1"]
+            and is_base(b)]
     if not mine:
         return None
     label_rows(mine)
@@ -253,8 +261,7 @@ def main():
     budget_csv = os.path.join(args.dir, "analysis", "error_budget.csv")
     budget = rows_of(budget_csv) if os.path.exists(budget_csv) else []
     for scene, view in sorted({(r["scene"], r["view"]) for r in rows}):
-        here = [r for r in rows if r["scene"] == scene and r["view"] == view and r["seed"] == "0"
-                and r["radius_scale"] == "1"]
+        here = [r for r in rows if r["scene"] == scene and r["view"] == view and is_base(r)]
         mine, oracles = split_rows(here)
         if not mine:
             continue

@@ -24,6 +24,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plot_sweep  # noqa: E402
 import report_verdicts  # noqa: E402
 import report_viewer  # noqa: E402
+from plot_sweep import is_base  # noqa: E402
 
 FIG5 = ["mittring", "hemi-uniform", "mis"]
 FIG7 = ["mittring", "alchemy", "hbao", "mis"]
@@ -191,9 +192,9 @@ def table1(rep, root, paper):
 
 def scene_sections(rep, rows, oracles, plots, wanted, paper):
     summary = []
-    for scene, view in sorted({(r["scene"], r["view"]) for r in rows if r["seed"] == "0" and r["radius_scale"] == "1"}):
+    for scene, view in sorted({(r["scene"], r["view"]) for r in rows if is_base(r)}):
         every_radius = [r for r in rows if r["scene"] == scene and r["view"] == view]
-        mine = [r for r in every_radius if r["seed"] == "0" and r["radius_scale"] == "1"]
+        mine = [r for r in every_radius if is_base(r)]
         n = nearest(sorted({int(r["samples"]) for r in mine}), wanted)
         at_n = {r["label"]: r for r in mine if int(r["samples"]) == n}
         rep.fold(f"{scene}, view {view}: Fig. 5, 6, 7 and 8 columns, speed against error")
@@ -327,7 +328,7 @@ def significance(rep, root, wanted):
               [[r["scene"], r["samples"], r["method_a"], r["method_b"], f4(r["rmse_a"]), f4(r["rmse_b"]),
                 f"{float(r['difference']):+.4f}", f"[{float(r['ci_low']):+.4f}, {float(r['ci_high']):+.4f}]",
                 r["significant"], r["better"]]
-               for r in sig if int(r["samples"]) == n and r["seed"] == "0" and r["radius_scale"] == "1"],
+               for r in sig if int(r["samples"]) == n and is_base(r)],
               csv_name="significance")
 
 
@@ -341,11 +342,11 @@ def over_views(rep, root):
               [[r["scene"], r["label"], r["samples"], r["views"], f4(r["rmse_ao"]),
                 f"[{f4(r['ci_low'])}, {f4(r['ci_high'])}]"]
                for r in sorted(multi, key=lambda r: (r["scene"], r["label"], int(r["samples"])))
-               if r["seed"] == "0" and r["radius_scale"] == "1"])
+               if is_base(r)])
 
 
 def hard_cases(rep, rows, wanted):
-    hard = [r for r in rows if r["scene"].startswith("hard-") and r["seed"] == "0" and r["radius_scale"] == "1"]
+    hard = [r for r in rows if r["scene"].startswith("hard-") and is_base(r)]
     if not hard:
         return
     n = nearest(sorted({int(r["samples"]) for r in hard}), wanted)
@@ -389,8 +390,7 @@ def error_budget(rep, root, plots, wanted):
              "the RMSE between a stage and the one before it (for the limit, the nearer of the two depth-buffer "
              "models). They are reference points, not parts that add up: a biased method can land below an oracle.")
     for scene, view in sorted({(b["scene"], b["view"]) for b in budget}):
-        mine = [b for b in budget if b["scene"] == scene and b["view"] == view and b["seed"] == "0"
-                and b["radius_scale"] == "1"]
+        mine = [b for b in budget if b["scene"] == scene and b["view"] == view and is_base(b)]
         n = nearest(sorted({int(b["samples"]) for b in mine}), wanted)
         at_n = [b for b in mine if int(b["samples"]) == n]
         if not at_n:
@@ -471,12 +471,11 @@ def thickness_goals(rep, rows, oracles, budget):
     """The thickness-aware methods against the oracles and the paper's
     methods, per scene pooled over views; the goals of the issue that added
     them, each with its count of scenes."""
-    base = [r for r in rows if r["seed"] == "0" and r["radius_scale"] == "1" and r.get("accumulate", "1") == "1"]
+    base = [r for r in rows if is_base(r, single_frame=True)]
     if not any(r["method"] in THICK_AWARE for r in base):
         return
     rep.heading("The thickness-aware methods: against their oracles and the paper's methods")
-    limit_stages = [b for b in plot_sweep.label_rows([b for b in budget if b["stage"] == "limit" and
-                                                      b["seed"] == "0" and b["radius_scale"] == "1"])]
+    limit_stages = plot_sweep.label_rows([b for b in budget if b["stage"] == "limit" and is_base(b)])
     limits = pooled_by_scene([b for b in limit_stages if b["method"] in THICK_AWARE + ["gtao"]],
                              lambda b: b["label"], lambda b: float(b["stage_rmse"]))
     oracle_rmse = pooled_by_scene([o for o in oracles if o["radius_scale"] == "1"],

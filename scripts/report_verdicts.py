@@ -48,7 +48,7 @@ def span(values, fmt="{:.4f}"):
 
 def base_rows(rows):
     """Seed 0, radius scale 1, one frame: the rows every figure is made of."""
-    return [r for r in rows if r["seed"] == "0" and r["radius_scale"] == "1" and r.get("accumulate", "1") == "1"]
+    return [r for r in rows if plot_sweep.is_base(r, single_frame=True)]
 
 
 def table1_verdict(root, paper):
@@ -109,8 +109,7 @@ def table2_speed_verdict(t2, paper, scene_names):
 
 def fig8_verdict(root, n):
     sig = [r for r in read_csv(root, "analysis", "significance.csv")
-           if r["method_a"] == "mis" and r["method_b"] == "mittring" and r["seed"] == "0"
-           and r["radius_scale"] == "1" and r.get("accumulate", "1") == "1"]
+           if r["method_a"] == "mis" and r["method_b"] == "mittring" and plot_sweep.is_base(r, single_frame=True)]
     if not sig:
         return None
     counts = sorted({int(r["samples"]) for r in sig}, key=lambda s: (abs(s - n), s))
@@ -225,8 +224,7 @@ def leaderboard(rep, root, rows):
     for r in methods:
         ms.setdefault((r["scene"], r["label"], r["samples"]), []).append(float(r["ssao_ms"]))
     scene_rmse = plot_sweep.label_rows([r for r in read_csv(root, "analysis", "scene_rmse.csv")
-                                        if r["seed"] == "0" and r["radius_scale"] == "1"
-                                        and r.get("accumulate", "1") == "1"])
+                                        if plot_sweep.is_base(r, single_frame=True)])
     scene_rmse = [r for r in scene_rmse if (r["label"], r["samples"]) in fetches]
     rep.heading("Leaderboard: the best method within each fetch budget")
     if not scene_rmse:

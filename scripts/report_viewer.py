@@ -26,8 +26,7 @@ def png_data(path, size):
 
 def view_images(root, rows, oracles, scene, view):
     """(group, label, PNG path) for the view, the reference first."""
-    mine = [r for r in rows if r["scene"] == scene and r["view"] == view and r["seed"] == "0"
-            and r["radius_scale"] == "1" and r.get("accumulate", "1") == "1"]
+    mine = [r for r in rows if r["scene"] == scene and r["view"] == view and plot_sweep.is_base(r, True)]
     if not mine:
         return []
     out = [("reference", "path traced", mine[0]["reference"][:-len(".exr")] + ".png")]
