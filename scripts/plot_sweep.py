@@ -108,6 +108,8 @@ def pareto(points):
 
 
 def speed_error(rows, scene, view, out_dir, oracles=()):
+    """SSAO time against RMSE, every method's sample counts, with the Pareto
+    front; returns the file name (in out_dir)."""
     fig, ax = plt.subplots(figsize=(7.5, 5))
     points = []
     colours = plt.get_cmap("tab20").colors
@@ -139,13 +141,16 @@ def speed_error(rows, scene, view, out_dir, oracles=()):
                  fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
-    save(fig, os.path.join(out_dir, f"speed_error_{scene}_{view}.png"))
+    name = f"speed_error_{scene}_{view}.png"
+    save(fig, os.path.join(out_dir, name))
+    return name
 
 
 def bars(rows, scene, view, samples, out_dir, oracles=()):
+    """Every method's RMSE at one count; returns the file name, None without rows."""
     mine = sorted((r for r in rows if r["samples"] == str(samples)), key=lambda r: r["label"])
     if not mine:
-        return
+        return None
     fig, ax = plt.subplots(figsize=(7.5, 3.5))
     names = [r["label"] for r in mine]
     e = [float(r["rmse_ao"]) for r in mine]
@@ -158,7 +163,9 @@ def bars(rows, scene, view, samples, out_dir, oracles=()):
     ax.set_ylabel("RMSE (raw AO)")
     ax.set_title(f"{scene} view {view}: every method at {samples} samples (95% intervals)", fontsize=9)
     ax.tick_params(axis="x", rotation=45, labelsize=8)
-    save(fig, os.path.join(out_dir, f"rmse_{scene}_{view}_N{samples}.png"))
+    name = f"rmse_{scene}_{view}_N{samples}.png"
+    save(fig, os.path.join(out_dir, name))
+    return name
 
 
 def bias_variance(rows, scene, view, samples, out_dir):

@@ -210,12 +210,11 @@ def scene_sections(rep, rows, oracles, plots, wanted, paper):
             rep.image_row(cells)
         fig6(rep, at_n, n, paper)
         here = [o for o in oracles if o["scene"] == scene and o["view"] == view and o["radius_scale"] == "1"]
-        plot_sweep.speed_error(mine, scene, view, plots, here)
-        plot_sweep.bars(mine, scene, view, n, plots, here)
+        speed = plot_sweep.speed_error(mine, scene, view, plots, here)
+        rmse = plot_sweep.bars(mine, scene, view, n, plots, here)
         bv = plot_sweep.bias_variance(mine, scene, view, n, plots)
         rep.heading(f"Fig. 8: every method's RMSE at {n} samples; speed against error; bias and variance", 4)
-        cells = [("RMSE", f"plots/rmse_{scene}_{view}_N{n}.png"),
-                 ("speed against error (Pareto front dashed)", f"plots/speed_error_{scene}_{view}.png")]
+        cells = [("RMSE", f"plots/{rmse}"), ("speed against error (Pareto front dashed)", f"plots/{speed}")]
         radius = plot_sweep.radius_sensitivity(every_radius, scene, view, n, plots)
         rep.image_row(cells + ([("bias and variance", f"plots/{bv}")] if bv else []) +
                       ([("sensitivity to the AO radius", f"plots/{radius}")] if radius else []))
