@@ -30,12 +30,8 @@ using Params = std::map<std::string, std::string>;
 std::map<std::string, Params> method_params(const std::vector<std::string>& items) {
     std::map<std::string, Params> out;
     for (const std::string& item : items) {
-        const auto dot = item.find('.');
-        const auto eq = item.find('=');
-        if (dot == std::string::npos || eq == std::string::npos || eq < dot) {
-            throw InputError("--param " + item + ": expected METHOD.KEY=VALUE");
-        }
-        out[item.substr(0, dot)][item.substr(dot + 1, eq - dot - 1)] = item.substr(eq + 1);
+        const MethodParamFlag f = parse_method_param_flag(item);
+        out[f.method][f.key] = f.value;
     }
     return out;
 }

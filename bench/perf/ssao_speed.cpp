@@ -40,15 +40,9 @@ std::vector<Variant> variants(const std::vector<std::string>& only,
         }
     }
     for (const std::string& p : params) {
-        const auto dot = p.find('.');
-        const auto eq = p.find('=');
-        if (dot == std::string::npos || eq == std::string::npos || eq < dot) {
-            throw InputError("--param " + p + ": expected METHOD.KEY=VALUE");
-        }
-        const SsaoMethod& m = find_ssao_method(p.substr(0, dot));
-        out.push_back({&m,
-                       {{p.substr(dot + 1, eq - dot - 1), p.substr(eq + 1)}},
-                       m.name + " " + p.substr(dot + 1)});
+        const MethodParamFlag f = parse_method_param_flag(p);
+        const SsaoMethod& m = find_ssao_method(f.method);
+        out.push_back({&m, {{f.key, f.value}}, m.name + " " + f.key + "=" + f.value});
     }
     return out;
 }

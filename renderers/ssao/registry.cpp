@@ -309,6 +309,15 @@ const SsaoMethod& find_ssao_method(const std::string& name) {
     throw InputError("unknown method '" + name + "' (valid: " + valid + ")");
 }
 
+MethodParamFlag parse_method_param_flag(const std::string& flag) {
+    const auto dot = flag.find('.');
+    const auto eq = flag.find('=');
+    if (dot == std::string::npos || eq == std::string::npos || eq < dot) {
+        throw InputError("--param " + flag + ": expected METHOD.KEY=VALUE");
+    }
+    return {flag.substr(0, dot), flag.substr(dot + 1, eq - dot - 1), flag.substr(eq + 1)};
+}
+
 std::map<std::string, std::string> resolve_params(const SsaoMethod& method, int samples,
                                                   const std::map<std::string, std::string>& given) {
     if (samples < method.min_samples || samples > kMaxSamples) {

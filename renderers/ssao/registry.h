@@ -57,6 +57,13 @@ const SsaoMethod& find_ssao_method(const std::string& name);
 // Checks N against the method's range and KEY=VALUE settings against its
 // parameters (InputError naming what is wrong); returns every parameter
 // with its value, defaults filled in.
+// One --param flag, METHOD.KEY=VALUE, split into its parts (checked later by
+// resolve_params); InputError naming the flag when it has another form.
+struct MethodParamFlag {
+    std::string method, key, value;
+};
+MethodParamFlag parse_method_param_flag(const std::string& flag);
+
 std::map<std::string, std::string> resolve_params(const SsaoMethod& method, int samples,
                                                   const std::map<std::string, std::string>& given);
 
