@@ -13,11 +13,13 @@ import shutil
 import plot_sweep
 
 
-def png_data(path, size):
-    """A grey-and-alpha PNG of the image, scaled down to `size`, as a data URI."""
+def png_data(path, size, band="L"):
+    """The image's grey values ("L") or its coverage ("A", the PNG's alpha),
+    scaled down to `size`, as a PNG data URI. A view's images share one
+    coverage, so each image travels as grey only."""
     from PIL import Image  # Debian's python3-pil, which matplotlib depends on
     with Image.open(path) as im:
-        im = im.convert("LA")
+        im = im.convert("LA").getchannel(band)
         im.thumbnail((size, size), Image.LANCZOS)
         out = io.BytesIO()
         im.save(out, format="PNG", optimize=True)
@@ -66,7 +68,8 @@ def build_viewer(root, rows, oracles, size=128):
         images = view_images(root, rows, oracles, scene, view)
         if len(images) < 2:
             continue
-        data = {"id": f"{scene}-{view}", "images": []}
+        data = {"id": f"{scene}-{view}", "images": [],
+                "mask": png_data(os.path.join(root, images[0][2]), size, "A")[0]}
         for group, label, path in images:
             uri, (w, h) = png_data(os.path.join(root, path), size)
             data["images"].append({"group": group, "label": label, "png": uri})
