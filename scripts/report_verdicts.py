@@ -64,7 +64,8 @@ def table1_verdict(root, paper):
             span([p["seconds"] for _, p in matched], "{:.0f}") + " s",
             f"{span(ours, '{:.1f}')} s ({span(rays, '{:.1f}')} M rays/s, 2 x {matched[0][0]['rays']} rays a pixel); "
             f"paper / ours {span(ratios, '{:.1f}')}",
-            "not comparable: another machine and tracer; the time scale agrees (seconds to minutes)"]
+            "not comparable: another machine and tracer" +
+            (f" (ours {min(ratios):.0f} to {max(ratios):.0f} times faster here)" if ratios and min(ratios) > 1 else "")]
 
 
 def table2_verdicts(t2, paper, scene_names):
@@ -130,8 +131,12 @@ def fig6_verdict(rows, n, paper):
         views.setdefault((r["scene"], r["view"]), {}).setdefault(int(r["samples"]), {})[r["label"]] = r
     costs = {"mittring": [], "mis": []}
     timing = renderer = ""
+    counts = {s for by_n in views.values() for s in by_n}
+    if not counts:
+        return None
+    n = min(counts, key=lambda s: (abs(s - n), s))  # one count for every view (not the plane's 1024)
     for by_n in views.values():
-        at = by_n.get(min(by_n, key=lambda s: (abs(s - n), s)), {})
+        at = by_n.get(n, {})
         if "mis" not in at:
             continue
         uniform_ms = float(at["mis"]["gbuffer_ms"]) + float(at["mis"]["shading_ms"])
