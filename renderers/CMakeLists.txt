@@ -1,6 +1,7 @@
 # The headless OpenGL 4.5 renderer: context (EGL, OSMesa), passes, SSAO
 # variants. Depends on GL/EGL/OSMesa (loaded at run time through glad and
-# dlopen), GLM, OpenEXR and the scene code only.
+# dlopen), GLM and the scene code only (whose EXR files it reads through
+# scenes/image.h, not OpenEXR itself).
 
 # One glad2 loader, generated at build time, serves EGL and OSMesa.
 find_program(PYTHON3_SYSTEM NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)

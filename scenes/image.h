@@ -43,20 +43,12 @@ ImageChannels read_exr(const std::filesystem::path& path);
 // most 2^30). InputError naming the file and the attribute if not.
 void check_exr_header(const std::filesystem::path& path);
 
-} // namespace ssao
-
-namespace ssao {
-
 // Writes a linear grey image in [0, 1] as an 8-bit sRGB-encoded PNG (values
 // are clamped; NaN is written as 0), through a temporary name. With a
 // coverage mask, background (mask 0) is transparent, so that it cannot be
 // mistaken for AO = 1.
 void write_png_grey(const std::filesystem::path& path, const std::vector<float>& linear, int width,
                     int height, const std::vector<float>* coverage = nullptr);
-
-} // namespace ssao
-
-namespace ssao {
 
 // Writes channels NAME.R/G/B of an HDR image as an 8-bit sRGB PNG after
 // Reinhard tone mapping, c / (1 + c), through a temporary name.
