@@ -341,7 +341,7 @@ def over_views(rep, root):
               [[r["scene"], r["label"], r["samples"], r["views"], f4(r["rmse_ao"]),
                 f"[{f4(r['ci_low'])}, {f4(r['ci_high'])}]"]
                for r in sorted(multi, key=lambda r: (r["scene"], r["label"], int(r["samples"])))
-               if is_base(r)])
+               if is_base(r)], csv_name="rmse_over_views")
 
 
 def hard_cases(rep, rows, wanted):
@@ -407,7 +407,7 @@ def error_budget(rep, root, plots, wanted):
         rep.table(["stage", "RMSE vs reference", "95% interval", "step from", "RMSE vs that stage", "95% interval"],
                   [[b["stage"], f4(b["stage_rmse"]), f"[{f4(b['stage_ci_low'])}, {f4(b['stage_ci_high'])}]",
                     b["step_from"], f4(b["step_rmse"]), f"[{f4(b['step_ci_low'])}, {f4(b['step_ci_high'])}]"]
-                   for b in stages])
+                   for b in stages], csv_name=f"error_budget_{scene}_{view}")
         rep.text(f"Best method here: {best} (raw RMSE {raw[best]:.4f}). The largest step on its "
                  f"own path (through the depth-buffer model its limit is nearer to) is {step['step_from']} -> "
                  f"{step['stage']} (RMSE {float(step['step_rmse']):.4f} between them).")
@@ -458,7 +458,7 @@ def oracle_comparison(rep, limits, label_params, oracles_by_scene):
                 table.append([scene, label, oracle[7:], f"{o:.4f}", f"{limit:.4f}", f"{limit - o:+.4f}",
                               f"{thick[best_t]:.4f} ({best_t[7:]})" if best_t else "-"])
     rep.table(["scene", "method", "its oracle", "oracle RMSE", "method's limit RMSE",
-               "limit - oracle (the estimator's part)", "best thick oracle"], table)
+               "limit - oracle (the estimator's part)", "best thick oracle"], table, csv_name="oracle_comparison")
     rep.text("A method's oracle is the exact answer under its own model of the depth buffer (each texel a slab of "
              "its thickness T R for the marched and bitmask methods; solid behind the surface for gtao): the "
              "oracle's RMSE is what one depth layer's information costs under that model, the step from it to "
