@@ -161,31 +161,4 @@ Subcommand add_sweep_command(CLI::App& app) {
     return {sub, [o] { run_sweep(*o); }};
 }
 
-#ifndef SSAOBENCH_RENDERER_ONLY
-Subcommand add_score_command(CLI::App& app) {
-    auto dir = std::make_shared<std::string>();
-    auto metrics = std::make_shared<std::string>("rmse,ssim,flip,vdp");
-    CLI::App* sub = app.add_subcommand(
-        "score", "Score the rows that `sweep --render-only` rendered into DIR (appends to "
-                 "DIR/sweep.csv; the same rows as a one-pass sweep)");
-    sub->add_option("dir", *dir, "Sweep folder (holding renders.csv)")->required();
-    sub->add_option("--metrics", *metrics, "Metrics on the AO term")->capture_default_str();
-    return {sub, [dir, metrics] {
-                const std::filesystem::path renders = std::filesystem::path(*dir) / "renders.csv";
-                if (!std::filesystem::exists(renders)) {
-                    throw InputError(renders.string() +
-                                     ": missing; run `ssaobench sweep` (or its "
-                                     "--render-only part) into this folder first");
-                }
-                const FolderLock lock(*dir);
-                drop_rows_without_files(*dir, std::filesystem::path(*dir) / "sweep.csv",
-                                        sweep_columns());
-                SweepScorer scorer(*dir, *metrics);
-                scorer.score_pending();
-                std::cout << "score: " << scorer.new_rows() << " new rows, " << scorer.rows()
-                          << " in " << (std::filesystem::path(*dir) / "sweep.csv").string() << "\n";
-            }};
-}
-#endif
-
 } // namespace ssao
