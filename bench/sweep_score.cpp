@@ -184,22 +184,6 @@ metrics::BiasVariance split_against_limit(const ImageChannels& ref, const ImageC
     return metrics::split_bias_variance(in);
 }
 
-// The mean of `values` over the reference's covered pixels. The means show a
-// constant offset that the RMSE hides (the printed MIS's 0.958 on an
-// unoccluded plane).
-double covered_mean_under(const ImageChannels& ref, const std::vector<float>& values) {
-    const std::vector<float>& mask = ref.channel("mask");
-    double sum = 0;
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < mask.size() && i < values.size(); ++i) {
-        if (mask[i] > 0) {
-            sum += values[i];
-            ++n;
-        }
-    }
-    return n ? sum / static_cast<double>(n) : 1.0;
-}
-
 RowScores score_images(const ImageChannels& ref, const ImageChannels& img,
                        const std::string& metric_list, const std::string& own_channel,
                        const std::filesystem::path& maps_dir) {
@@ -209,7 +193,9 @@ RowScores score_images(const ImageChannels& ref, const ImageChannels& img,
     o.rmse = true;
     o.channel = "AO";
     s.worst = worst_pixel(ref, img);
-    s.mean_ao = covered_mean_under(ref, img.channel("AO"));
+    // The means show a constant offset that the RMSE hides (the printed MIS's
+    // 0.958 on an unoccluded plane).
+    s.mean_ao = covered_mean(ref.channel("mask"), img.channel("AO"));
     s.mean_ao_reference = ref.covered_mean("AO");
     const metrics::LoadedPair loaded =
         metrics::pair_from_images(ref, img, o, "reference", "render");

@@ -3,6 +3,7 @@
 // Pixel (x, y) is at index y * width + x, row 0 at the top (see camera.h).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -28,6 +29,10 @@ struct ImageChannels {
     double covered_mean(const std::string& name) const;
 };
 
+// The mean of `values` over the pixels where `mask` > 0 (1 when none): of
+// one image's channel under another's coverage.
+double covered_mean(const std::vector<float>& mask, const std::vector<float>& values);
+
 // Writes all channels as 32-bit float, ZIP-compressed, with the attributes as
 // string metadata. Writes to a temporary name beside `path`, then renames.
 void write_exr(const ImageChannels& image, const std::filesystem::path& path);
@@ -40,8 +45,10 @@ ImageChannels read_exr(const std::filesystem::path& path);
 // allocates what a header declares): every attribute's size fits in the file,
 // channels are full-resolution of a known pixel type, and the data window
 // holds no more values than such a file can (1024 a byte, at least 2^20, at
-// most 2^30). InputError naming the file and the attribute if not.
-void check_exr_header(const std::filesystem::path& path);
+// most 2^30). InputError naming the file and the attribute if not. Returns
+// the most values a part declares (width x height x channels); 0 for a file
+// without the EXR magic, which OpenEXR then refuses in its own words.
+std::int64_t check_exr_header(const std::filesystem::path& path);
 
 // Writes a linear grey image in [0, 1] as an 8-bit sRGB-encoded PNG (values
 // are clamped; NaN is written as 0), through a temporary name. With a

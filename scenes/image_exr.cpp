@@ -26,18 +26,20 @@ const std::vector<float>& ImageChannels::channel(const std::string& name) const 
     return it->second;
 }
 
-double ImageChannels::covered_mean(const std::string& name) const {
-    const std::vector<float>& mask = channel("mask");
-    const std::vector<float>& values = channel(name);
+double covered_mean(const std::vector<float>& mask, const std::vector<float>& values) {
     double sum = 0;
     std::size_t n = 0;
-    for (std::size_t i = 0; i < mask.size(); ++i) {
+    for (std::size_t i = 0; i < mask.size() && i < values.size(); ++i) {
         if (mask[i] > 0) {
             sum += values[i];
             ++n;
         }
     }
     return n ? sum / static_cast<double>(n) : 1.0;
+}
+
+double ImageChannels::covered_mean(const std::string& name) const {
+    return ssao::covered_mean(channel("mask"), channel(name));
 }
 
 void write_exr(const ImageChannels& image, const std::filesystem::path& path) {
