@@ -20,7 +20,7 @@ foreach(name gltf obj card exr_compare)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh run $<TARGET_FILE:fuzz_${name}> ${corpus}
                    ${SSAOBENCH_FUZZ_RUNS} ${SSAOBENCH_FUZZ_SEED} ${found})
 endforeach()
-target_link_libraries(fuzz_exr_compare PRIVATE ssao_metrics TBB::tbb OpenEXR::OpenEXR)
+target_link_libraries(fuzz_exr_compare PRIVATE ssao_metrics TBB::tbb)
 # The metric kernels are run on every input that reads, but the readers are
 # what is fuzzed: their filters keep ASan and UBSan but lose the coverage
 # instrumentation, which made a 16 x 16 image cost 60 ms.

@@ -4,10 +4,6 @@
 // when it has at most 256 x 256 pixels.
 // Every figure compare would print must be finite: a NaN in its JSON is a
 // failure, as the silent `LDR-FLIP mean nan` was.
-#include <ImfChannelList.h>
-#include <ImfHeader.h>
-#include <ImfInputFile.h>
-
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -45,18 +41,8 @@ void require_finite_figures(const nlohmann::json& j, const std::string& where) {
 // such windows is the unit test ExrReader.AnEmptyOrHugeDataWindowOrASubsampledChannelIsAClearError.
 bool declares_few_values(const std::filesystem::path& path) {
     try {
-        ssao::check_exr_header(path); // before OpenEXR allocates what it declares
-        Imf::InputFile file(path.c_str());
-        const Imath::Box2i w = file.header().dataWindow();
-        std::int64_t channels = 0;
-        for (auto it = file.header().channels().begin(); it != file.header().channels().end();
-             ++it) {
-            ++channels;
-        }
-        return (std::int64_t(w.max.x) - w.min.x + 1) * (std::int64_t(w.max.y) - w.min.y + 1) *
-                   channels <=
-               kMaxReadValues;
-    } catch (const std::exception&) {
+        return ssao::check_exr_header(path) <= kMaxReadValues;
+    } catch (const ssao::InputError&) {
         return true; // read_exr meets the same error
     }
 }

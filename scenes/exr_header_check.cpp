@@ -6,6 +6,7 @@
 // type, int32 size, value) ended by an empty name; a multi-part file has one
 // per part and ends with an empty header. A file without the EXR magic is left
 // to OpenEXR, whose message says so.
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -87,7 +88,8 @@ struct HeaderWalk {
         height = std::int64_t(int32_at(v, 12)) - int32_at(v, 4) + 1;
     }
 
-    void check_size() const {
+    // The values the header declares; InputError beyond what the file can hold.
+    std::int64_t checked_values() const {
         if (width <= 0 || height <= 0) {
             fail("its data window is empty (" + std::to_string(width) + " x " +
                  std::to_string(height) + " pixels)");
@@ -102,6 +104,7 @@ struct HeaderWalk {
                              " values ssaobench reads from a file of that size (1024 a byte, at "
                              "least 2^20, at most 2^30): its pixel data cannot be there");
         }
+        return width * height * c;
     }
 
     // One attribute; false at the empty name that ends a header.
@@ -134,21 +137,23 @@ struct HeaderWalk {
 
 } // namespace
 
-void check_exr_header(const std::filesystem::path& path) {
+std::int64_t check_exr_header(const std::filesystem::path& path) {
     HeaderWalk walk{path, std::ifstream(path, std::ios::binary),
                     static_cast<std::int64_t>(std::filesystem::file_size(path))};
     char head[8];
     if (!walk.in.read(head, 8) || std::memcmp(head, "\x76\x2f\x31\x01", 4) != 0) {
-        return;
+        return 0;
     }
     const bool multipart = (static_cast<unsigned char>(head[5]) & 0x10) != 0; // flag bit 12
+    std::int64_t values = 0;
     do {
         walk.channels = -1;
         walk.width = walk.height = 0;
         while (walk.read_attribute()) {
         }
-        walk.check_size();
+        values = std::max(values, walk.checked_values());
     } while (multipart && walk.in.peek() != 0 && walk.in.peek() != EOF);
+    return values;
 }
 
 } // namespace ssao
