@@ -35,6 +35,11 @@ def rows_of(csv_path):
     return list(csv.DictReader(io.StringIO(text, newline="")))
 
 
+def rows_if_present(csv_path):
+    """rows_of for a table a sweep may not have (analysis/, references.csv): [] when absent."""
+    return rows_of(csv_path) if os.path.exists(csv_path) else []
+
+
 def is_oracle(row):
     """Oracle rows (row_kind oracle) are reference points, not methods."""
     return row.get("row_kind") == "oracle" or row["method"].startswith("oracle-")

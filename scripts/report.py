@@ -134,10 +134,6 @@ STYLE = ("body{font-family:sans-serif;max-width:1400px;margin:1em auto;padding:0
          "details{margin:.3em 0}summary{cursor:pointer;font-weight:bold}nav ol{columns:2}")
 
 
-def read_csv(path):
-    return plot_sweep.rows_of(path) if os.path.exists(path) else []
-
-
 def f4(text):
     return f"{float(text):.4f}" if text not in ("", None) else "-"
 
@@ -163,7 +159,7 @@ def header(rep, first):
 
 
 def table1(rep, root, paper):
-    lines = read_csv(os.path.join(root, "references.csv"))
+    lines = plot_sweep.rows_if_present(os.path.join(root, "references.csv"))
     refs = {(r["scene"], r["view"], r["radius_scale"]): r for r in lines if r.get("kind", "reference") == "reference"}
     oracle_seconds = {}
     for r in lines:
@@ -273,7 +269,7 @@ def fig6(rep, at_n, n, paper):
 
 
 def table2(rep, root, paper, scene_names, best_definition):
-    t2 = read_csv(os.path.join(root, "analysis", "table2.csv"))
+    t2 = plot_sweep.rows_if_present(os.path.join(root, "analysis", "table2.csv"))
     rep.heading("Table 2: mis at 16 samples against mittring at 128")
     if not t2:
         rep.text("not in this sweep: it needs mis at 16 and mittring at 128 samples, and `ssaobench analyze`.")
@@ -309,7 +305,7 @@ def table2(rep, root, paper, scene_names, best_definition):
 
 
 def significance(rep, root, wanted):
-    sig = read_csv(os.path.join(root, "analysis", "significance.csv"))
+    sig = plot_sweep.rows_if_present(os.path.join(root, "analysis", "significance.csv"))
     rep.heading("Is the difference significant? (paired bootstrap of the same blocks)")
     if not sig:
         rep.text("not in this sweep (run `ssaobench analyze DIR`).")
@@ -332,7 +328,8 @@ def significance(rep, root, wanted):
 
 
 def over_views(rep, root):
-    multi = plot_sweep.label_rows([r for r in read_csv(os.path.join(root, "analysis", "scene_rmse.csv"))
+    multi = plot_sweep.label_rows([r for r in plot_sweep.rows_if_present(os.path.join(root, "analysis",
+                                                                                      "scene_rmse.csv"))
                                    if ";" in r["views"]])
     if not multi:
         return
@@ -377,7 +374,7 @@ def error_budget(rep, root, plots, wanted):
     """Where the error comes from: per scene and view, the chain's stages
     for every method (chart), and for the method with the lowest raw RMSE a
     table of each stage against the reference and the stage before."""
-    budget = read_csv(os.path.join(root, "analysis", "error_budget.csv"))
+    budget = plot_sweep.rows_if_present(os.path.join(root, "analysis", "error_budget.csv"))
     rep.heading("Where the error comes from")
     if not budget:
         rep.text("not in this sweep: it needs oracle rows (`sweep --oracles`, on by default) and `ssaobench analyze`.")
@@ -538,7 +535,8 @@ def main():
     os.makedirs(plots, exist_ok=True)
     rep = Report(args.dir)
     header(rep, rows[0])
-    scene_names = {r["scene"]: r["paper_scene"] for r in read_csv(os.path.join(args.dir, "references.csv"))}
+    refs = plot_sweep.rows_if_present(os.path.join(args.dir, "references.csv"))
+    scene_names = {r["scene"]: r["paper_scene"] for r in refs}
     best_definition = report_verdicts.verdicts(rep, args.dir, rows, paper, scene_names, args.samples)
     report_verdicts.leaderboard(rep, args.dir, rows)
     views = report_viewer.build_viewer(args.dir, rows, oracles)
@@ -549,7 +547,8 @@ def main():
     rep.heading("Per view: the paper's figures and speed against error")
     scene_sections(rep, rows, oracles, plots, args.samples, paper)
     error_budget(rep, args.dir, plots, args.samples)
-    thickness_goals(rep, rows, oracles, read_csv(os.path.join(args.dir, "analysis", "error_budget.csv")))
+    thickness_goals(rep, rows, oracles,
+                    plot_sweep.rows_if_present(os.path.join(args.dir, "analysis", "error_budget.csv")))
     table2(rep, args.dir, paper, scene_names, best_definition)
     significance(rep, args.dir, args.samples)
     over_views(rep, args.dir)

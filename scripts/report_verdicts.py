@@ -27,8 +27,7 @@ ERRATUM_EXPECTATION = 0.9585
 
 
 def read_csv(root, *parts):
-    path = os.path.join(root, *parts)
-    return plot_sweep.rows_of(path) if os.path.exists(path) else []
+    return plot_sweep.rows_if_present(os.path.join(root, *parts))
 
 
 def number(text):

@@ -26,31 +26,21 @@ def png_data(path, size, band="L"):
         return "data:image/png;base64," + base64.b64encode(out.getvalue()).decode(), im.size
 
 
-def view_images(root, rows, oracles, scene, view):
+def view_images(root, rows, oracles, refs, scene, view):
     """(group, label, PNG path) for the view, the reference first."""
     mine = [r for r in rows if r["scene"] == scene and r["view"] == view and plot_sweep.is_base(r, True)]
     if not mine:
         return []
     out = [("reference", "path traced", mine[0]["reference"][:-len(".exr")] + ".png")]
+    files = {r["kind"]: r["file"] for r in refs if r["scene"] == scene and r["view"] == view
+             and r["radius_scale"] == "1"}
     for o in sorted((o for o in oracles if o["scene"] == scene and o["view"] == view and o["radius_scale"] == "1"),
                     key=lambda o: o["method"]):
-        exr = next((r["file"] for r in read_refs(root) if r["kind"] == o["method"] and r["scene"] == scene
-                    and r["view"] == view and r["radius_scale"] == "1"), None)
-        if exr:
-            out.append(("oracles", o["method"][len("oracle-"):], exr[:-len(".exr")] + ".png"))
+        if o["method"] in files:
+            out.append(("oracles", o["method"][len("oracle-"):], files[o["method"]][:-len(".exr")] + ".png"))
     for r in sorted(mine, key=lambda r: (r["label"], int(r["samples"]))):
         out.append((r["label"], r["samples"], r["row_dir"] + "/ao.png"))
     return [(g, lab, p) for g, lab, p in out if os.path.exists(os.path.join(root, p))]
-
-
-_refs_cache = {}
-
-
-def read_refs(root):
-    if root not in _refs_cache:
-        path = os.path.join(root, "references.csv")
-        _refs_cache[root] = plot_sweep.rows_of(path) if os.path.exists(path) else []
-    return _refs_cache[root]
 
 
 def write_atomic(path, text):
@@ -64,8 +54,9 @@ def build_viewer(root, rows, oracles, size=128):
     folder = os.path.join(root, "viewer")
     os.makedirs(folder, exist_ok=True)
     views = []
+    refs = plot_sweep.rows_if_present(os.path.join(root, "references.csv"))
     for scene, view in sorted({(r["scene"], r["view"]) for r in rows}):
-        images = view_images(root, rows, oracles, scene, view)
+        images = view_images(root, rows, oracles, refs, scene, view)
         if len(images) < 2:
             continue
         data = {"id": f"{scene}-{view}", "images": [],
