@@ -1,10 +1,13 @@
 #include "analyze.h"
 
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <set>
+
+#include <tbb/parallel_for.h>
 
 #include "bootstrap.h"
 #include "compare.h"
@@ -13,6 +16,7 @@
 #include "metric_image.h"
 #include "progress.h"
 #include "rmse.h"
+#include "stage_profile.h"
 #include "sweep_csv.h"
 #include "sweep_folder.h"
 #include "sweep_render.h"
@@ -63,36 +67,39 @@ std::filesystem::path reference_path(const SweepRows& s, std::size_t r) {
     return s.dir / s.at(r, "reference");
 }
 
-// Raw AO block errors against the reference, one per row.
+// Raw AO block errors against the reference, one per row, computed for
+// every row at once: the rows of each reference on one core (the reference
+// read once), the references in parallel; only the channels scored are read.
 class BlockCache {
   public:
-    explicit BlockCache(const SweepRows& s) : s_(s) {}
-    const metrics::BlockErrors& get(std::size_t r) {
-        auto it = blocks_.find(r);
-        if (it == blocks_.end()) {
-            bar_.update(static_cast<double>(blocks_.size() + 1) /
-                        static_cast<double>(s_.table.rows.size()));
-            const std::filesystem::path ref = reference_path(s_, r);
-            if (ref != loaded_) {
-                reference_ = read_exr(ref);
-                loaded_ = ref;
-            }
-            metrics::CompareOptions o;
-            o.ssim = o.flip = o.vdp = false;
-            const ImageChannels img = read_exr(row_image_path(s_.dir, s_.at(r, "row_dir")));
-            const metrics::LoadedPair p =
-                metrics::pair_from_images(reference_, img, o, ref.string(), "render");
-            it = blocks_.emplace(r, metrics::block_errors(p.pair, 16)).first;
+    explicit BlockCache(const SweepRows& s) : s_(s), blocks_(s.table.rows.size()) {
+        std::map<std::filesystem::path, std::vector<std::size_t>> by_reference;
+        for (std::size_t r = 0; r < s.table.rows.size(); ++r) {
+            by_reference[reference_path(s, r)].push_back(r);
         }
-        return it->second;
+        const std::vector<std::pair<std::filesystem::path, std::vector<std::size_t>>> groups(
+            by_reference.begin(), by_reference.end());
+        ProgressBar bar("analyze");
+        std::atomic<std::size_t> done{0};
+        tbb::parallel_for(std::size_t{0}, groups.size(), [&](std::size_t g) {
+            const ImageChannels reference = read_exr(groups[g].first, {"AO", "mask"});
+            for (std::size_t r : groups[g].second) {
+                metrics::CompareOptions o;
+                o.ssim = o.flip = o.vdp = false;
+                const ImageChannels img =
+                    read_exr(row_image_path(s_.dir, s_.at(r, "row_dir")), {"AO"});
+                const metrics::LoadedPair p = metrics::pair_from_images(
+                    reference, img, o, groups[g].first.string(), "render");
+                blocks_[r] = metrics::block_errors(p.pair, 16);
+                bar.update(static_cast<double>(++done) / static_cast<double>(blocks_.size()));
+            }
+        });
     }
+    const metrics::BlockErrors& get(std::size_t r) const { return blocks_.at(r); }
 
   private:
     const SweepRows& s_;
-    ProgressBar bar_{"analyze"};
-    std::map<std::size_t, metrics::BlockErrors> blocks_;
-    ImageChannels reference_;
-    std::filesystem::path loaded_;
+    std::vector<metrics::BlockErrors> blocks_; // by row
 };
 
 std::map<std::string, std::vector<std::size_t>> groups_by_view(const SweepRows& s) {
@@ -103,7 +110,7 @@ std::map<std::string, std::vector<std::size_t>> groups_by_view(const SweepRows& 
     return groups;
 }
 
-std::vector<metrics::BlockErrors> blocks_of(BlockCache& cache,
+std::vector<metrics::BlockErrors> blocks_of(const BlockCache& cache,
                                             const std::vector<std::size_t>& rows) {
     std::vector<metrics::BlockErrors> out;
     for (std::size_t r : rows) {
@@ -120,7 +127,8 @@ std::string views_of(const SweepRows& s, const std::vector<std::size_t>& rows) {
     return v;
 }
 
-void write_scene_rmse(const SweepRows& s, BlockCache& cache, const std::filesystem::path& out) {
+void write_scene_rmse(const SweepRows& s, const BlockCache& cache,
+                      const std::filesystem::path& out) {
     CsvTable t{{"scene", "method", "params", "samples", "seed", "accumulate", "radius_scale",
                 "views", "rmse_ao", "ci_low", "ci_high"},
                {}};
@@ -173,7 +181,8 @@ void common_views(const SweepRows& s, std::vector<std::size_t>& a, std::vector<s
     b = b2;
 }
 
-void write_significance(const SweepRows& s, BlockCache& cache, const std::filesystem::path& out) {
+void write_significance(const SweepRows& s, const BlockCache& cache,
+                        const std::filesystem::path& out) {
     CsvTable t{{"scene", "samples", "seed", "accumulate", "radius_scale", "method_a", "method_b",
                 "views", "rmse_a", "rmse_b", "difference", "ci_low", "ci_high", "significant",
                 "better"},
@@ -348,20 +357,20 @@ void analyze_sweep(const std::filesystem::path& dir) {
     reject_duplicate_keys(s.table, dir / "sweep.csv");
     const std::filesystem::path out = dir / "analysis";
     std::filesystem::create_directories(out);
-    BlockCache cache(s);
-    // In the sweep's order first: its rows come grouped by view, so each
-    // reference is read once.
-    for (std::size_t r = 0; r < s.table.rows.size(); ++r) {
-        cache.get(r);
-    }
+    profile::Sequence stage("analyze: block errors of every row");
+    const BlockCache cache(s);
+    stage.next("analyze: scene RMSE and significance");
     write_scene_rmse(s, cache, out);
     write_significance(s, cache, out);
+    stage.next("analyze: error budget");
     const std::size_t budget = write_error_budget(s.table, dir, out);
+    stage.next("analyze: Table 2 and Fig. 9");
     std::cout << "analyze: "
               << (budget > 0 ? "error_budget.csv (" + std::to_string(budget) + " stages)"
                              : std::string("no error_budget.csv (the sweep has no oracle rows)"))
               << "\n";
     const std::size_t table2_views = write_table2(s, out);
+    stage.stop();
     std::cout << "analyze: " << (out / "scene_rmse.csv").string() << ", significance.csv";
     if (table2_views > 0) {
         std::cout << ", table2.csv and fig9/ (" << table2_views << " views)\n";

@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "reference_cache.h"
 #include "scene_library.h"
+#include "stage_profile.h"
 #include "sweep_render.h"
 
 namespace ssao {
@@ -26,6 +27,7 @@ struct ReproduceOptions {
     std::vector<int> samples;        // default: 16 to 256 (quick: 16, 24, 32)
     std::optional<int> size;         // default: the cards' (quick: 256)
     std::string gl = "auto";
+    std::string keep_maps = "report";
     std::string cache_dir = default_cache_dir().string();
     std::string cards_dir = default_cards_dir().string();
     std::string out;
@@ -39,6 +41,7 @@ void run_reproduce(const ReproduceOptions& o) {
     SweepOptions s;
     s.out = o.out;
     s.gl = o.gl;
+    s.keep_maps = o.keep_maps;
     s.cache_dir = o.cache_dir;
     s.cards_dir = o.cards_dir;
     s.scenes = o.scenes;
@@ -71,7 +74,9 @@ void run_reproduce(const ReproduceOptions& o) {
     s.methods = {"mittring"};
     s.samples = {128};
     run_sweep(s);
+    profile::Sequence stage("analyze");
     analyze_sweep(o.out);
+    stage.next("report (scripts/report.py)");
     const std::filesystem::path scripts = std::filesystem::path(SSAOBENCH_SOURCE_DIR) / "scripts";
     const std::string report = "MPLBACKEND=Agg /usr/bin/python3 '" +
                                (scripts / "report.py").string() + "' '" + o.out + "' --samples 24";
@@ -80,6 +85,7 @@ void run_reproduce(const ReproduceOptions& o) {
         throw std::runtime_error("the report failed; it needs Debian's python3-matplotlib. Run: " +
                                  report);
     }
+    stage.stop();
     std::cout << "reproduce: " << (std::filesystem::path(o.out) / "report.html").string() << "\n";
 }
 
@@ -97,6 +103,9 @@ Subcommand add_reproduce_command(CLI::App& app) {
     sub->add_option("--samples", o->samples, "Sample counts (default by mode)")->delimiter(',');
     sub->add_option("--size", o->size, "Image width and height (default by mode)");
     sub->add_option("--gl", o->gl, "GL platform: auto, egl or osmesa")->capture_default_str();
+    sub->add_option("--keep-maps", o->keep_maps,
+                    "Pictures kept per row, as for sweep: all, report or none")
+        ->capture_default_str();
     sub->add_option("--cache", o->cache_dir, "Reference cache folder")->capture_default_str();
     sub->add_option("--cards", o->cards_dir, "Folder of scene cards")->capture_default_str();
     sub->add_option("--out", o->out, "Output folder")->required();

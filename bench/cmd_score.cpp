@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "error.h"
+#include "render_outputs.h"
 #include "sweep_folder.h"
 #include "sweep_render.h"
 #include "sweep_score.h"
@@ -21,7 +22,13 @@ Subcommand add_score_command(CLI::App& app) {
                  "DIR/sweep.csv; the same rows as a one-pass sweep)");
     sub->add_option("dir", *dir, "Sweep folder (holding renders.csv)")->required();
     sub->add_option("--metrics", *metrics, "Metrics on the AO term")->capture_default_str();
-    return {sub, [dir, metrics] {
+    auto keep_maps = std::make_shared<std::string>("report");
+    sub->add_option("--keep-maps", *keep_maps,
+                    "all: write each row's metric maps (flip.png, ssim.png, vdp_style.png) "
+                    "under its folder; report or none: no maps (the report links none)")
+        ->capture_default_str();
+    return {sub, [dir, metrics, keep_maps] {
+                const bool maps = parse_pictures(*keep_maps, "--keep-maps") == Pictures::All;
                 const std::filesystem::path renders = std::filesystem::path(*dir) / "renders.csv";
                 if (!std::filesystem::exists(renders)) {
                     throw InputError(renders.string() +
@@ -31,7 +38,7 @@ Subcommand add_score_command(CLI::App& app) {
                 const FolderLock lock(*dir);
                 drop_rows_without_files(*dir, std::filesystem::path(*dir) / "sweep.csv",
                                         sweep_columns());
-                SweepScorer scorer(*dir, *metrics);
+                SweepScorer scorer(*dir, *metrics, maps);
                 scorer.score_pending();
                 std::cout << "score: " << scorer.new_rows() << " new rows, " << scorer.rows()
                           << " in " << (std::filesystem::path(*dir) / "sweep.csv").string() << "\n";

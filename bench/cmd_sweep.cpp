@@ -5,13 +5,16 @@
 // runs: `sweep --render-only` (the renderer-only build, with the reference
 // files) and `ssaobench score DIR` (anywhere), which together give the same
 // sweep.csv as one sweep.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
 #include "error.h"
 #include "reference_cache.h"
+#include "render_outputs.h"
 #include "scene_library.h"
+#include "stage_profile.h"
 #include "sweep_folder.h"
 #include "sweep_render.h"
 #ifndef SSAOBENCH_RENDERER_ONLY
@@ -24,21 +27,31 @@ namespace ssao {
 namespace {
 
 #ifndef SSAOBENCH_RENDERER_ONLY
-// References traced with Embree (through the cache); one BVH per scene.
+// References traced with Embree (through the cache); one BVH per scene. With
+// both depth-buffer oracles in the sweep, they are marched together.
 class TracedReferences : public ReferenceProvider {
   public:
-    explicit TracedReferences(std::string cache_dir) : cache_dir_(std::move(cache_dir)) {}
+    explicit TracedReferences(const SweepOptions& o) : cache_dir_(o.cache_dir) {
+        const auto has = [&](const char* name) {
+            return std::find(o.oracles.begin(), o.oracles.end(), name) != o.oracles.end();
+        };
+        if (has("heightfield") && has("thick")) {
+            paired_thickness_ = o.thicknesses;
+        }
+    }
     void begin_scene(const SceneCard& card, const Scene& scene) override {
         card_ = &card;
         scene_ = &scene;
         source_.reset();
     }
     ImageChannels get(const ReferenceSettings& settings, const View& view) override {
+        const profile::Scope stage("references: trace or read the cache");
         return source(settings).get(view).image;
     }
     std::vector<ImageChannels> oracle(const ReferenceSettings& settings, const View& view,
                                       const std::string& name,
                                       const std::vector<double>& thickness) override {
+        const profile::Scope stage("oracles: trace or read the cache");
         std::vector<ImageChannels> out;
         for (ReferenceSource::Result& r : source(settings).get_oracle(view, name, thickness)) {
             out.push_back(std::move(r.image));
@@ -50,12 +63,16 @@ class TracedReferences : public ReferenceProvider {
     ReferenceSource& source(const ReferenceSettings& settings) {
         if (!source_ || !(settings_ == settings)) {
             source_ = std::make_unique<ReferenceSource>(*card_, *scene_, settings, cache_dir_, 0);
+            if (paired_thickness_) {
+                source_->pair_depth_marches(*paired_thickness_);
+            }
             settings_ = settings;
         }
         return *source_;
     }
 
     std::string cache_dir_;
+    std::optional<std::vector<double>> paired_thickness_;
     const SceneCard* card_ = nullptr;
     const Scene* scene_ = nullptr;
     ReferenceSettings settings_;
@@ -79,18 +96,22 @@ void run_sweep(SweepOptions o) {
     }
     render_sweep(o, plan, cached, {});
 #else
-    TracedReferences traced(o.cache_dir);
+    TracedReferences traced(o);
     if (o.render_only || o.references_only) {
         render_sweep(o, plan, o.render_only ? static_cast<ReferenceProvider&>(cached) : traced, {});
         return;
     }
     std::filesystem::create_directories(o.out);
     drop_rows_without_files(o.out, std::filesystem::path(o.out) / "sweep.csv", sweep_columns());
-    SweepScorer scorer(o.out, o.metrics);
+    SweepScorer scorer(o.out, o.metrics,
+                       parse_pictures(o.keep_maps, "--keep-maps") == Pictures::All);
     if (std::filesystem::exists(std::filesystem::path(o.out) / "renders.csv")) {
         scorer.score_pending(); // rows rendered before an interruption
     }
-    render_sweep(o, plan, traced, [&](const std::vector<std::string>& row) { scorer.score(row); });
+    render_sweep(o, plan, traced,
+                 [&](const std::vector<std::string>& row, const ImageChannels* image) {
+                     scorer.score(row, image);
+                 });
     std::cout << "sweep: " << scorer.new_rows() << " new rows, " << scorer.rows() << " in "
               << (std::filesystem::path(o.out) / "sweep.csv").string() << "\n";
 #endif
@@ -147,6 +168,11 @@ Subcommand add_sweep_command(CLI::App& app) {
                     "normal (render --ssao-normal) together")
         ->capture_default_str();
     sub->add_option("--metrics", o->metrics, "Metrics on the AO term")->capture_default_str();
+    sub->add_option("--keep-maps", o->keep_maps,
+                    "Pictures kept per row: all (every PNG and the metric maps), report (those "
+                    "the report and its viewer show: ao, ao_blurred, shaded_blurred, "
+                    "shaded_uniform) or none (render.exr and render.json only)")
+        ->capture_default_str();
     sub->add_option("--cache", o->cache_dir, "Reference cache folder")->capture_default_str();
     sub->add_option("--cards", o->cards_dir, "Folder of scene cards")->capture_default_str();
     sub->add_option("--max-rows", o->max_rows, "Stop after this many new rows (tests)");

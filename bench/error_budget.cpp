@@ -5,6 +5,8 @@
 #include <map>
 #include <optional>
 
+#include <tbb/parallel_for.h>
+
 #include "bootstrap.h"
 #include "compare.h"
 #include "oracle_catalogue.h"
@@ -40,14 +42,15 @@ Rmse pair_rmse(const ImageChannels& reference, const Stage& a, const Stage& b) {
     return {e.rmse, metrics::rmse_interval(metrics::block_errors(p.pair, 16))};
 }
 
-// Images read once each (rows come grouped by view).
+// Images read once each (rows come grouped by view); only the channels the
+// budget scores.
 class Images {
   public:
     explicit Images(std::filesystem::path dir) : dir_(std::move(dir)) {}
     const ImageChannels& get(const std::filesystem::path& path) {
         auto it = images_.find(path.string());
         if (it == images_.end()) {
-            it = images_.emplace(path.string(), read_exr(path)).first;
+            it = images_.emplace(path.string(), read_exr(path, {"AO", "AO_blurred", "mask"})).first;
         }
         return it->second;
     }
@@ -138,9 +141,9 @@ class PairScores {
     std::map<std::string, Rmse> scores_;
 };
 
-void add_budget_lines(CsvTable& budget, const CsvTable& t, const std::vector<std::string>& row,
-                      const ImageChannels& ref, const std::vector<ChainStage>& chain,
-                      PairScores& scores) {
+void add_budget_lines(std::vector<std::vector<std::string>>& budget, const CsvTable& t,
+                      const std::vector<std::string>& row, const ImageChannels& ref,
+                      const std::vector<ChainStage>& chain, PairScores& scores) {
     std::map<std::string, const Stage*> present = {{chain[0].stage.name, &chain[0].stage}};
     for (std::size_t k = 1; k < chain.size(); ++k) {
         const Stage& s = chain[k].stage;
@@ -169,57 +172,83 @@ void add_budget_lines(CsvTable& budget, const CsvTable& t, const std::vector<std
         line.insert(line.end(), {s.name, csv_number(total.value), csv_number(total.interval.low),
                                  csv_number(total.interval.high), from, csv_number(step->value),
                                  csv_number(step->interval.low), csv_number(step->interval.high)});
-        budget.rows.push_back(line);
+        budget.push_back(line);
         present[s.name] = &s;
     }
 }
+
+namespace {
+
+// The budget lines of one method row (none for an oracle row or a view
+// without oracles).
+void row_budget(const CsvTable& t, const std::vector<std::string>& row,
+                const std::filesystem::path& dir, const std::map<std::string, ViewOracles>& oracles,
+                const std::map<std::string, std::string>& limits, Images& images,
+                PairScores& scores, std::vector<std::vector<std::string>>& lines) {
+    const auto it = oracles.find(view_key(t, row));
+    if (is_oracle_row_method(t.at(row, "method")) || it == oracles.end()) {
+        return;
+    }
+    const auto stage = [&](const std::string& name, const std::filesystem::path& path,
+                           const std::string& channel = "AO") {
+        return Stage{name, &images.get(path), channel, path.string()};
+    };
+    const ImageChannels& ref = images.get(dir / t.at(row, "reference"));
+    std::vector<ChainStage> chain = {{stage("reference", dir / t.at(row, "reference")), {}}};
+    const auto oracle = [&](const std::optional<std::size_t>& r, const std::string& name) {
+        if (r) {
+            chain.push_back(
+                {stage(name, row_image_path(dir, t.at(t.rows[*r], "row_dir"))), {"onscreen"}});
+        }
+    };
+    oracle(it->second.onscreen, "onscreen");
+    oracle(it->second.heightfield, "heightfield");
+    // The best thickness, named by its label (thick-0.5).
+    const std::string thick =
+        it->second.thick_best ? t.at(t.rows[*it->second.thick_best], "method").substr(7) : "thick";
+    oracle(it->second.thick_best, thick);
+    const std::vector<std::string> models = {"heightfield", thick};
+    const auto limit = limits.find(sweep_row_key(t, row));
+    if (limit != limits.end() && !limit->second.empty()) {
+        chain.push_back({stage("limit", dir / limit->second), models});
+    }
+    const std::filesystem::path render_path = row_image_path(dir, t.at(row, "row_dir"));
+    const ImageChannels& render = images.get(render_path);
+    std::vector<std::string> before_raw = {"limit"};
+    before_raw.insert(before_raw.end(), models.begin(), models.end());
+    chain.push_back({stage("raw", render_path), before_raw});
+    if (render.channels.count("AO_blurred")) {
+        chain.push_back({stage("blurred", render_path, "AO_blurred"), {"raw"}});
+    }
+    add_budget_lines(lines, t, row, ref, chain, scores);
+}
+
+} // namespace
 
 std::size_t write_error_budget(const CsvTable& t, const std::filesystem::path& dir,
                                const std::filesystem::path& out) {
     const std::map<std::string, ViewOracles> oracles = find_oracles(t);
     const std::map<std::string, std::string> limits = limits_by_row(dir);
+    // The views in parallel, each with its own images and pair scores; the
+    // lines in the sweep's row order, as one pass over the rows gives them.
+    std::map<std::string, std::vector<std::size_t>> by_view;
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+        by_view[view_key(t, t.rows[r])].push_back(r);
+    }
+    const std::vector<std::pair<std::string, std::vector<std::size_t>>> views(by_view.begin(),
+                                                                              by_view.end());
+    std::vector<std::vector<std::vector<std::string>>> lines(t.rows.size());
+    tbb::parallel_for(std::size_t{0}, views.size(), [&](std::size_t v) {
+        Images images(dir);
+        PairScores scores;
+        for (std::size_t r : views[v].second) {
+            images.trim();
+            row_budget(t, t.rows[r], dir, oracles, limits, images, scores, lines[r]);
+        }
+    });
     CsvTable budget{kColumns, {}};
-    Images images(dir);
-    PairScores scores;
-    for (const auto& row : t.rows) {
-        images.trim();
-        const auto it = oracles.find(view_key(t, row));
-        if (is_oracle_row_method(t.at(row, "method")) || it == oracles.end()) {
-            continue;
-        }
-        const auto stage = [&](const std::string& name, const std::filesystem::path& path,
-                               const std::string& channel = "AO") {
-            return Stage{name, &images.get(path), channel, path.string()};
-        };
-        const ImageChannels& ref = images.get(dir / t.at(row, "reference"));
-        std::vector<ChainStage> chain = {{stage("reference", dir / t.at(row, "reference")), {}}};
-        const auto oracle = [&](const std::optional<std::size_t>& r, const std::string& name) {
-            if (r) {
-                chain.push_back(
-                    {stage(name, row_image_path(dir, t.at(t.rows[*r], "row_dir"))), {"onscreen"}});
-            }
-        };
-        oracle(it->second.onscreen, "onscreen");
-        oracle(it->second.heightfield, "heightfield");
-        // The best thickness, named by its label (thick-0.5).
-        const std::string thick = it->second.thick_best
-                                      ? t.at(t.rows[*it->second.thick_best], "method").substr(7)
-                                      : "thick";
-        oracle(it->second.thick_best, thick);
-        const std::vector<std::string> models = {"heightfield", thick};
-        const auto limit = limits.find(sweep_row_key(t, row));
-        if (limit != limits.end() && !limit->second.empty()) {
-            chain.push_back({stage("limit", dir / limit->second), models});
-        }
-        const std::filesystem::path render_path = row_image_path(dir, t.at(row, "row_dir"));
-        const ImageChannels& render = images.get(render_path);
-        std::vector<std::string> before_raw = {"limit"};
-        before_raw.insert(before_raw.end(), models.begin(), models.end());
-        chain.push_back({stage("raw", render_path), before_raw});
-        if (render.channels.count("AO_blurred")) {
-            chain.push_back({stage("blurred", render_path, "AO_blurred"), {"raw"}});
-        }
-        add_budget_lines(budget, t, row, ref, chain, scores);
+    for (auto& row_lines : lines) {
+        budget.rows.insert(budget.rows.end(), row_lines.begin(), row_lines.end());
     }
     if (budget.rows.empty()) {
         std::filesystem::remove(out / "error_budget.csv");

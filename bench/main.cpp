@@ -3,15 +3,44 @@
 //
 // Exit codes: 0 success, 2 bad input (a file, field or value; the message
 // names it), 1 any other failure.
+#include <chrono>
 #include <iostream>
+#include <sstream>
 
+#include "atomic_file.h"
 #include "commands.h"
 #include "error.h"
+#include "stage_profile.h"
+
+namespace {
+
+// --profile FILE: the time of each stage of the run, as a table in FILE.
+void write_profile(const std::string& file, std::chrono::steady_clock::time_point start, int argc,
+                   char** argv) {
+    std::ostringstream table;
+    table << "# ssaobench";
+    for (int i = 1; i < argc; ++i) {
+        table << " " << argv[i];
+    }
+    table << "\n";
+    ssao::profile::print(
+        table, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    ssao::write_text_atomically(file, table.str());
+    std::cout << table.str();
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"ssaobench: screen-space ambient occlusion against path-traced references.\n"
                  "Exit codes: 0 success, 2 bad input, 1 any other failure."};
     app.require_subcommand(1);
+    std::string profile_file;
+    app.add_option("--profile", profile_file,
+                   "Write the wall-clock time of each stage of the run (render, scoring, "
+                   "output, analysis) to this file, and print it")
+        ->type_name("FILE");
+    app.fallthrough(); // so --profile may follow the subcommand
     std::vector<ssao::Subcommand> commands = {ssao::add_scenes_command(app)};
 #ifndef SSAOBENCH_RENDERER_ONLY
     commands.push_back(ssao::add_reference_command(app));
@@ -38,10 +67,15 @@ int main(int argc, char** argv) {
         return 2;
     }
     try {
+        const auto start = std::chrono::steady_clock::now();
+        ssao::profile::enable(!profile_file.empty());
         for (const ssao::Subcommand& command : commands) {
             if (command.app->parsed()) {
                 command.run();
             }
+        }
+        if (!profile_file.empty()) {
+            write_profile(profile_file, start, argc, argv);
         }
     } catch (const ssao::InputError& e) {
         std::cerr << "ssaobench: error: " << e.what() << "\n";

@@ -148,6 +148,11 @@ ReferenceSource::get_oracle(const View& view, const std::string& name,
     if (all_cached) {
         return out;
     }
+    const bool paired = paired_thickness_ && (name == "heightfield" || name == "thick") &&
+                        (name == "heightfield" || thickness == *paired_thickness_);
+    if (paired) {
+        return render_paired(view, name);
+    }
     ProgressBar bar("oracle " + name + " " + scene_.name + " view " + view.name);
     ReferenceStats stats;
     std::vector<ImageChannels> images =
@@ -155,26 +160,70 @@ ReferenceSource::get_oracle(const View& view, const std::string& name,
                       [&](double f) { bar.update(f); });
     bar.finish();
     for (std::size_t v = 0; v < variants.size(); ++v) {
-        Result& r = out[v];
-        r.image = std::move(images[v]);
-        r.stats = stats;
-        const std::string key = oracle_cache_key(reference_key, name, variants[v]);
-        annotate(r.image, card_, scene_, view, settings_, r.stats, threads_, key);
-        auto& a = r.image.attributes;
-        a["ssaobench.kind"] = "oracle";
-        a["ssaobench.oracle_version"] = std::to_string(kOracleAlgorithmVersion);
-        a["oracle.name"] = oracle_label(name, variants[v]);
-        a["oracle.knows"] = oracle.info.knows;
-        a["oracle.loses"] = oracle.info.loses;
-        if (oracle.info.takes_thickness) {
-            a["oracle.thickness"] = std::to_string(variants[v]) + " R";
-        }
-        if (!r.cached.empty()) {
-            std::filesystem::create_directories(r.cached.parent_path());
-            write_exr(r.image, r.cached);
-        }
+        out[v] = finish_oracle(view, name, variants[v], std::move(images[v]), stats);
     }
     return out;
+}
+
+// Annotates an oracle's image and stores it in the cache.
+ReferenceSource::Result ReferenceSource::finish_oracle(const View& view, const std::string& name,
+                                                       double variant, ImageChannels image,
+                                                       const ReferenceStats& stats) {
+    const Oracle& oracle = find_oracle(name);
+    const std::string key =
+        oracle_cache_key(reference_cache_key(scene_, view, settings_), name, variant);
+    Result r;
+    r.image = std::move(image);
+    r.stats = stats;
+    annotate(r.image, card_, scene_, view, settings_, r.stats, threads_, key);
+    auto& a = r.image.attributes;
+    a["ssaobench.kind"] = "oracle";
+    a["ssaobench.oracle_version"] = std::to_string(kOracleAlgorithmVersion);
+    a["oracle.name"] = oracle_label(name, variant);
+    a["oracle.knows"] = oracle.info.knows;
+    a["oracle.loses"] = oracle.info.loses;
+    if (oracle.info.takes_thickness) {
+        a["oracle.thickness"] = std::to_string(variant) + " R";
+    }
+    if (paired_thickness_ && (name == "heightfield" || name == "thick")) {
+        a["oracle.rendered_with"] = "heightfield and thick in one march (reference.seconds is "
+                                    "the pair's)";
+    }
+    if (!cache_dir_.empty()) {
+        r.cached = oracle_cache_path(cache_dir_, scene_, view, oracle_label(name, variant), key);
+        std::filesystem::create_directories(r.cached.parent_path());
+        write_exr(r.image, r.cached);
+    }
+    return r;
+}
+
+// Both depth-buffer oracles in one march; returns `name`'s images and keeps
+// the other's for its call (or returns those kept from an earlier march).
+std::vector<ReferenceSource::Result> ReferenceSource::render_paired(const View& view,
+                                                                    const std::string& name) {
+    const auto waiting = waiting_.find(view.name + "|" + name);
+    if (waiting != waiting_.end()) {
+        std::vector<Result> out = std::move(waiting->second);
+        waiting_.erase(waiting);
+        return out;
+    }
+    ProgressBar bar("oracles heightfield and thick " + scene_.name + " view " + view.name);
+    ReferenceStats stats;
+    std::vector<ImageChannels> images =
+        render_depth_marches(embree(), view, settings_, *paired_thickness_, threads_, stats,
+                             [&](double f) { bar.update(f); });
+    bar.finish();
+    std::vector<Result> heightfield;
+    heightfield.push_back(finish_oracle(view, "heightfield", 0.0, std::move(images[0]), stats));
+    std::vector<Result> thick;
+    for (std::size_t v = 0; v < paired_thickness_->size(); ++v) {
+        thick.push_back(
+            finish_oracle(view, "thick", (*paired_thickness_)[v], std::move(images[v + 1]), stats));
+    }
+    const bool heightfield_asked = name == "heightfield";
+    waiting_[view.name + "|" + (heightfield_asked ? "thick" : "heightfield")] =
+        std::move(heightfield_asked ? thick : heightfield);
+    return heightfield_asked ? std::move(heightfield) : std::move(thick);
 }
 
 } // namespace ssao

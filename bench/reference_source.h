@@ -5,7 +5,11 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "ao_reference.h"
 #include "scene_card.h"
@@ -31,8 +35,21 @@ class ReferenceSource {
     // are rendered in one pass when any is missing.
     std::vector<Result> get_oracle(const View& view, const std::string& oracle,
                                    const std::vector<double>& thickness);
+    // For a study with both depth-buffer oracles: whenever heightfield or
+    // thick at `thickness` must be rendered, both are, in one march
+    // (render_depth_marches: the same bits for the time of thick alone), and
+    // the other's images wait here for its own get_oracle.
+    void pair_depth_marches(std::vector<double> thickness) {
+        paired_thickness_ = std::move(thickness);
+    }
 
   private:
+    Result finish_oracle(const View& view, const std::string& name, double variant,
+                         ImageChannels image, const ReferenceStats& stats);
+    std::vector<Result> render_paired(const View& view, const std::string& name);
+    std::optional<std::vector<double>> paired_thickness_;
+    std::map<std::string, std::vector<Result>> waiting_; // by view name and oracle name
+
     const SceneCard& card_;
     const Scene& scene_;
     ReferenceSettings settings_;

@@ -3,6 +3,8 @@
 #include <fstream>
 
 #include "atomic_file.h"
+#include "error.h"
+#include "stage_profile.h"
 #include "system_info.h"
 
 namespace ssao {
@@ -60,22 +62,49 @@ nlohmann::json describe_render(const RenderSettings& s, const RenderOutput& r, c
             {"reference", reference}};
 }
 
+Pictures parse_pictures(const std::string& value, const std::string& option) {
+    if (value == "all") {
+        return Pictures::All;
+    }
+    if (value == "report") {
+        return Pictures::Report;
+    }
+    if (value == "none") {
+        return Pictures::None;
+    }
+    throw InputError(option + " " + value + ": expected all, report or none");
+}
+
 void write_render_outputs(const std::filesystem::path& dir, const RenderOutput& r,
-                          const nlohmann::json& info) {
+                          const nlohmann::json& info, Pictures pictures) {
     std::filesystem::create_directories(dir);
     ImageChannels image = r.image;
     image.attributes["ssaobench.render"] = info.dump();
-    write_exr(image, dir / "render.exr");
-    write_png_grey(dir / "ao.png", image.channel("AO"), image.width, image.height,
-                   &image.channel("mask"));
-    if (image.channels.count("AO_blurred")) {
-        write_png_grey(dir / "ao_blurred.png", image.channel("AO_blurred"), image.width,
-                       image.height, &image.channel("mask"));
+    {
+        const profile::Scope stage("row output: render.exr");
+        write_exr(image, dir / "render.exr");
     }
-    for (const char* shaded : {"shaded", "shaded_blurred", "shaded_uniform", "shaded_reference"}) {
-        if (image.channels.count(std::string(shaded) + ".R")) {
-            write_png_rgb_reinhard(dir / (std::string(shaded) + ".png"), image, shaded);
+    const profile::Scope stage("row output: PNGs and render.json");
+    const auto grey = [&](const std::string& channel, const char* file) {
+        if (image.channels.count(channel)) {
+            write_png_grey(dir / file, image.channel(channel), image.width, image.height,
+                           &image.channel("mask"));
         }
+    };
+    const auto shaded = [&](const std::string& name) {
+        if (image.channels.count(name + ".R")) {
+            write_png_rgb_reinhard(dir / (name + ".png"), image, name);
+        }
+    };
+    if (pictures != Pictures::None) {
+        grey("AO", "ao.png");
+        grey("AO_blurred", "ao_blurred.png");
+        shaded("shaded_blurred");
+        shaded("shaded_uniform");
+    }
+    if (pictures == Pictures::All) {
+        shaded("shaded");
+        shaded("shaded_reference");
     }
     write_text_atomically(dir / "render.json", info.dump(2) + "\n");
 }

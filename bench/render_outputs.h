@@ -19,7 +19,15 @@ nlohmann::json describe_render(const RenderSettings& s, const RenderOutput& r, c
                                const SsaoMethod& m, const Scene& scene, const View& view,
                                const std::string& reference);
 
+// Which pictures a render keeps beside its render.exr (sweep --keep-maps):
+// all of them and, once scored, its metric maps; those the report and its
+// viewer show (ao, ao_blurred, shaded_blurred, shaded_uniform; no metric
+// maps); or none. Encoding them took a large share of a small row's time.
+enum class Pictures { All, Report, None };
+// "all", "report" or "none"; InputError naming `option` otherwise.
+Pictures parse_pictures(const std::string& value, const std::string& option);
+
 void write_render_outputs(const std::filesystem::path& dir, const RenderOutput& r,
-                          const nlohmann::json& info);
+                          const nlohmann::json& info, Pictures pictures = Pictures::All);
 
 } // namespace ssao

@@ -19,6 +19,7 @@
 #include "renderer.h"
 #include "scene_library.h"
 #include "ssao/registry.h"
+#include "stage_profile.h"
 #include "system_info.h"
 
 namespace ssao {
@@ -129,6 +130,7 @@ void validate_options(const SweepOptions& o, const std::vector<const SsaoMethod*
     if (o.normal != "geometric" && o.normal != "shading") {
         throw InputError("--normal " + o.normal + ": expected geometric or shading");
     }
+    parse_pictures(o.keep_maps, "--keep-maps");
     if (o.views < 1 || o.seeds < 1 || o.frames < 1) {
         throw InputError("--views, --seeds and --frames must be at least 1");
     }
@@ -182,6 +184,7 @@ class DirReferences {
         }
         const std::string key = reference_cache_key(scene, view, settings);
         const std::filesystem::path path = out_ / file_;
+        const profile::Scope stage("references: get (trace, cache or DIR)");
         if (std::filesystem::exists(path)) {
             image_ = read_exr(path);
             // A reference with obscurance also serves a sweep without it.
@@ -242,6 +245,7 @@ class DirReferences {
         if (all_recorded) {
             return files; // a resumed sweep: nothing to read
         }
+        const profile::Scope stage("oracles: get (trace, cache or DIR)");
         std::vector<ImageChannels> images;
         if (present) {
             for (std::size_t v = 0; v < files.size(); ++v) {
@@ -336,6 +340,7 @@ std::string ensure_limit(const SweepContext& c, Renderer& renderer, const Scene&
     if (std::filesystem::exists(c.out / file)) {
         return file;
     }
+    const profile::Scope stage("limit: render and write");
     RenderSettings s = row;
     s.samples = std::max(c.options.limit_samples, m.min_samples);
     s.seed = kLimitSeed;
@@ -463,7 +468,7 @@ struct ViewJob {
 struct RowSink {
     std::filesystem::path renders_csv;
     ProgressBar& bar;
-    const std::function<void(const std::vector<std::string>&)>& on_rendered;
+    const RowCallback& on_rendered;
 };
 
 ReferenceSettings reference_settings(const SweepContext& c, const SceneCard& card,
@@ -514,6 +519,7 @@ bool render_row(SweepContext& c, const ViewJob& job, Renderer& renderer, const G
         std::cout << "sweep: stopped after " << c.new_rows << " new rows (--max-rows)\n";
         return false;
     }
+    const profile::Scope stage("render row: in all (limit, render, outputs)");
     RenderSettings s;
     s.width = job.reference.width;
     s.height = job.reference.height;
@@ -537,7 +543,8 @@ bool render_row(SweepContext& c, const ViewJob& job, Renderer& renderer, const G
         (variant.accumulate > 1 ? "-a" + std::to_string(variant.accumulate) : "") + "-r" +
         csv_number(job.radius_scale);
     write_render_outputs(c.out / row_dir, r,
-                         describe_render(s, r, context, m, job.scene, job.view, references.file()));
+                         describe_render(s, r, context, m, job.scene, job.view, references.file()),
+                         parse_pictures(c.options.keep_maps, "--keep-maps"));
     std::vector<std::string> row = key_fields;
     row.insert(row.end(), {row_dir, references.file(), limit});
     append_csv_row(sink.renders_csv, row);
@@ -545,7 +552,7 @@ bool render_row(SweepContext& c, const ViewJob& job, Renderer& renderer, const G
     ++c.new_rows;
     sink.bar.update(c.planned ? std::min(1.0, c.new_rows / double(c.planned)) : 1.0);
     if (sink.on_rendered) {
-        sink.on_rendered(row);
+        sink.on_rendered(row, &r.image);
     } else {
         std::printf("%-16s %-6s %-16s N=%-4d seed %d x%d: frame %.2f ms\n", job.scene.name.c_str(),
                     job.view.name.c_str(), m.name.c_str(), samples, seed, variant.accumulate,
@@ -599,7 +606,7 @@ void write_oracle_row(SweepContext& c, const ViewJob& job, DirReferences& refere
     ++c.new_rows;
     sink.bar.update(c.planned ? std::min(1.0, c.new_rows / double(c.planned)) : 1.0);
     if (sink.on_rendered) {
-        sink.on_rendered(row);
+        sink.on_rendered(row, nullptr);
     }
 }
 
@@ -652,7 +659,7 @@ bool render_view(SweepContext& c, const ViewJob& job, Renderer& renderer, const 
 } // namespace
 
 void render_sweep(const SweepOptions& o, const SweepPlan& plan, ReferenceProvider& provider,
-                  const std::function<void(const std::vector<std::string>&)>& on_rendered) {
+                  const RowCallback& on_rendered) {
     SweepContext c{o, plan.methods, plan.params, o.out, {}, 0, 0};
     const std::vector<SceneCard>& cards = plan.cards;
     std::filesystem::create_directories(c.out / "rows");
@@ -661,16 +668,22 @@ void render_sweep(const SweepOptions& o, const SweepPlan& plan, ReferenceProvide
     for (const auto& row : renders.rows) {
         c.done.insert(sweep_row_key(renders, row));
     }
+    profile::Sequence stage("GL context");
     const auto context = o.references_only ? nullptr : GLContext::create(parse_gl_backend(o.gl));
+    stage.stop();
     c.planned = planned_rows(c, cards);
     DirReferences references(c.out, provider);
+    const auto programs = context ? std::make_shared<SsaoPrograms>() : nullptr;
     ProgressBar bar(o.references_only ? "references" : "sweep");
     const RowSink sink{renders_csv, bar, on_rendered};
     for (const SceneCard& card : cards) {
+        stage.next("scene: load");
         const Scene scene = load_scene(card);
         provider.begin_scene(card, scene);
+        stage.next("scene: GL upload and programs");
         std::unique_ptr<Renderer> renderer =
-            context ? std::make_unique<Renderer>(*context, scene) : nullptr;
+            context ? std::make_unique<Renderer>(*context, scene, programs) : nullptr;
+        stage.stop();
         for (const double radius_scale : o.radius_scales) {
             const ReferenceSettings rs = reference_settings(c, card, scene, radius_scale);
             const int views = std::min<int>(o.views, static_cast<int>(scene.views.size()));

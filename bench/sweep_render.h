@@ -50,6 +50,8 @@ struct SweepOptions {
     // (render --ssao-normal): "geometric" or "shading".
     std::string normal = "geometric";
     std::string metrics = "rmse,ssim,flip,vdp";
+    // The pictures each row keeps (render_outputs.h): all, report or none.
+    std::string keep_maps = "report";
     std::string cache_dir;
     std::string cards_dir;
     int max_rows = -1; // stop after this many new rows (tests of resuming)
@@ -120,10 +122,16 @@ struct SweepPlan {
 // the option, value or scene card that is wrong; writes nothing.
 SweepPlan plan_sweep(const SweepOptions& options);
 
-// Renders what `plan` (from plan_sweep(options)) holds. `on_rendered` gets
-// each new renders.csv row.
+// Called with each new renders.csv row and, for a method row, the image its
+// render.exr holds (so that a one-pass sweep scores it without reading the
+// file back); null for an oracle row.
+using RowCallback =
+    std::function<void(const std::vector<std::string>& row, const ImageChannels* image)>;
+
+// Renders what `plan` (from plan_sweep(options)) holds; `on_rendered` may be
+// empty.
 void render_sweep(const SweepOptions& options, const SweepPlan& plan, ReferenceProvider& references,
-                  const std::function<void(const std::vector<std::string>&)>& on_rendered);
+                  const RowCallback& on_rendered);
 
 // The whole sweep of `ssaobench sweep` (cmd_sweep.cpp): render, or with
 // --render-only / --references-only only that part, and score.

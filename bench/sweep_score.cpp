@@ -15,6 +15,7 @@
 #include "error.h"
 #include "image.h"
 #include "progress.h"
+#include "stage_profile.h"
 #include "sweep_render.h"
 
 namespace ssao {
@@ -158,6 +159,7 @@ Scored rmse_only(const ImageChannels& ref, const ImageChannels& test, const std:
     o.ssim = o.flip = o.vdp = false;
     const metrics::Pair pair = metrics::pair_from_images(ref, test, o, "reference", "render").pair;
     const metrics::ErrorStats stats = *metrics::score(pair, o).rmse;
+    const profile::Scope stage("score: bootstrap intervals");
     return {stats, metrics::rmse_interval(metrics::block_errors(pair, 16, stats.worst_error))};
 }
 
@@ -200,9 +202,15 @@ RowScores score_images(const ImageChannels& ref, const ImageChannels& img,
     const metrics::LoadedPair loaded =
         metrics::pair_from_images(ref, img, o, "reference", "render");
     s.ao = metrics::score(loaded.pair, o);
-    s.ao_interval = metrics::rmse_interval(metrics::block_errors(loaded.pair, 16));
-    std::vector<std::string> notes;
-    metrics::write_maps(loaded, s.ao, maps_dir, notes, false);
+    {
+        const profile::Scope stage("score: bootstrap intervals");
+        s.ao_interval = metrics::rmse_interval(metrics::block_errors(loaded.pair, 16));
+    }
+    if (!maps_dir.empty()) {
+        const profile::Scope stage("score: maps (PNG)");
+        std::vector<std::string> notes;
+        metrics::write_maps(loaded, s.ao, maps_dir, notes, false);
+    }
     if (img.channels.count("AO_blurred")) {
         s.ao_blurred = rmse_only(ref, img, "AO", "AO_blurred");
     }
@@ -333,8 +341,9 @@ struct SweepScorer::Cache {
     }
 };
 
-SweepScorer::SweepScorer(std::filesystem::path out, std::string metrics)
-    : out_(std::move(out)), metrics_(std::move(metrics)), cache_(std::make_unique<Cache>()) {
+SweepScorer::SweepScorer(std::filesystem::path out, std::string metrics, bool maps)
+    : out_(std::move(out)), metrics_(std::move(metrics)), maps_(maps),
+      cache_(std::make_unique<Cache>()) {
     metrics::CompareOptions check;
     metrics::parse_metric_list(metrics_, check);
     const CsvTable t = open_csv(out_ / "sweep.csv", kColumns);
@@ -345,21 +354,26 @@ SweepScorer::SweepScorer(std::filesystem::path out, std::string metrics)
 
 SweepScorer::~SweepScorer() = default;
 
-void SweepScorer::score(const std::vector<std::string>& renders_row) {
+void SweepScorer::score(const std::vector<std::string>& renders_row, const ImageChannels* given) {
     CsvTable renders{renders_columns(), {}};
     const std::string key = sweep_row_key(renders, renders_row);
     if (done_.count(key)) {
         return;
     }
+    const profile::Scope whole("score: a row, in all");
     const auto field = [&](const std::string& c) { return renders.at(renders_row, c); };
     const std::filesystem::path row_dir = out_ / field("row_dir");
     const nlohmann::json info = read_json(row_dir / "render.json");
     const bool oracle = info.value("row_kind", "method") == "oracle";
-    const ImageChannels image = read_exr(row_image_path(out_, field("row_dir")));
+    profile::Sequence stage("score: read images");
+    const ImageChannels read =
+        given ? ImageChannels() : read_exr(row_image_path(out_, field("row_dir")));
+    const ImageChannels& image = given ? *given : read;
     const ImageChannels& ref =
         cache_->get(out_, field("reference"), cache_->reference_file, cache_->reference);
-    RowScores s =
-        score_images(ref, image, metrics_, info.value("reference_channel", "AO"), row_dir / "maps");
+    stage.stop();
+    RowScores s = score_images(ref, image, metrics_, info.value("reference_channel", "AO"),
+                               maps_ ? row_dir / "maps" : std::filesystem::path());
     if (!field("limit").empty()) {
         const ImageChannels& limit =
             cache_->get(out_, field("limit"), cache_->limit_file, cache_->limit);
@@ -374,6 +388,7 @@ void SweepScorer::score(const std::vector<std::string>& renders_row) {
             throw InputError((out_ / field("limit")).string() + ": ssaobench.limit_samples '" +
                              limit_samples + "' is not a sample count");
         }
+        const profile::Scope split("score: bias/variance split");
         s.split =
             split_against_limit(ref, image, std::stoi(field("samples")), limit, s.limit_samples);
     }
@@ -401,7 +416,10 @@ void SweepScorer::score(const std::vector<std::string>& renders_row) {
     for (const std::string& c : kColumns) {
         row.push_back(v[c]);
     }
-    append_csv_row(out_ / "sweep.csv", row);
+    {
+        const profile::Scope append("sweep.csv append");
+        append_csv_row(out_ / "sweep.csv", row);
+    }
     done_.insert(key);
     ++new_rows_;
     if (oracle) {

@@ -2,7 +2,8 @@
 // DIR/sweep.csv is scored against its reference (DIR/references/) and
 // appended to sweep.csv, with its metric maps under its row folder. It reads
 // only what the render part wrote, so it runs anywhere; a one-pass sweep
-// scores each row from the same files right after rendering it, so both ways
+// scores each row right after rendering it, from the image it has just
+// written (still in memory: the files hold the same floats), so both ways
 // give the same CSV.
 #pragma once
 
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "image.h"
 #include "sweep_csv.h"
 
 namespace ssao {
@@ -21,14 +23,17 @@ const std::vector<std::string>& sweep_columns();
 
 class SweepScorer {
   public:
-    // Opens (or starts) DIR/sweep.csv; `metrics` as for `compare`.
-    SweepScorer(std::filesystem::path out, std::string metrics);
+    // Opens (or starts) DIR/sweep.csv; `metrics` as for `compare`; with
+    // `maps`, each row's metric maps go under its folder (maps/).
+    SweepScorer(std::filesystem::path out, std::string metrics, bool maps = true);
     ~SweepScorer();
     SweepScorer(const SweepScorer&) = delete;
     SweepScorer& operator=(const SweepScorer&) = delete;
 
-    // Scores one renders.csv row (renders_columns()) unless already scored.
-    void score(const std::vector<std::string>& renders_row);
+    // Scores one renders.csv row (renders_columns()) unless already scored:
+    // `image` when given (what the row's render.exr holds, still in memory),
+    // else the row's image file.
+    void score(const std::vector<std::string>& renders_row, const ImageChannels* image = nullptr);
     // Scores every row of DIR/renders.csv not yet in sweep.csv.
     void score_pending();
     int new_rows() const { return new_rows_; }
@@ -38,6 +43,7 @@ class SweepScorer {
     struct Cache;
     std::filesystem::path out_;
     std::string metrics_;
+    bool maps_;
     std::set<std::string> done_;
     int new_rows_ = 0;
     std::unique_ptr<Cache> cache_;

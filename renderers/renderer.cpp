@@ -11,6 +11,7 @@
 #include "gl/gl_util.h"
 #include "gpu_scene.h"
 #include "shader_library.h"
+#include "stage_profile.h"
 
 namespace ssao {
 
@@ -178,13 +179,44 @@ struct Renderer::Impl {
     RenderOutput render(const View& view, const RenderSettings& s,
                         const std::vector<float>* reference_ao);
 
+    // The render targets at this size, kept between renders of one size.
+    const Targets& targets(int width, int height) {
+        if (!cached_targets || cached_size != glm::ivec2(width, height)) {
+            cached_targets.reset();
+            cached_targets = std::make_unique<Targets>(width, height);
+            cached_size = glm::ivec2(width, height);
+        }
+        return *cached_targets;
+    }
+
     const GLContext& context;
     const Scene& scene;
     GpuScene gpu;
     gl::Program gbuffer_program, blur_program, shade_program;
     gl::VertexArray empty_vao;
     gl::Buffer counters;
+    std::unique_ptr<Targets> cached_targets;
+    glm::ivec2 cached_size{0, 0};
+    std::shared_ptr<SsaoPrograms> ssao_programs;
 };
+
+struct SsaoPrograms::Impl {
+    std::map<std::string, gl::Program> programs;
+};
+
+SsaoPrograms::SsaoPrograms() : impl_(std::make_unique<Impl>()) {}
+SsaoPrograms::~SsaoPrograms() = default;
+
+unsigned SsaoPrograms::get(const std::string& fragment_source) {
+    auto it = impl_->programs.find(fragment_source);
+    if (it == impl_->programs.end()) {
+        it = impl_->programs
+                 .emplace(fragment_source,
+                          gl::link_program(shader_text("fullscreen.vert.glsl"), fragment_source))
+                 .first;
+    }
+    return it->second.id();
+}
 
 namespace {
 
@@ -235,15 +267,14 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
     out.layout = method.layout(s.samples, out.params);
     const Camera cam(view, s.width, s.height);
     const glm::ivec2 size(s.width, s.height);
-    const Targets t(s.width, s.height);
+    profile::Sequence stage("render: targets and SSAO program");
+    const Targets& t = targets(s.width, s.height);
     gpu.set_eye(cam.eye());
     const glm::mat3 view_rotation(glm::mat3(cam.view_rotation()));
     set(gbuffer_program.id(), "u_view_rotation", view_rotation);
     set(gbuffer_program.id(), "u_projection", glm::mat4(cam.projection_reversed_z()));
 
-    const gl::Program ssao_program = gl::link_program(shader_text("fullscreen.vert.glsl"),
-                                                      ssao_fragment_source(method, out.params));
-    const GLuint sp = ssao_program.id();
+    const GLuint sp = ssao_programs->get(ssao_fragment_source(method, out.params));
     const double tan_half = std::tan(0.5 * view.fov_y_deg * M_PI / 180.0);
     set(sp, "u_size", size);
     set(sp, "u_tan_half_fov_y", static_cast<float>(tan_half));
@@ -264,6 +295,7 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
     set(shp, "u_light_color", scene.light.color);
     set(shp, "u_ambient", s.ambient);
 
+    stage.next("render: frames (warm-up and timed)");
     PassTimer timer(context.timer_queries_trustworthy());
     out.timing_mode = context.timer_queries_trustworthy()
                           ? "GL_TIME_ELAPSED queries"
@@ -305,6 +337,7 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
     glGetNamedBufferSubData(counters.id(), 0, sizeof out.zero_weight_samples,
                             &out.zero_weight_samples);
 
+    stage.next("render: read-back and extra shading");
     ImageChannels& img = out.image;
     img = ImageChannels(s.width, s.height);
     img.channels["depth"] = gl::read_texture(t.linear_depth.id(), s.width, s.height, 1);
@@ -337,8 +370,11 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
     return out;
 }
 
-Renderer::Renderer(const GLContext& context, const Scene& scene)
-    : impl_(std::make_unique<Impl>(context, scene)) {}
+Renderer::Renderer(const GLContext& context, const Scene& scene,
+                   std::shared_ptr<SsaoPrograms> programs)
+    : impl_(std::make_unique<Impl>(context, scene)) {
+    impl_->ssao_programs = programs ? std::move(programs) : std::make_shared<SsaoPrograms>();
+}
 Renderer::~Renderer() = default;
 
 RenderOutput Renderer::render(const View& view, const RenderSettings& settings,

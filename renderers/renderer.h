@@ -60,9 +60,28 @@ struct RenderOutput {
     int accumulated_frames = 1;                // render_accumulated's K
 };
 
+// The SSAO programs compiled in one GL context, by fragment source; shared
+// by the renderers of a sweep's scenes, so that each method is compiled (and
+// JIT-compiled by a software driver at its first draw) once per run rather
+// than once per scene. Compiling is outside what is timed either way.
+class SsaoPrograms {
+  public:
+    SsaoPrograms();
+    ~SsaoPrograms();
+    SsaoPrograms(const SsaoPrograms&) = delete;
+    SsaoPrograms& operator=(const SsaoPrograms&) = delete;
+    unsigned get(const std::string& fragment_source); // the GL program name
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
 class Renderer {
   public:
-    Renderer(const GLContext& context, const Scene& scene);
+    // Without `programs`, the renderer keeps its own.
+    Renderer(const GLContext& context, const Scene& scene,
+             std::shared_ptr<SsaoPrograms> programs = nullptr);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;

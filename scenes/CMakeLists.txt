@@ -1,7 +1,7 @@
 # Scene model, camera, image I/O, loaders, cards and built-in scenes: the
 # shared types every other part of ssaobench reads (no Embree, no GL).
 add_library(ssao_scene STATIC
-  scene.cpp camera.cpp image_exr.cpp exr_header_check.cpp image_png.cpp atomic_file.cpp scene_card.cpp scene_library.cpp
+  scene.cpp camera.cpp stage_profile.cpp image_exr.cpp exr_header_check.cpp image_png.cpp atomic_file.cpp scene_card.cpp scene_library.cpp
   loaders/model_loader.cpp loaders/gltf_loader.cpp loaders/obj_loader.cpp
   builtin/mesh_builder.cpp builtin/builtin_scenes.cpp builtin/hard_cases.cpp
   builtin/orientation_cases.cpp)

@@ -33,13 +33,17 @@ struct ImageChannels {
 // one image's channel under another's coverage.
 double covered_mean(const std::vector<float>& mask, const std::vector<float>& values);
 
-// Writes all channels as 32-bit float, ZIP-compressed, with the attributes as
+// Writes all channels as 32-bit float, ZIP-compressed (level 1), with the attributes as
 // string metadata. Writes to a temporary name beside `path`, then renames.
 void write_exr(const ImageChannels& image, const std::filesystem::path& path);
 
 // Reads every channel as float and every string attribute. Throws InputError
 // naming the file when it is missing or not a readable EXR.
 ImageChannels read_exr(const std::filesystem::path& path);
+// Only the named channels that the file has (and every attribute): about
+// twice as fast as the whole of a render.exr for the two or three an
+// analysis needs (the zip blocks are inflated either way).
+ImageChannels read_exr(const std::filesystem::path& path, const std::vector<std::string>& channels);
 
 // The checks read_exr makes before OpenEXR reads the header (OpenEXR
 // allocates what a header declares): every attribute's size fits in the file,

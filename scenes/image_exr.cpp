@@ -5,6 +5,7 @@
 #include <ImfOutputFile.h>
 #include <ImfStandardAttributes.h>
 #include <ImfStringAttribute.h>
+#include <algorithm>
 
 #include "atomic_file.h"
 #include "error.h"
@@ -46,6 +47,9 @@ void write_exr(const ImageChannels& image, const std::filesystem::path& path) {
     write_atomically(path, [&](const std::filesystem::path& tmp) {
         Imf::Header header(image.width, image.height);
         header.compression() = Imf::ZIP_COMPRESSION;
+        // Level 1 writes a sweep row's 22 channels in about 0.7 of the time of
+        // OpenEXR's default (4) for files about 7% larger.
+        header.zipCompressionLevel() = 1;
         for (const auto& [key, value] : image.attributes) {
             header.insert(key, Imf::StringAttribute(value));
         }
@@ -62,7 +66,11 @@ void write_exr(const ImageChannels& image, const std::filesystem::path& path) {
     });
 }
 
-ImageChannels read_exr(const std::filesystem::path& path) {
+namespace {
+
+// Every channel, or those of `wanted` that the file has.
+ImageChannels read_exr_channels(const std::filesystem::path& path,
+                                const std::vector<std::string>* wanted) {
     std::error_code ec; // a path the system cannot look up (too long) is not found either
     if (!std::filesystem::exists(path, ec)) {
         throw InputError(path.string() + ": no such file" + (ec ? " (" + ec.message() + ")" : ""));
@@ -78,6 +86,10 @@ ImageChannels read_exr(const std::filesystem::path& path) {
         ImageChannels image(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1);
         Imf::FrameBuffer frame;
         for (auto it = channels.begin(); it != channels.end(); ++it) {
+            if (wanted && std::find(wanted->begin(), wanted->end(), std::string(it.name())) ==
+                              wanted->end()) {
+                continue;
+            }
             std::vector<float>& data = image.add_channel(it.name());
             frame.insert(it.name(), Imf::Slice::Make(Imf::FLOAT, data.data(), window));
         }
@@ -94,6 +106,17 @@ ImageChannels read_exr(const std::filesystem::path& path) {
     } catch (const std::exception& e) {
         throw InputError(path.string() + ": not a readable OpenEXR file (" + e.what() + ")");
     }
+}
+
+} // namespace
+
+ImageChannels read_exr(const std::filesystem::path& path) {
+    return read_exr_channels(path, nullptr);
+}
+
+ImageChannels read_exr(const std::filesystem::path& path,
+                       const std::vector<std::string>& channels) {
+    return read_exr_channels(path, &channels);
 }
 
 } // namespace ssao

@@ -261,6 +261,32 @@ TEST(Oracles, DeterministicAcrossThreadCounts) {
     }
 }
 
+// The sweep marches both depth-buffer oracles at once (the heightfield as
+// an infinitely thick slab): every channel the same bits as each alone.
+TEST(Oracles, PairedDepthMarchesGiveTheSameBitsAsEachAlone) {
+    for (const char* name : {"stairs", "hard-thin-slab"}) {
+        const Scene scene = builtin(name);
+        const ReferenceSettings s = small(40, 32);
+        const std::vector<double> t = {0.1, 0.5, 2.0};
+        const std::vector<ImageChannels> heightfield = oracle(scene, s, "heightfield");
+        const std::vector<ImageChannels> thick = oracle(scene, s, "thick", t);
+        const EmbreeScene embree(scene, 0);
+        ReferenceStats stats;
+        const std::vector<ImageChannels> paired =
+            render_depth_marches(embree, scene.views[0], s, t, 0, stats);
+        ASSERT_EQ(paired.size(), 1 + t.size());
+        for (std::size_t v = 0; v < paired.size(); ++v) {
+            const ImageChannels& alone = v == 0 ? heightfield[0] : thick[v - 1];
+            for (const auto& [channel, values] : alone.channels) {
+                EXPECT_TRUE(same_bits(values, paired[v].channel(channel)))
+                    << name << " variant " << v << " " << channel;
+            }
+        }
+        // Not vacuous: the models differ on these scenes.
+        EXPECT_FALSE(same_bits(paired[0].channel("AO"), paired[1].channel("AO"))) << name;
+    }
+}
+
 TEST(Oracles, BadKindOrThicknessIsBadInput) {
     EXPECT_THROW(find_oracle("horizon"), InputError);
     EXPECT_THROW(find_oracle_info("horizon"), InputError);

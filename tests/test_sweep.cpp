@@ -231,6 +231,51 @@ TEST(Sweep, RenderThenScoreGivesTheSameCsv) {
     EXPECT_EQ(ssaobench("score " + (dir / "nothing").string()).exit_code, 2);
 }
 
+// --keep-maps decides which pictures a row keeps, not what it scores; and
+// --profile writes the time of each stage of the run.
+TEST(Sweep, KeptPicturesFollowKeepMapsAndTheProfileNamesEachStage) {
+    TempDir dir;
+    const std::string options = "sweep --scenes corner --methods mis --samples 8 --width 24 "
+                                "--height 24 --ref-rays 16 --frames 1 --limit-samples 32 "
+                                "--oracles none --cache " +
+                                (dir / "cache").string();
+    const std::filesystem::path profile = dir / "profile.txt";
+    for (const char* keep : {"all", "report", "none"}) {
+        const Result r = ssaobench(options + " --keep-maps " + keep + " --profile " +
+                                   profile.string() + " --out " + (dir / keep).string());
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+    const auto row = [&](const char* keep) {
+        return dir / keep / "rows" / "corner-0-mis-N8-s0-r1";
+    };
+    for (const char* f : {"ao.png", "ao_blurred.png", "shaded_blurred.png", "shaded_uniform.png",
+                          "shaded.png", "shaded_reference.png", "maps/flip.png"}) {
+        EXPECT_TRUE(std::filesystem::exists(row("all") / f)) << f;
+    }
+    for (const char* f : {"ao.png", "ao_blurred.png", "shaded_blurred.png", "shaded_uniform.png"}) {
+        EXPECT_TRUE(std::filesystem::exists(row("report") / f)) << f;
+        EXPECT_FALSE(std::filesystem::exists(row("none") / f)) << f;
+    }
+    for (const char* keep : {"report", "none"}) {
+        EXPECT_FALSE(std::filesystem::exists(row(keep) / "shaded.png"));
+        EXPECT_FALSE(std::filesystem::exists(row(keep) / "maps"));
+        EXPECT_TRUE(std::filesystem::exists(row(keep) / "render.exr"));
+        EXPECT_EQ(without_timings(dir / "all" / "sweep.csv"),
+                  without_timings(dir / keep / "sweep.csv"));
+    }
+    std::ifstream in(profile);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const char* stage : {"render: frames (warm-up and timed)", "score: FLIP",
+                              "references: trace or read the cache", "whole run (wall clock)"}) {
+        EXPECT_NE(text.find(stage), std::string::npos) << stage << " in\n" << text;
+    }
+    const Result bad = ssaobench(options + " --keep-maps some --out " + (dir / "bad").string());
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_NE(bad.output.find("--keep-maps some: expected all, report or none"), std::string::npos)
+        << bad.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+}
+
 // The mean of independent estimates and its standard error.
 std::pair<double, double> mean_and_standard_error(const std::vector<double>& xs) {
     const double n = static_cast<double>(xs.size());

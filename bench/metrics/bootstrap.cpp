@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <random>
 #include <stdexcept>
 
@@ -51,28 +53,62 @@ Interval central_95(std::vector<double>& values) {
     return {at(0.025), at(0.975)};
 }
 
+// The drawn block indices of every resample (resample r's at r * blocks),
+// the same for every image of one block count, so drawn once per process:
+// a sweep row bootstraps five columns, and drawing took most of it. A few
+// tables are kept (one per image size in use); a caller shares ownership.
+std::shared_ptr<const std::vector<std::uint32_t>> drawn_blocks(std::size_t blocks,
+                                                               const BootstrapOptions& o) {
+    struct Key {
+        std::size_t blocks;
+        std::uint64_t seed;
+        int resamples;
+        bool operator==(const Key&) const = default;
+    };
+    static std::mutex mutex;
+    static std::vector<std::pair<Key, std::shared_ptr<const std::vector<std::uint32_t>>>> tables;
+    const std::lock_guard<std::mutex> lock(mutex);
+    const Key key{blocks, o.seed, o.resamples};
+    for (const auto& [k, table] : tables) {
+        if (k == key) {
+            return table;
+        }
+    }
+    auto table = std::make_shared<std::vector<std::uint32_t>>(
+        static_cast<std::size_t>(o.resamples) * blocks);
+    std::mt19937_64 rng(o.seed);
+    std::uniform_int_distribution<std::size_t> pick(0, blocks - 1);
+    for (std::uint32_t& d : *table) {
+        d = static_cast<std::uint32_t>(pick(rng));
+    }
+    if (tables.size() >= 4) {
+        tables.erase(tables.begin());
+    }
+    tables.emplace_back(key, table);
+    return table;
+}
+
 // Resampled statistic, `stat` over the drawn blocks' indices.
 template <typename Stat>
 Interval bootstrap(std::size_t blocks, const BootstrapOptions& o, Stat stat) {
-    std::mt19937_64 rng(o.seed);
-    std::uniform_int_distribution<std::size_t> pick(0, blocks - 1);
+    if (o.resamples < 1) {
+        throw std::invalid_argument("bootstrap: at least one resample");
+    }
+    const auto table = drawn_blocks(blocks, o);
     std::vector<double> values;
-    std::vector<std::size_t> drawn(blocks);
-    for (int r = 0; r < o.resamples; ++r) {
-        for (std::size_t& d : drawn) {
-            d = pick(rng);
-        }
-        values.push_back(stat(drawn));
+    values.reserve(static_cast<std::size_t>(o.resamples));
+    for (std::size_t r = 0; r < static_cast<std::size_t>(o.resamples); ++r) {
+        values.push_back(stat(&(*table)[r * blocks], blocks));
     }
     return central_95(values);
 }
 
-double rmse_of(const BlockErrors& e, const std::vector<std::size_t>& drawn) {
+double rmse_of(const BlockErrors& e, const std::uint32_t* drawn, std::size_t count) {
     double sq = 0;
     double n = 0;
-    for (std::size_t b : drawn) {
-        sq += e.squared[b];
-        n += e.pixels[b];
+    for (std::size_t i = 0; i < count; ++i) {
+        sq += e.squared[drawn[i]];
+        n += e.pixels[drawn[i]];
     }
     return n > 0 ? std::sqrt(sq / n) : 0.0;
 }
@@ -83,7 +119,9 @@ Interval rmse_interval(const BlockErrors& e, const BootstrapOptions& o) {
     if (e.squared.empty()) {
         return {};
     }
-    return bootstrap(e.squared.size(), o, [&](const auto& drawn) { return rmse_of(e, drawn); });
+    return bootstrap(e.squared.size(), o, [&](const std::uint32_t* drawn, std::size_t count) {
+        return rmse_of(e, drawn, count);
+    });
 }
 
 Interval paired_difference_interval(const BlockErrors& a, const BlockErrors& b,
@@ -94,8 +132,9 @@ Interval paired_difference_interval(const BlockErrors& a, const BlockErrors& b,
     if (a.squared.empty()) {
         return {};
     }
-    return bootstrap(a.squared.size(), o,
-                     [&](const auto& drawn) { return rmse_of(a, drawn) - rmse_of(b, drawn); });
+    return bootstrap(a.squared.size(), o, [&](const std::uint32_t* drawn, std::size_t count) {
+        return rmse_of(a, drawn, count) - rmse_of(b, drawn, count);
+    });
 }
 
 namespace {

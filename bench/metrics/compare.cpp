@@ -1,5 +1,6 @@
 // One reference/test pair scored by every metric, its JSON, table and maps.
 #include "compare.h"
+#include "stage_profile.h"
 
 #include <cmath>
 #include <cstdio>
@@ -163,9 +164,11 @@ CompareResult score(const Pair& pair, const CompareOptions& o) {
     }
     CompareResult r;
     if (o.rmse) {
+        const profile::Scope stage("score: RMSE, MAE, noise floor");
         r.rmse = error_stats(pair);
     }
     if (o.ssim) {
+        const profile::Scope stage("score: SSIM");
         r.ssim = ssim(pair);
         if (!r.ssim->computed) {
             r.notes.push_back("SSIM not computed: " + r.ssim->note);
@@ -174,6 +177,7 @@ CompareResult score(const Pair& pair, const CompareOptions& o) {
     if (o.flip) {
         FlipOptions fo;
         fo.ppd = o.ppd;
+        const profile::Scope stage("score: FLIP");
         r.flip = flip(pair, fo);
     }
     if (o.vdp) {
@@ -182,6 +186,7 @@ CompareResult score(const Pair& pair, const CompareOptions& o) {
         } else {
             VdpOptions vo;
             vo.ppd = o.ppd;
+            const profile::Scope stage("score: VDP-style");
             r.vdp = vdp_style(pair, vo);
         }
     }

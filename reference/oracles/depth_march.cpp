@@ -299,7 +299,7 @@ int DepthMarchBlocker::variants() const {
 }
 
 void DepthMarchBlocker::march(const RTCRay& ray, float* first_hit) const {
-    double first[kMaxOracleVariants];
+    double first[kMaxOracleVariants + 1]; // + 1: the heightfield beside them (render_depth_marches)
     const int n = view_.variants();
     view_.march(glm::dvec3(ray.org_x, ray.org_y, ray.org_z),
                 glm::dvec3(ray.dir_x, ray.dir_y, ray.dir_z), ray.tfar, first);

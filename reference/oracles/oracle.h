@@ -50,6 +50,17 @@ std::vector<ImageChannels> render_oracle(const Oracle& oracle, const EmbreeScene
                                          ReferenceStats& stats,
                                          const std::function<void(double)>& progress = {});
 
+// The heightfield and the thick oracle at `thickness` in one march: images
+// [heightfield, thick at thickness[0], ...]. The heightfield is the slab of
+// infinite thickness, and a march stops only when every variant is blocked,
+// so each image holds the same bits as its oracle rendered alone, for about
+// the time of the thick oracle alone. Stats cover the whole pass.
+std::vector<ImageChannels> render_depth_marches(const EmbreeScene& scene, const View& view,
+                                                const ReferenceSettings& settings,
+                                                const std::vector<double>& thickness, int threads,
+                                                ReferenceStats& stats,
+                                                const std::function<void(double)>& progress = {});
+
 // The oracles' own preparations (one file each).
 std::unique_ptr<OracleView> prepare_onscreen(const OracleInput& in);
 std::unique_ptr<OracleView> prepare_depth_march(const OracleInput& in);

@@ -1,5 +1,6 @@
 // The oracles, one entry each, and the pass that renders one.
 #include <chrono>
+#include <limits>
 
 #include "error.h"
 #include "oracles/oracle.h"
@@ -25,13 +26,14 @@ const Oracle& find_oracle(const std::string& name) {
     throw InputError("oracle '" + name + "' has no implementation in this build");
 }
 
-std::vector<ImageChannels> render_oracle(const Oracle& oracle, const EmbreeScene& scene,
-                                         const View& view, const ReferenceSettings& settings,
-                                         const std::vector<double>& thickness, int threads,
-                                         ReferenceStats& stats,
-                                         const std::function<void(double)>& progress) {
-    validate(settings);
-    validate_thickness(oracle.info, thickness);
+namespace {
+
+// One pass of `oracle` with its variants (thickness unchecked).
+std::vector<ImageChannels> render_variants(const Oracle& oracle, const EmbreeScene& scene,
+                                           const View& view, const ReferenceSettings& settings,
+                                           const std::vector<double>& thickness, int threads,
+                                           ReferenceStats& stats,
+                                           const std::function<void(double)>& progress) {
     const auto start = std::chrono::steady_clock::now();
     const Camera cam(view, settings.width, settings.height);
     const PrimaryHits hits = trace_primary_hits(scene, cam);
@@ -42,6 +44,31 @@ std::vector<ImageChannels> render_oracle(const Oracle& oracle, const EmbreeScene
         stats, progress);
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return images;
+}
+
+} // namespace
+
+std::vector<ImageChannels> render_oracle(const Oracle& oracle, const EmbreeScene& scene,
+                                         const View& view, const ReferenceSettings& settings,
+                                         const std::vector<double>& thickness, int threads,
+                                         ReferenceStats& stats,
+                                         const std::function<void(double)>& progress) {
+    validate(settings);
+    validate_thickness(oracle.info, thickness);
+    return render_variants(oracle, scene, view, settings, thickness, threads, stats, progress);
+}
+
+std::vector<ImageChannels> render_depth_marches(const EmbreeScene& scene, const View& view,
+                                                const ReferenceSettings& settings,
+                                                const std::vector<double>& thickness, int threads,
+                                                ReferenceStats& stats,
+                                                const std::function<void(double)>& progress) {
+    validate(settings);
+    const Oracle& thick = find_oracle("thick");
+    validate_thickness(thick.info, thickness);
+    std::vector<double> variants = {std::numeric_limits<double>::infinity()}; // the heightfield
+    variants.insert(variants.end(), thickness.begin(), thickness.end());
+    return render_variants(thick, scene, view, settings, variants, threads, stats, progress);
 }
 
 } // namespace ssao
