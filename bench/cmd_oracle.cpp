@@ -35,12 +35,11 @@ void run_view(ReferenceSource& source, const OracleOptions& o, const View& view,
         }
         const std::filesystem::path file = output_path(out, suffix);
         write_result(r, file);
-        std::printf("oracle %s, %s view %s: %s, mean AO %.4f, mean AO_uniform %.4f\nwrote %s\n",
+        std::printf("oracle %s, %s view %s: %s, mean AO %.4f (cosine-weighted only)\nwrote %s\n",
                     r.image.attributes.at("oracle.name").c_str(),
                     r.image.attributes.at("scene.name").c_str(), view.name.c_str(),
                     r.cache_hit ? "cache hit" : (std::to_string(r.stats.seconds) + " s").c_str(),
-                    r.image.covered_mean("AO"), r.image.covered_mean("AO_uniform"),
-                    file.string().c_str());
+                    r.image.covered_mean("AO"), file.string().c_str());
     }
 }
 

@@ -1,5 +1,6 @@
 // `ssaobench reference`: renders (or takes from the cache) the AO reference
 // of one view of a scene, as one multi-channel EXR plus an AO preview PNG.
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -28,10 +29,14 @@ class ReferenceJob {
     ReferenceJob(const ReferenceOptions& o, const SceneCard& card, const Scene& scene,
                  const ReferenceSettings& s)
         : source_(card, scene, s, o.cache(), o.threads), scene_(scene), settings_(s) {}
+    void note_load_seconds(double seconds) { source_.note_load_seconds(seconds); }
 
     void run(const View& view, const std::filesystem::path& out) {
         const ReferenceSource::Result r = source_.get(view);
+        const auto start = std::chrono::steady_clock::now();
         write_result(r, out);
+        const double write_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (r.cache_hit) {
             std::cout << "reference " << scene_.name << " view " << view.name << ": cache hit "
                       << r.cached.string() << "\nwrote " << out.string() << "\n";
@@ -43,6 +48,12 @@ class ReferenceJob {
                     settings_.width, settings_.height, settings_.rays, r.stats.seconds,
                     r.stats.rays_per_second() / 1e6, r.image.covered_mean("AO"),
                     r.image.covered_mean("AO_uniform"), out.string().c_str());
+        const auto& a = r.image.attributes;
+        std::printf("times (s): load %s, BVH %s, primary rays %s, AO rays %s, EXR and PNG "
+                    "writing %.3f\n",
+                    a.at("reference.load_seconds").c_str(), a.at("reference.bvh_seconds").c_str(),
+                    a.at("reference.primary_seconds").c_str(), a.at("reference.ao_seconds").c_str(),
+                    write_seconds);
     }
 
   private:
@@ -56,6 +67,7 @@ void run_reference(const ReferenceOptions& o) {
     const ReferenceRun run = prepare_reference_run(o);
     const auto limit = limit_threads(o.threads);
     ReferenceJob job(o, run.card, run.scene, run.settings);
+    job.note_load_seconds(run.load_seconds);
     if (o.view != "all") {
         job.run(select_view(run.scene, o.view), out);
         return;

@@ -1,4 +1,5 @@
 #include "reference_options.h"
+#include <chrono>
 
 #include <iostream>
 
@@ -65,7 +66,10 @@ ReferenceSettings reference_settings(const ReferenceOptions& o, const SceneCard&
 ReferenceRun prepare_reference_run(const ReferenceOptions& o) {
     ReferenceRun run{resolve_scene_card(o.scene, o.cards_dir), {}, {}};
     run.settings = reference_settings(o, run.card);
+    const auto start = std::chrono::steady_clock::now();
     run.scene = load_scene(run.card);
+    run.load_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (const std::string note = dropped_geometry_note(run.scene.name, run.scene.stats);
         !note.empty()) {
         std::cerr << note << "\n";

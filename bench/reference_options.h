@@ -54,6 +54,7 @@ struct ReferenceRun {
     SceneCard card;
     ReferenceSettings settings;
     Scene scene;
+    double load_seconds = 0; // reading and finalising the scene
 };
 ReferenceRun prepare_reference_run(const ReferenceOptions& o);
 

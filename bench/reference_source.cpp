@@ -1,5 +1,6 @@
 #include "reference_source.h"
 
+#include <chrono>
 #include <cstdio>
 
 #include "atomic_file.h"
@@ -36,15 +37,22 @@ void annotate(ImageChannels& image, const SceneCard& card, const Scene& scene, c
     a["scene.dropped_degenerate"] = std::to_string(scene.stats.dropped_degenerate);
     a["view"] = view_json(view).dump();
     a["reference.ao_radius"] = std::to_string(s.ao_radius_world);
-    a["reference.rays"] = std::to_string(s.rays) + " per pixel per definition (cosine, uniform)";
+    a["reference.rays"] = std::to_string(s.rays) + " per pixel per definition (" +
+                          (s.cosine_only ? "cosine" : "cosine, uniform") + ")";
     a["reference.batches"] = std::to_string(s.batches);
     a["reference.seed"] = std::to_string(s.seed);
     a["reference.definitions"] =
-        "AO: cosine-weighted (1/pi) int V cos; AO_uniform: uniform (1/2pi) int V (paper Eq. 8)" +
+        std::string("AO: cosine-weighted (1/pi) int V cos") +
+        (s.cosine_only ? "" : "; AO_uniform: uniform (1/2pi) int V (paper Eq. 8)") +
         std::string(s.obscurance ? "; obscurance(_uniform): 1 - mean W(t), W = 1 - t^2/R^2" : "");
     a["reference.normal"] =
         s.shading_normal ? "shading (rays below the geometric surface blocked)" : "geometric";
     a["reference.seconds"] = std::to_string(stats.seconds);
+    // Where the time went: the primary hits, the AO rays (the rest of
+    // reference.seconds), and the BVH build this process made for the scene.
+    a["reference.primary_seconds"] = std::to_string(stats.primary_seconds);
+    a["reference.ao_seconds"] = std::to_string(stats.seconds - stats.primary_seconds);
+    a["reference.bvh_seconds"] = std::to_string(stats.bvh_seconds);
     a["reference.rays_per_second"] = std::to_string(stats.rays_per_second());
     a["reference.threads"] = threads > 0 ? std::to_string(threads) : "all";
     a["embree.version"] = embree_version();
@@ -87,8 +95,10 @@ ReferenceSource::Result ReferenceSource::get(const View& view) {
         note_replaced(mismatch);
     }
     ProgressBar bar("reference " + scene_.name + " view " + view.name);
-    r.image =
-        render_reference(embree(), view, settings_, r.stats, [&](double f) { bar.update(f); });
+    const EmbreeScene& scene = embree();
+    r.image = render_reference(scene, view, settings_, r.stats, [&](double f) { bar.update(f); });
+    r.stats.bvh_seconds = bvh_seconds_;
+    r.image.attributes["reference.load_seconds"] = std::to_string(load_seconds_);
     bar.finish();
     annotate(r.image, card_, scene_, view, settings_, r.stats, threads_, key);
     if (!r.cached.empty()) {
@@ -114,7 +124,10 @@ void write_result(const ReferenceSource::Result& r, const std::filesystem::path&
 
 const EmbreeScene& ReferenceSource::embree() {
     if (!embree_) {
+        const auto start = std::chrono::steady_clock::now();
         embree_ = std::make_unique<EmbreeScene>(scene_, threads_);
+        bvh_seconds_ =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
     return *embree_;
 }
@@ -125,7 +138,7 @@ ReferenceSource::get_oracle(const View& view, const std::string& name,
     const Oracle& oracle = find_oracle(name);
     validate_thickness(oracle.info, thickness);
     const std::vector<double> variants = thickness.empty() ? std::vector<double>{0.0} : thickness;
-    const std::string reference_key = reference_cache_key(scene_, view, settings_);
+    const std::string reference_key = reference_cache_key(scene_, view, oracle_settings(settings_));
     std::vector<Result> out(variants.size());
     bool all_cached = !cache_dir_.empty();
     for (std::size_t v = 0; v < variants.size(); ++v) {
@@ -156,8 +169,8 @@ ReferenceSource::get_oracle(const View& view, const std::string& name,
     ProgressBar bar("oracle " + name + " " + scene_.name + " view " + view.name);
     ReferenceStats stats;
     std::vector<ImageChannels> images =
-        render_oracle(oracle, embree(), view, settings_, thickness, threads_, stats,
-                      [&](double f) { bar.update(f); });
+        render_oracle(oracle, embree(), view, oracle_settings(settings_), thickness, threads_,
+                      stats, [&](double f) { bar.update(f); });
     bar.finish();
     for (std::size_t v = 0; v < variants.size(); ++v) {
         out[v] = finish_oracle(view, name, variants[v], std::move(images[v]), stats);
@@ -170,12 +183,12 @@ ReferenceSource::Result ReferenceSource::finish_oracle(const View& view, const s
                                                        double variant, ImageChannels image,
                                                        const ReferenceStats& stats) {
     const Oracle& oracle = find_oracle(name);
-    const std::string key =
-        oracle_cache_key(reference_cache_key(scene_, view, settings_), name, variant);
+    const std::string key = oracle_cache_key(
+        reference_cache_key(scene_, view, oracle_settings(settings_)), name, variant);
     Result r;
     r.image = std::move(image);
     r.stats = stats;
-    annotate(r.image, card_, scene_, view, settings_, r.stats, threads_, key);
+    annotate(r.image, card_, scene_, view, oracle_settings(settings_), r.stats, threads_, key);
     auto& a = r.image.attributes;
     a["ssaobench.kind"] = "oracle";
     a["ssaobench.oracle_version"] = std::to_string(kOracleAlgorithmVersion);
@@ -210,8 +223,8 @@ std::vector<ReferenceSource::Result> ReferenceSource::render_paired(const View& 
     ProgressBar bar("oracles heightfield and thick " + scene_.name + " view " + view.name);
     ReferenceStats stats;
     std::vector<ImageChannels> images =
-        render_depth_marches(embree(), view, settings_, *paired_thickness_, threads_, stats,
-                             [&](double f) { bar.update(f); });
+        render_depth_marches(embree(), view, oracle_settings(settings_), *paired_thickness_,
+                             threads_, stats, [&](double f) { bar.update(f); });
     bar.finish();
     std::vector<Result> heightfield;
     heightfield.push_back(finish_oracle(view, "heightfield", 0.0, std::move(images[0]), stats));

@@ -39,6 +39,8 @@ class ReferenceSource {
     // thick at `thickness` must be rendered, both are, in one march
     // (render_depth_marches: the same bits for the time of thick alone), and
     // the other's images wait here for its own get_oracle.
+    // Recorded in each reference's metadata (reference.load_seconds).
+    void note_load_seconds(double seconds) { load_seconds_ = seconds; }
     void pair_depth_marches(std::vector<double> thickness) {
         paired_thickness_ = std::move(thickness);
     }
@@ -57,6 +59,8 @@ class ReferenceSource {
     int threads_;
     const EmbreeScene& embree();
     std::unique_ptr<EmbreeScene> embree_;
+    double bvh_seconds_ = 0;
+    double load_seconds_ = 0;
 };
 
 // Writes a result to OUT (the cache file copied, or the image written, through

@@ -229,7 +229,8 @@ class DirReferences {
             const std::vector<double>& thickness) {
         const bool thick = find_oracle_info(name).takes_thickness;
         const std::vector<double> variants = thick ? thickness : std::vector<double>{0.0};
-        const std::string reference_key = reference_cache_key(scene, view, settings);
+        const std::string reference_key =
+            reference_cache_key(scene, view, oracle_settings(settings));
         std::vector<std::pair<std::string, std::string>> files;
         bool present = true;
         for (double t : variants) {
@@ -425,7 +426,7 @@ ImageChannels CachedReferences::get(const ReferenceSettings& settings, const Vie
 std::vector<ImageChannels> CachedReferences::oracle(const ReferenceSettings& settings,
                                                     const View& view, const std::string& name,
                                                     const std::vector<double>& thickness) {
-    const std::string reference_key = reference_cache_key(*scene_, view, settings);
+    const std::string reference_key = reference_cache_key(*scene_, view, oracle_settings(settings));
     std::vector<ImageChannels> out;
     for (double t : thickness.empty() ? std::vector<double>{0.0} : thickness) {
         const std::filesystem::path path =

@@ -92,11 +92,12 @@ class HemisphereTracer {
     HemisphereTracer(const EmbreeScene& es, const ReferenceSettings& s, RayBlocker& blocker)
         : es_(es), settings_(s), blocker_(blocker), variants_(blocker.variants()),
           ao_radius_(static_cast<float>(s.ao_radius_world)),
-          offset_floor_(static_cast<float>(1e-3 * es.max_extent())),
-          rays_(s.obscurance ? 0 : 2 * s.rays), hits_(s.obscurance ? 2 * s.rays : 0),
+          offset_floor_(static_cast<float>(1e-3 * es.max_extent())), sets_(s.cosine_only ? 1 : 2),
+          rays_(s.obscurance ? 0 : sets_ * s.rays), hits_(s.obscurance ? sets_ * s.rays : 0),
           sobol1_reversed_(s.rays), dir_x_(s.rays), dir_y_(s.rays), dir_z_(s.rays),
-          first_hit_(2 * static_cast<std::size_t>(s.rays) * static_cast<std::size_t>(variants_)),
-          below_(2 * static_cast<std::size_t>(s.rays), 0),
+          first_hit_(static_cast<std::size_t>(sets_) * static_cast<std::size_t>(s.rays) *
+                     static_cast<std::size_t>(variants_)),
+          below_(static_cast<std::size_t>(sets_) * static_cast<std::size_t>(s.rays), 0),
           batch_means_(static_cast<std::size_t>(s.batches) * kDefinitions) {
         // Dimension 0 reversed is the index itself.
         for (int i = 0; i < s.rays; ++i) {
@@ -152,7 +153,7 @@ class HemisphereTracer {
         const float offset = ray_offset(local);
         const glm::vec3 origin = local + offset * (ng + sp.to_eye);
         std::size_t i = 0;
-        for (int set = 0; set < 2; ++set) { // 0: cosine-distributed, 1: uniform
+        for (int set = 0; set < sets_; ++set) { // 0: cosine-distributed, 1: uniform
             for (int batch = 0; batch < settings_.batches; ++batch) {
                 std::uint32_t seed[2];
                 scramble_seeds(settings_.seed, pixel, batch, set, seed);
@@ -246,7 +247,7 @@ class HemisphereTracer {
     // combination.
     PixelAO accumulate(int variant) {
         std::size_t i = 0;
-        for (int set = 0; set < 2; ++set) {
+        for (int set = 0; set < sets_; ++set) {
             for (int batch = 0; batch < settings_.batches; ++batch) {
                 const int count = batch_size(batch);
                 double* mean = &batch_means_[static_cast<std::size_t>(batch) * kDefinitions];
@@ -264,7 +265,9 @@ class HemisphereTracer {
         }
         PixelAO out;
         for (int def = 0; def < kDefinitions; ++def) {
-            combine_batches(def, out.estimate[def], out.std_error[def]);
+            if (def % 2 < sets_) { // the uniform definitions (1, 3) need set 1
+                combine_batches(def, out.estimate[def], out.std_error[def]);
+            }
         }
         return out;
     }
@@ -296,6 +299,7 @@ class HemisphereTracer {
     int variants_;
     float ao_radius_;
     float offset_floor_;
+    int sets_; // ray sets: the cosine-distributed one, and the uniform one unless cosine_only
     std::vector<RTCRay> rays_;
     std::vector<RTCRayHit> hits_;
     std::vector<std::uint32_t> sobol1_reversed_; // Sobol dimension 1, bit-reversed
@@ -306,9 +310,9 @@ class HemisphereTracer {
 };
 
 struct OutputChannels {
-    explicit OutputChannels(ImageChannels& img, bool obscurance) {
-        const int defs = obscurance ? 4 : 2;
-        for (int d = 0; d < defs; ++d) {
+    OutputChannels(ImageChannels& img, const ReferenceSettings& s) {
+        for (int d = 0; d < (s.obscurance ? 4 : 2); d += s.cosine_only ? 2 : 1) {
+            defs.push_back(d);
             estimate[d] = img.add_channel(kChannel[d], 1.0f).data();
             std_error[d] = img.add_channel(std::string(kChannel[d]) + "_se", 0.0f).data();
         }
@@ -320,10 +324,9 @@ struct OutputChannels {
             ns[a] = img.add_channel(std::string("Ns.") + axes[a]).data();
             p[a] = img.add_channel(std::string("P.") + axes[a]).data();
         }
-        definitions = defs;
     }
     void store(std::size_t i, const SurfacePoint& sp, const PixelAO& ao) {
-        for (int d = 0; d < definitions; ++d) {
+        for (int d : defs) {
             estimate[d][i] = static_cast<float>(ao.estimate[d]);
             std_error[d][i] = static_cast<float>(ao.std_error[d]);
         }
@@ -335,7 +338,7 @@ struct OutputChannels {
             p[a][i] = static_cast<float>(sp.position[a]);
         }
     }
-    int definitions;
+    std::vector<int> defs; // the definitions traced (kChannel's indices)
     float* estimate[4] = {};
     float* std_error[4] = {};
     float* depth;
@@ -396,7 +399,7 @@ std::vector<ImageChannels> render_ao(const EmbreeScene& es, const Camera& cam,
                                       ImageChannels(cam.width(), cam.height()));
     std::vector<OutputChannels> out;
     for (ImageChannels& image : images) {
-        out.emplace_back(image, settings.obscurance);
+        out.emplace_back(image, settings);
     }
     std::atomic<int> rows_done{0};
     std::atomic<std::uint64_t> ao_rays{0};
@@ -417,7 +420,8 @@ std::vector<ImageChannels> render_ao(const EmbreeScene& es, const Camera& cam,
                         out[static_cast<std::size_t>(v)].store(i, hits.points[i],
                                                                tracer.accumulate(v));
                     }
-                    traced += 2u * static_cast<std::uint64_t>(settings.rays);
+                    traced += (settings.cosine_only ? 1u : 2u) *
+                              static_cast<std::uint64_t>(settings.rays);
                 }
                 const int done = ++rows_done;
                 if (progress) {
@@ -443,6 +447,7 @@ ImageChannels render_reference(const EmbreeScene& es, const View& view,
     std::vector<ImageChannels> images = render_ao(
         es, cam, hits, settings, 1, [&] { return std::make_unique<EmbreeBlocker>(es); }, stats,
         progress);
+    stats.primary_seconds = primary_seconds;
     stats.seconds += primary_seconds;
     return std::move(images.front());
 }

@@ -30,8 +30,10 @@
 namespace ssao {
 
 struct ReferenceStats {
-    double seconds = 0;        // primary hits and AO rays, not the BVH build
-    std::uint64_t ao_rays = 0; // hemisphere rays traced
+    double seconds = 0;         // primary hits and AO rays, not the BVH build
+    double primary_seconds = 0; // of which the primary hits
+    double bvh_seconds = 0;     // the BVH build (recorded by whoever built it)
+    std::uint64_t ao_rays = 0;  // hemisphere rays traced
     double rays_per_second() const { return seconds > 0 ? ao_rays / seconds : 0; }
 };
 

@@ -63,6 +63,9 @@ std::string reference_cache_key(const Scene& scene, const View& view, const Refe
     if (s.shading_normal) { // absent for the geometric normal: older keys stay valid
         text << ";normal shading";
     }
+    if (s.cosine_only) { // likewise
+        text << ";cosine only";
+    }
     return hex_hash(text.str());
 }
 

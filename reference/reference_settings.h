@@ -20,8 +20,18 @@ struct ReferenceSettings {
     // shading normal's; rays of the shading hemisphere below the geometric
     // surface count as blocked.
     bool shading_normal = false;
+    // Only the cosine-weighted definitions (AO, and obscurance with it): half
+    // the rays. The oracles of a sweep, which score AO only (oracle_settings).
+    bool cosine_only = false;
     bool operator==(const ReferenceSettings&) const = default;
 };
+
+// What the oracles are rendered with, given the reference's settings: the
+// same rays, cosine-weighted only (every oracle row is scored on AO).
+inline ReferenceSettings oracle_settings(ReferenceSettings reference) {
+    reference.cosine_only = true;
+    return reference;
+}
 
 // Throws InputError when the settings are out of range (names the setting).
 void validate(const ReferenceSettings& settings);

@@ -14,6 +14,7 @@
 #include "gl/gl_context.h"
 #include "gl_test_context.h"
 #include "oracles/oracle.h"
+#include "reference_cache.h"
 #include "renderer.h"
 #include "scene_library.h"
 #include "test_util.h"
@@ -259,6 +260,25 @@ TEST(Oracles, DeterministicAcrossThreadCounts) {
             EXPECT_TRUE(same_bits(values, two.front().channel(channel))) << name << " " << channel;
         }
     }
+}
+
+// Oracles are traced cosine-weighted only (oracle_settings: every oracle row
+// is scored on AO): half the rays, and the same AO bits as with both sets.
+TEST(Oracles, CosineOnlyKeepsTheAoBitsAndDropsTheUniformDefinition) {
+    const Scene scene = builtin("stairs");
+    const ReferenceSettings s = small(32, 32);
+    for (const char* name : {"onscreen", "heightfield"}) {
+        const ImageChannels both = oracle(scene, s, name).front();
+        const ImageChannels cosine = oracle(scene, oracle_settings(s), name).front();
+        for (const char* c : {"AO", "AO_se", "depth", "mask", "Ng.X"}) {
+            EXPECT_TRUE(same_bits(both.channel(c), cosine.channel(c))) << name << " " << c;
+        }
+        EXPECT_TRUE(both.channels.count("AO_uniform"));
+        EXPECT_FALSE(cosine.channels.count("AO_uniform")) << name;
+        EXPECT_FALSE(cosine.channels.count("AO_uniform_se")) << name;
+    }
+    EXPECT_NE(reference_cache_key(scene, scene.views[0], s),
+              reference_cache_key(scene, scene.views[0], oracle_settings(s)));
 }
 
 // The sweep marches both depth-buffer oracles at once (the heightfield as
