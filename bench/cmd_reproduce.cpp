@@ -5,17 +5,21 @@
 // DIR/report.md and DIR/report.html. `ssaobench analyze DIR` runs the
 // analysis alone.
 #include <cstdlib>
+#include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include "analyze.h"
+#include "atomic_file.h"
 #include "builtin/builtin_scenes.h"
 #include "commands.h"
 #include "reference_cache.h"
 #include "scene_library.h"
 #include "stage_profile.h"
 #include "sweep_render.h"
+#include "system_info.h"
 
 namespace ssao {
 
@@ -36,6 +40,27 @@ struct ReproduceOptions {
 #ifndef SSAOBENCH_SOURCE_DIR
 #define SSAOBENCH_SOURCE_DIR "."
 #endif
+
+std::string read_text(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// What the analysis and the report were made from: sweep.csv, references.csv,
+// the report's scripts and the code version. A rerun with nothing new to
+// render finds the same fingerprint and skips them (they take most of its
+// time). A stamp of this process's own making, so std::hash serves.
+std::string analysis_fingerprint(const std::filesystem::path& dir,
+                                 const std::filesystem::path& scripts) {
+    std::string text = code_version();
+    for (const std::filesystem::path& file :
+         {dir / "sweep.csv", dir / "references.csv", scripts / "report.py",
+          scripts / "report_verdicts.py", scripts / "report_viewer.py", scripts / "plot_sweep.py",
+          scripts / "viewer.html", scripts / "paper_numbers.json"}) {
+        text += "|" + read_text(file);
+    }
+    return std::to_string(std::hash<std::string>{}(text));
+}
 
 void run_reproduce(const ReproduceOptions& o) {
     SweepOptions s;
@@ -74,10 +99,19 @@ void run_reproduce(const ReproduceOptions& o) {
     s.methods = {"mittring"};
     s.samples = {128};
     run_sweep(s);
+    const std::filesystem::path out(o.out);
+    const std::filesystem::path stamp = out / "analysis" / "made_from.txt";
+    const std::filesystem::path scripts = std::filesystem::path(SSAOBENCH_SOURCE_DIR) / "scripts";
+    const std::string fingerprint = analysis_fingerprint(out, scripts);
+    if (std::filesystem::exists(out / "report.html") && read_text(stamp) == fingerprint + "\n") {
+        std::cout << "reproduce: nothing new since the last report: "
+                  << (out / "report.html").string() << "\n";
+        return;
+    }
+    std::filesystem::remove(stamp); // until the report below is written
     profile::Sequence stage("analyze");
     analyze_sweep(o.out);
     stage.next("report (scripts/report.py)");
-    const std::filesystem::path scripts = std::filesystem::path(SSAOBENCH_SOURCE_DIR) / "scripts";
     const std::string report = "MPLBACKEND=Agg /usr/bin/python3 '" +
                                (scripts / "report.py").string() + "' '" + o.out + "' --samples 24";
     std::cout.flush();
@@ -86,6 +120,7 @@ void run_reproduce(const ReproduceOptions& o) {
                                  report);
     }
     stage.stop();
+    write_text_atomically(stamp, fingerprint + "\n");
     std::cout << "reproduce: " << (std::filesystem::path(o.out) / "report.html").string() << "\n";
 }
 

@@ -474,6 +474,22 @@ TEST(Sweep, ReproduceWritesAReportWhoseImagesExist) {
         ++images;
     }
     EXPECT_EQ(images, links);
+    // A rerun with nothing new keeps the report and says so; one whose sweep
+    // gained rows writes it again.
+    const std::string again = "reproduce --quick --scenes corner,hard-foliage --size 32 --cache " +
+                              (dir / "cache").string() + " --out " + (dir / "rep").string();
+    const auto made = std::filesystem::last_write_time(dir / "rep" / "report.md");
+    const Result warm = ssaobench(again + " --samples 16,24");
+    ASSERT_EQ(warm.exit_code, 0) << warm.output;
+    EXPECT_NE(warm.output.find("nothing new since the last report"), std::string::npos)
+        << warm.output;
+    EXPECT_EQ(std::filesystem::last_write_time(dir / "rep" / "report.md"), made);
+    const Result more = ssaobench(again + " --samples 16,24,32");
+    ASSERT_EQ(more.exit_code, 0) << more.output;
+    EXPECT_EQ(more.output.find("nothing new since the last report"), std::string::npos);
+    std::ifstream md_again(dir / "rep" / "report.md");
+    const std::string md2((std::istreambuf_iterator<char>(md_again)), {});
+    EXPECT_NE(md2, md); // the 32-sample rows are in it now
 }
 
 // The report as a reader opens it, in headless Chromium: no script error and

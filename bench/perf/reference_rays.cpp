@@ -7,6 +7,11 @@
 //
 // Scenes: a procedural 1M-triangle scene (49 spheres of 20480 triangles on a
 // plane), and the Sibenik card when ../shared is present.
+//
+// `--bare-process CARD` is the floor of a whole process instead: load the
+// scene, build the BVH, trace the primary hits and run the bare loop at the
+// reference's rays, writing nothing; reference_whole_process.sh times it
+// against `ssaobench reference` of the same view, process against process.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -17,6 +22,7 @@
 #include <tbb/parallel_for.h>
 
 #include "ao_reference.h"
+#include "ao_render.h"
 #include "builtin/mesh_builder.h"
 #include "camera.h"
 #include "error.h"
@@ -172,6 +178,34 @@ void measure(const Scene& scene, int size, int rays, int repeats) {
 } // namespace
 } // namespace ssao
 
+namespace ssao {
+namespace {
+
+// The floor of a whole reference process (see the leading comment).
+int bare_process(const std::string& card, int size, int rays) {
+    const Scene scene = load_scene(resolve_scene_card(card, default_cards_dir()));
+    const EmbreeScene es(scene, 0);
+    const Camera cam(scene.views.front(), size, size);
+    const PrimaryHits primary = trace_primary_hits(es, cam);
+    std::vector<HitPoint> hits;
+    for (std::size_t i = 0; i < primary.points.size(); ++i) {
+        if (primary.covered[i]) {
+            const SurfacePoint& sp = primary.points[i];
+            hits.push_back(
+                {es.to_local(sp.position) + 1e-4f * sp.geometric_normal, sp.geometric_normal});
+        }
+    }
+    std::uint64_t traced = 0;
+    const double seconds =
+        bare_loop(es, hits, 2 * rays, static_cast<float>(scene.ao_radius_world), traced);
+    std::printf("bare loop %s: %zu hit pixels, %llu rays, %.3f s in the loop\n", scene.name.c_str(),
+                hits.size(), static_cast<unsigned long long>(traced), seconds);
+    return 0;
+}
+
+} // namespace
+} // namespace ssao
+
 int main(int argc, char** argv) {
     CLI::App app{"Occlusion rays per second of the AO reference against a bare Embree "
                  "rtcOccluded1M loop, on a 1M-triangle scene and on Sibenik"};
@@ -184,7 +218,14 @@ int main(int argc, char** argv) {
     app.add_option("--repeats", repeats, "Runs per measurement (the best is kept)")
         ->capture_default_str();
     app.add_option("--sibenik", sibenik, "Scene card for the second scene")->capture_default_str();
+    std::string bare;
+    app.add_option("--bare-process", bare,
+                   "Only the floor of a whole process for this card's first view: load, BVH, "
+                   "primary hits and the bare loop (reference_whole_process.sh)");
     CLI11_PARSE(app, argc, argv);
+    if (!bare.empty()) {
+        return ssao::bare_process(bare, size, rays);
+    }
     std::printf("# reference_rays: %dx%d, %d rays per pixel per definition (2 definitions), "
                 "best of %d\n# CPU %s (%s), Embree %s, ssaobench %s\n",
                 size, size, rays, repeats, ssao::cpu_model().c_str(),
