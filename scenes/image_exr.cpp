@@ -5,7 +5,9 @@
 #include <ImfOutputFile.h>
 #include <ImfStandardAttributes.h>
 #include <ImfStringAttribute.h>
+#include <ImfThreading.h>
 #include <algorithm>
+#include <thread>
 
 #include "atomic_file.h"
 #include "error.h"
@@ -44,6 +46,15 @@ double ImageChannels::covered_mean(const std::string& name) const {
 }
 
 void write_exr(const ImageChannels& image, const std::filesystem::path& path) {
+    // OpenEXR compresses a file's chunks on a pool of this many threads (a
+    // 22-channel row in about half the time on two cores); set once. Reads
+    // stay serial (read_exr): analyses read several files at once.
+    static const bool threads = [] {
+        Imf::setGlobalThreadCount(
+            static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+        return true;
+    }();
+    (void)threads;
     write_atomically(path, [&](const std::filesystem::path& tmp) {
         Imf::Header header(image.width, image.height);
         header.compression() = Imf::ZIP_COMPRESSION;
@@ -80,7 +91,7 @@ ImageChannels read_exr_channels(const std::filesystem::path& path,
     }
     check_exr_header(path); // before OpenEXR allocates what the header declares
     try {
-        Imf::InputFile file(path.c_str());
+        Imf::InputFile file(path.c_str(), 0); // serial: callers read files in parallel
         const Imath::Box2i window = file.header().dataWindow();
         const Imf::ChannelList& channels = file.header().channels();
         ImageChannels image(window.max.x - window.min.x + 1, window.max.y - window.min.y + 1);
