@@ -90,7 +90,7 @@ class BlockCache {
                     read_exr(row_image_path(s_.dir, s_.at(r, "row_dir")), {"AO"});
                 const metrics::LoadedPair p = metrics::pair_from_images(
                     reference, img, o, groups[g].first.string(), "render");
-                blocks_[r] = metrics::block_errors(p.pair, 16);
+                blocks_[r] = metrics::block_errors(p.pair, metrics::kBootstrapBlock);
                 bar.update(static_cast<double>(++done) / static_cast<double>(blocks_.size()));
             }
         });

@@ -18,7 +18,7 @@
 #include "reference_cache.h"
 #include "scene_library.h"
 #include "stage_profile.h"
-#include "sweep_render.h"
+#include "sweep.h"
 #include "system_info.h"
 
 namespace ssao {

@@ -15,8 +15,8 @@
 #include "render_outputs.h"
 #include "scene_library.h"
 #include "stage_profile.h"
+#include "sweep.h"
 #include "sweep_folder.h"
-#include "sweep_render.h"
 #ifndef SSAOBENCH_RENDERER_ONLY
 #include "reference_source.h"
 #include "sweep_score.h"

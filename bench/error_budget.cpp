@@ -39,7 +39,8 @@ Rmse pair_rmse(const ImageChannels& reference, const Stage& a, const Stage& b) {
     o.ssim = o.flip = o.vdp = false;
     const metrics::LoadedPair p = metrics::pair_from_images(ia, ib, o, a.name, b.name);
     const metrics::ErrorStats e = *metrics::score(p.pair, o).rmse;
-    return {e.rmse, metrics::rmse_interval(metrics::block_errors(p.pair, 16))};
+    return {e.rmse,
+            metrics::rmse_interval(metrics::block_errors(p.pair, metrics::kBootstrapBlock))};
 }
 
 // Images read once each (rows come grouped by view); only the channels the

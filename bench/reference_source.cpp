@@ -37,6 +37,7 @@ void annotate(ImageChannels& image, const SceneCard& card, const Scene& scene, c
     a["scene.dropped_degenerate"] = std::to_string(scene.stats.dropped_degenerate);
     a["view"] = view_json(view).dump();
     a["reference.ao_radius"] = std::to_string(s.ao_radius_world);
+    a["reference.rays_per_pixel"] = std::to_string(s.rays);
     a["reference.rays"] = std::to_string(s.rays) + " per pixel per definition (" +
                           (s.cosine_only ? "cosine" : "cosine, uniform") + ")";
     a["reference.batches"] = std::to_string(s.batches);

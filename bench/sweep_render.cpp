@@ -68,6 +68,43 @@ std::string params_tag(const Params& given) {
     return tag.empty() ? "" : "-" + tag;
 }
 
+// Every name the sweep gives a file or folder inside DIR, in one place:
+// <scene>-<view>[-<what>]-r<radius scale>, under the folder of its kind.
+struct DirNames {
+    const Scene& scene;
+    const View& view;
+    double radius_scale;
+
+    std::string stem() const { return scene.name + "-" + view.name; }
+    std::string scale() const { return "-r" + csv_number(radius_scale); }
+    std::string reference() const { return "references/" + stem() + scale() + ".exr"; }
+    std::string oracle(const std::string& label) const {
+        return "oracles/" + stem() + scale() + "-" + label + ".exr";
+    }
+    // `method` is the method's name with its parameters' tag (params_tag).
+    std::string limit(const std::string& method, int limit_samples) const {
+        return "limits/" + stem() + "-" + method + "-N" + std::to_string(limit_samples) + scale() +
+               ".exr";
+    }
+    std::string method_row(const std::string& method, int samples, int seed, int accumulate) const {
+        return "rows/" + stem() + "-" + method + "-N" + std::to_string(samples) + "-s" +
+               std::to_string(seed) + (accumulate > 1 ? "-a" + std::to_string(accumulate) : "") +
+               scale();
+    }
+    std::string oracle_row(const std::string& label) const {
+        return "rows/" + stem() + "-" + oracle_row_method(label) + scale();
+    }
+};
+
+// A row's key: its key columns' values, each followed by '|'.
+std::string joined_key(const std::vector<std::string>& fields) {
+    std::string key;
+    for (const std::string& f : fields) {
+        key += f + "|";
+    }
+    return key;
+}
+
 std::vector<std::string> active_oracles(const SweepOptions& o) {
     return o.oracles.size() == 1 && o.oracles[0] == "none" ? std::vector<std::string>{} : o.oracles;
 }
@@ -153,17 +190,12 @@ const std::vector<std::string> kReferenceColumns = {
 void record_reference(const std::filesystem::path& out, const SceneCard& card, const Scene& scene,
                       const View& view, double radius_scale, const ImageChannels& ref,
                       const std::string& file, const std::string& kind = "reference") {
-    const auto attr = [&](const char* key) {
-        const auto it = ref.attributes.find(key);
-        return it == ref.attributes.end() ? std::string() : it->second;
-    };
-    const std::string rays = attr("reference.rays");
     append_csv_row(out / "references.csv",
                    {scene.name, card.paper_scene, view.name, csv_number(radius_scale),
                     std::to_string(scene.triangles.size()), std::to_string(ref.width),
-                    std::to_string(ref.height), rays.substr(0, rays.find(' ')),
-                    attr("reference.seconds"), attr("reference.rays_per_second"),
-                    attr("embree.version"), attr("cpu.model"), file, kind});
+                    std::to_string(ref.height), ref.reference_rays(),
+                    ref.attribute("reference.seconds"), ref.attribute("reference.rays_per_second"),
+                    ref.attribute("embree.version"), ref.attribute("cpu.model"), file, kind});
 }
 
 // The reference of a view inside DIR (references/<scene>-<view>-r<k>.exr and
@@ -177,8 +209,7 @@ class DirReferences {
     const ImageChannels& get(const SceneCard& card, const Scene& scene,
                              const ReferenceSettings& settings, const View& view,
                              double radius_scale) {
-        const std::string name = scene.name + "-" + view.name + "-r" + csv_number(radius_scale);
-        file_ = "references/" + name + ".exr";
+        file_ = DirNames{scene, view, radius_scale}.reference();
         if (file_ == loaded_file_) {
             return image_;
         }
@@ -190,10 +221,8 @@ class DirReferences {
             // A reference with obscurance also serves a sweep without it.
             ReferenceSettings with_obscurance = settings;
             with_obscurance.obscurance = true;
-            const auto it = image_.attributes.find("ssaobench.cache_key");
-            if (it == image_.attributes.end() ||
-                (it->second != key &&
-                 it->second != reference_cache_key(scene, view, with_obscurance))) {
+            const std::string found = image_.attribute("ssaobench.cache_key");
+            if (found != key && found != reference_cache_key(scene, view, with_obscurance)) {
                 throw InputError(path.string() +
                                  " was made with other reference settings (rays, "
                                  "size, radius or definitions); sweep into a new folder");
@@ -205,7 +234,8 @@ class DirReferences {
         }
         // The picture and the Table 1 line follow the EXR, also after an
         // interruption between them.
-        const std::filesystem::path png = out_ / "references" / (name + ".png");
+        std::filesystem::path png = out_ / file_;
+        png.replace_extension(".png");
         if (!std::filesystem::exists(png)) {
             write_png_grey(png, image_.channel("AO"), image_.width, image_.height,
                            &image_.channel("mask"));
@@ -235,8 +265,7 @@ class DirReferences {
         bool present = true;
         for (double t : variants) {
             const std::string label = oracle_label(name, t);
-            files.emplace_back(label, "oracles/" + scene.name + "-" + view.name + "-r" +
-                                          csv_number(radius_scale) + "-" + label + ".exr");
+            files.emplace_back(label, DirNames{scene, view, radius_scale}.oracle(label));
             present = present && std::filesystem::exists(out_ / files.back().second);
         }
         bool all_recorded = present;
@@ -251,9 +280,8 @@ class DirReferences {
         if (present) {
             for (std::size_t v = 0; v < files.size(); ++v) {
                 images.push_back(read_exr(out_ / files[v].second));
-                const auto it = images.back().attributes.find("ssaobench.cache_key");
-                if (it == images.back().attributes.end() ||
-                    it->second != oracle_cache_key(reference_key, name, variants[v])) {
+                if (images.back().attribute("ssaobench.cache_key") !=
+                    oracle_cache_key(reference_key, name, variants[v])) {
                     throw InputError((out_ / files[v].second).string() +
                                      " was made with other settings; sweep into a new folder");
                 }
@@ -335,9 +363,8 @@ std::size_t planned_rows(const SweepContext& c, const std::vector<SceneCard>& ca
 std::string ensure_limit(const SweepContext& c, Renderer& renderer, const Scene& scene,
                          const View& view, const SsaoMethod& m, const Params& given,
                          const RenderSettings& row) {
-    const std::string file = "limits/" + scene.name + "-" + view.name + "-" + m.name +
-                             params_tag(given) + "-N" + std::to_string(c.options.limit_samples) +
-                             "-r" + csv_number(row.radius_scale) + ".exr";
+    const std::string file = DirNames{scene, view, row.radius_scale}.limit(
+        m.name + params_tag(given), c.options.limit_samples);
     if (std::filesystem::exists(c.out / file)) {
         return file;
     }
@@ -401,11 +428,11 @@ std::string key_field(const CsvTable& t, const std::vector<std::string>& row,
 }
 
 std::string sweep_row_key(const CsvTable& t, const std::vector<std::string>& row) {
-    std::string key;
+    std::vector<std::string> fields;
     for (const std::string& c : sweep_key_columns()) {
-        key += key_field(t, row, c) + "|";
+        fields.push_back(key_field(t, row, c));
     }
-    return key;
+    return joined_key(fields);
 }
 
 ImageChannels CachedReferences::get(const ReferenceSettings& settings, const View& view) {
@@ -494,10 +521,19 @@ struct RowVariant {
     int accumulate;
 };
 
+// What a view's method rows are drawn with: the scene's renderer and its
+// GL context, the folder's references and where new rows go.
+struct RowTools {
+    Renderer& renderer;
+    const GLContext& context;
+    DirReferences& references;
+    const RowSink& sink;
+};
+
 // Renders one row unless renders.csv has it; false once --max-rows is reached.
-bool render_row(SweepContext& c, const ViewJob& job, Renderer& renderer, const GLContext& context,
-                DirReferences& references, const RowSink& sink, const SsaoMethod& m,
+bool render_row(SweepContext& c, const ViewJob& job, const RowTools& tools, const SsaoMethod& m,
                 const RowVariant& variant) {
+    auto& [renderer, context, references, sink] = tools;
     const int samples = variant.samples;
     const int seed = variant.seed;
     const Params given = c.params.count(m.name) ? c.params.at(m.name) : Params{};
@@ -509,10 +545,7 @@ bool render_row(SweepContext& c, const ViewJob& job, Renderer& renderer, const G
                                                  std::to_string(seed),
                                                  std::to_string(variant.accumulate),
                                                  csv_number(job.radius_scale)};
-    std::string key;
-    for (const std::string& f : key_fields) {
-        key += f + "|";
-    }
+    const std::string key = joined_key(key_fields);
     if (c.done.count(key)) {
         return true;
     }
@@ -538,11 +571,8 @@ bool render_row(SweepContext& c, const ViewJob& job, Renderer& renderer, const G
                                   : std::string();
     const RenderOutput r =
         render_accumulated(renderer, job.view, s, variant.accumulate, &reference.channel("AO"));
-    const std::string row_dir =
-        "rows/" + job.scene.name + "-" + job.view.name + "-" + m.name + params_tag(given) + "-N" +
-        std::to_string(samples) + "-s" + std::to_string(seed) +
-        (variant.accumulate > 1 ? "-a" + std::to_string(variant.accumulate) : "") + "-r" +
-        csv_number(job.radius_scale);
+    const std::string row_dir = DirNames{job.scene, job.view, job.radius_scale}.method_row(
+        m.name + params_tag(given), samples, seed, variant.accumulate);
     write_render_outputs(c.out / row_dir, r,
                          describe_render(s, r, context, m, job.scene, job.view, references.file()),
                          parse_pictures(c.options.keep_maps, "--keep-maps"));
@@ -574,21 +604,12 @@ std::vector<std::string> oracle_key(const ViewJob& job, const std::string& label
             csv_number(job.radius_scale)};
 }
 
-std::string joined_key(const std::vector<std::string>& fields) {
-    std::string key;
-    for (const std::string& f : fields) {
-        key += f + "|";
-    }
-    return key;
-}
-
 // One oracle row: its folder holds render.json, which names the oracle's
 // image in DIR/oracles/ (and, once scored, the row's maps).
 void write_oracle_row(SweepContext& c, const ViewJob& job, DirReferences& references,
                       const RowSink& sink, const std::string& label, const std::string& file) {
     const std::vector<std::string> key_fields = oracle_key(job, label);
-    const std::string row_dir = "rows/" + job.scene.name + "-" + job.view.name + "-" +
-                                oracle_row_method(label) + "-r" + csv_number(job.radius_scale);
+    const std::string row_dir = DirNames{job.scene, job.view, job.radius_scale}.oracle_row(label);
     references.get(job.card, job.scene, job.reference, job.view, job.radius_scale);
     const nlohmann::json info = {{"row_kind", "oracle"},
                                  {"oracle", label},
@@ -637,17 +658,15 @@ bool render_oracle_rows(SweepContext& c, const ViewJob& job, DirReferences& refe
     return true;
 }
 
-bool render_view(SweepContext& c, const ViewJob& job, Renderer& renderer, const GLContext& context,
-                 DirReferences& references, const RowSink& sink) {
-    if (!render_oracle_rows(c, job, references, sink)) {
+bool render_view(SweepContext& c, const ViewJob& job, const RowTools& tools) {
+    if (!render_oracle_rows(c, job, tools.references, tools.sink)) {
         return false;
     }
     for (const SsaoMethod* m : c.methods) {
         for (int n : c.options.samples) {
             for (int seed = 0; n >= m->min_samples && seed < c.options.seeds; ++seed) {
                 for (int k : c.options.accumulate) {
-                    if (!render_row(c, job, renderer, context, references, sink, *m,
-                                    {n, seed, k})) {
+                    if (!render_row(c, job, tools, *m, {n, seed, k})) {
                         return false;
                     }
                 }
@@ -697,7 +716,7 @@ void render_sweep(const SweepOptions& o, const SweepPlan& plan, ReferenceProvide
                         references.oracles(card, scene, rs, job.view, radius_scale, name,
                                            o.thicknesses);
                     }
-                } else if (!render_view(c, job, *renderer, *context, references, sink)) {
+                } else if (!render_view(c, job, {*renderer, *context, references, sink})) {
                     return;
                 }
             }

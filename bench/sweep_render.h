@@ -133,8 +133,4 @@ using RowCallback =
 void render_sweep(const SweepOptions& options, const SweepPlan& plan, ReferenceProvider& references,
                   const RowCallback& on_rendered);
 
-// The whole sweep of `ssaobench sweep` (cmd_sweep.cpp): render, or with
-// --render-only / --references-only only that part, and score.
-void run_sweep(SweepOptions options);
-
 } // namespace ssao

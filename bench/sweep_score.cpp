@@ -160,7 +160,8 @@ Scored rmse_only(const ImageChannels& ref, const ImageChannels& test, const std:
     const metrics::Pair pair = metrics::pair_from_images(ref, test, o, "reference", "render").pair;
     const metrics::ErrorStats stats = *metrics::score(pair, o).rmse;
     const profile::Scope stage("score: bootstrap intervals");
-    return {stats, metrics::rmse_interval(metrics::block_errors(pair, 16, stats.worst_error))};
+    return {stats, metrics::rmse_interval(
+                       metrics::block_errors(pair, metrics::kBootstrapBlock, stats.worst_error))};
 }
 
 // Bias and variance of the raw AO against the cosine reference, with the
@@ -204,7 +205,8 @@ RowScores score_images(const ImageChannels& ref, const ImageChannels& img,
     s.ao = metrics::score(loaded.pair, o);
     {
         const profile::Scope stage("score: bootstrap intervals");
-        s.ao_interval = metrics::rmse_interval(metrics::block_errors(loaded.pair, 16));
+        s.ao_interval =
+            metrics::rmse_interval(metrics::block_errors(loaded.pair, metrics::kBootstrapBlock));
     }
     if (!maps_dir.empty()) {
         const profile::Scope stage("score: maps (PNG)");
@@ -226,11 +228,6 @@ RowScores score_images(const ImageChannels& ref, const ImageChannels& img,
         s.own = rmse_only(ref, img, own_channel, "AO");
     }
     return s;
-}
-
-std::string attribute(const ImageChannels& image, const std::string& key) {
-    const auto it = image.attributes.find(key);
-    return it == image.attributes.end() ? std::string() : it->second;
 }
 
 void put_scored(std::map<std::string, std::string>& v, const std::string& column,
@@ -270,9 +267,9 @@ void oracle_fields(std::map<std::string, std::string>& v, const nlohmann::json& 
     v["height"] = std::to_string(info.at("height").get<int>());
     v["ao_radius"] = csv_number(info.at("ao_radius").get<double>());
     v["code_version"] = info.at("code_version").get<std::string>();
-    v["cpu"] = attribute(image, "cpu.model");
-    v["isa"] = attribute(image, "cpu.isa");
-    v["timing_mode"] = "oracle (CPU, " + attribute(image, "reference.seconds") + " s)";
+    v["cpu"] = image.attribute("cpu.model");
+    v["isa"] = image.attribute("cpu.isa");
+    v["timing_mode"] = "oracle (CPU, " + image.attribute("reference.seconds") + " s)";
     v["own_channel"] = "AO";
 }
 
@@ -377,7 +374,7 @@ void SweepScorer::score(const std::vector<std::string>& renders_row, const Image
     if (!field("limit").empty()) {
         const ImageChannels& limit =
             cache_->get(out_, field("limit"), cache_->limit_file, cache_->limit);
-        const std::string limit_samples = attribute(limit, "ssaobench.limit_samples");
+        const std::string limit_samples = limit.attribute("ssaobench.limit_samples");
         if (limit_samples.empty()) {
             throw InputError((out_ / field("limit")).string() +
                              ": not a limit render (no ssaobench.limit_samples attribute)");
@@ -407,9 +404,8 @@ void SweepScorer::score(const std::vector<std::string>& renders_row, const Image
         throw InputError((row_dir / "render.json").string() + ": " + e.what());
     }
     score_fields(v, s);
-    const std::string rays = attribute(ref, "reference.rays");
-    v["ref_rays"] = rays.substr(0, rays.find(' '));
-    v["embree_version"] = attribute(ref, "embree.version");
+    v["ref_rays"] = ref.reference_rays();
+    v["embree_version"] = ref.attribute("embree.version");
     v["row_dir"] = field("row_dir");
     v["reference"] = field("reference");
     std::vector<std::string> row;

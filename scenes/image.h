@@ -27,6 +27,22 @@ struct ImageChannels {
     const std::vector<float>& channel(const std::string& name) const;
     // The mean of a channel over the pixels where `mask` > 0 (1 when none).
     double covered_mean(const std::string& name) const;
+    // A string attribute, or "" when the image has none of that name.
+    std::string attribute(const std::string& key) const {
+        const auto it = attributes.find(key);
+        return it == attributes.end() ? std::string() : it->second;
+    }
+    // The reference's rays per pixel per definition: its number attribute,
+    // or the leading number of the prose one that older files hold; "" if
+    // neither.
+    std::string reference_rays() const {
+        const std::string n = attribute("reference.rays_per_pixel");
+        if (!n.empty()) {
+            return n;
+        }
+        const std::string prose = attribute("reference.rays");
+        return prose.substr(0, prose.find(' '));
+    }
 };
 
 // The mean of `values` over the pixels where `mask` > 0 (1 when none): of

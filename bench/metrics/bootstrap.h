@@ -15,8 +15,11 @@
 
 namespace ssao::metrics {
 
+// The block side, in pixels, of every bootstrap in the sweep and analysis.
+inline constexpr int kBootstrapBlock = 16;
+
 struct BootstrapOptions {
-    int block = 16;
+    int block = kBootstrapBlock;
     int resamples = 1000;
     std::uint64_t seed = 1;
 };

@@ -65,8 +65,8 @@ Planes planes_of(const ImageChannels& image, const std::vector<std::string>& nam
 }
 
 std::string file_kind(const ImageChannels& image) {
-    const auto it = image.attributes.find("ssaobench.file_encoding");
-    return it == image.attributes.end() ? "exr" : it->second;
+    const std::string encoding = image.attribute("ssaobench.file_encoding");
+    return encoding.empty() ? "exr" : encoding;
 }
 
 nlohmann::json number(double v) {
