@@ -62,7 +62,12 @@ add_custom_target(ssaobench_version
 if(SSAOBENCH_BUILD_TESTS OR SSAOBENCH_FUZZ)
   enable_testing() # before the subdirectories, so that their tests are registered too
 endif()
+if(SSAOBENCH_BUILD_TESTS AND NOT SSAOBENCH_FUZZ)
+  find_package(GTest REQUIRED) # once, for tests/ and bench/metrics/
+  include(GoogleTest)
+endif()
 
+add_subdirectory(common)
 add_subdirectory(scenes)
 if(SSAOBENCH_FUZZ)
   add_subdirectory(bench/metrics)

@@ -1,4 +1,4 @@
-#include "analyze.h"
+#include "bench/analyze.h"
 
 #include <atomic>
 #include <cstdint>
@@ -9,17 +9,17 @@
 
 #include <tbb/parallel_for.h>
 
-#include "bootstrap.h"
-#include "compare.h"
-#include "error.h"
-#include "error_budget.h"
-#include "metric_image.h"
-#include "progress.h"
-#include "rmse.h"
-#include "stage_profile.h"
-#include "sweep_csv.h"
-#include "sweep_folder.h"
-#include "sweep_render.h"
+#include "bench/error_budget.h"
+#include "bench/metrics/bootstrap.h"
+#include "bench/metrics/compare.h"
+#include "bench/metrics/metric_image.h"
+#include "bench/metrics/rmse.h"
+#include "bench/progress.h"
+#include "bench/sweep_csv.h"
+#include "bench/sweep_folder.h"
+#include "bench/sweep_render.h"
+#include "common/error.h"
+#include "common/stage_profile.h"
 
 namespace ssao {
 

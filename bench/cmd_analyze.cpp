@@ -4,8 +4,8 @@
 #include <memory>
 #include <string>
 
-#include "analyze.h"
-#include "commands.h"
+#include "bench/analyze.h"
+#include "bench/commands.h"
 
 namespace ssao {
 

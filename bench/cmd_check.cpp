@@ -10,12 +10,12 @@
 #include <memory>
 #include <set>
 
-#include "atomic_file.h"
-#include "commands.h"
-#include "error.h"
-#include "sweep_csv.h"
-#include "sweep_folder.h"
-#include "sweep_render.h"
+#include "bench/commands.h"
+#include "bench/sweep_csv.h"
+#include "bench/sweep_folder.h"
+#include "bench/sweep_render.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
 
 namespace ssao {
 

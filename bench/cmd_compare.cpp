@@ -6,10 +6,10 @@
 #include <iostream>
 #include <memory>
 
-#include "atomic_file.h"
-#include "commands.h"
-#include "compare.h"
-#include "error.h"
+#include "bench/commands.h"
+#include "bench/metrics/compare.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
 
 namespace ssao {
 

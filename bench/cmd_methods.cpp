@@ -3,8 +3,8 @@
 // its loops, and its parameters.
 #include <iostream>
 
-#include "commands.h"
-#include "ssao/registry.h"
+#include "bench/commands.h"
+#include "renderers/ssao/registry.h"
 
 namespace ssao {
 

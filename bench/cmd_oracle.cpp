@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <iostream>
 
-#include "commands.h"
-#include "error.h"
-#include "oracles/oracle.h"
-#include "reference_options.h"
-#include "reference_source.h"
+#include "bench/commands.h"
+#include "bench/reference_options.h"
+#include "bench/reference_source.h"
+#include "common/error.h"
+#include "reference/oracles/oracle.h"
 
 namespace ssao {
 

@@ -8,16 +8,16 @@
 
 #include <tbb/global_control.h>
 
-#include "ao_reference.h"
-#include "atomic_file.h"
-#include "commands.h"
-#include "error.h"
-#include "progress.h"
-#include "reference_cache.h"
-#include "reference_options.h"
-#include "reference_source.h"
-#include "scene_library.h"
-#include "system_info.h"
+#include "bench/commands.h"
+#include "bench/progress.h"
+#include "bench/reference_options.h"
+#include "bench/reference_source.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "reference/ao_reference.h"
+#include "reference/reference_cache.h"
+#include "reference/system_info.h"
+#include "scenes/scene_library.h"
 
 namespace ssao {
 

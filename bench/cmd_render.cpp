@@ -9,14 +9,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.h"
-#include "commands.h"
-#include "error.h"
-#include "gl/gl_context.h"
-#include "render_outputs.h"
-#include "renderer.h"
-#include "scene_library.h"
-#include "ssao/registry.h"
+#include "bench/commands.h"
+#include "bench/render_outputs.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "renderers/gl/gl_context.h"
+#include "renderers/renderer.h"
+#include "renderers/ssao/registry.h"
+#include "scenes/scene_library.h"
 
 namespace ssao {
 

@@ -11,15 +11,15 @@
 #include <memory>
 #include <optional>
 
-#include "analyze.h"
-#include "atomic_file.h"
-#include "builtin/builtin_scenes.h"
-#include "commands.h"
-#include "reference_cache.h"
-#include "scene_library.h"
-#include "stage_profile.h"
-#include "sweep.h"
-#include "system_info.h"
+#include "bench/analyze.h"
+#include "bench/commands.h"
+#include "bench/sweep.h"
+#include "common/atomic_file.h"
+#include "common/stage_profile.h"
+#include "reference/reference_cache.h"
+#include "reference/system_info.h"
+#include "scenes/builtin/builtin_scenes.h"
+#include "scenes/scene_library.h"
 
 namespace ssao {
 

@@ -5,10 +5,10 @@
 #include <iostream>
 #include <memory>
 
-#include "builtin/builtin_scenes.h"
-#include "commands.h"
-#include "error.h"
-#include "scene_library.h"
+#include "bench/commands.h"
+#include "common/error.h"
+#include "scenes/builtin/builtin_scenes.h"
+#include "scenes/scene_library.h"
 
 namespace ssao {
 

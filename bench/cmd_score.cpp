@@ -5,12 +5,12 @@
 #include <iostream>
 #include <memory>
 
-#include "commands.h"
-#include "error.h"
-#include "render_outputs.h"
-#include "sweep_folder.h"
-#include "sweep_render.h"
-#include "sweep_score.h"
+#include "bench/commands.h"
+#include "bench/render_outputs.h"
+#include "bench/sweep_folder.h"
+#include "bench/sweep_render.h"
+#include "bench/sweep_score.h"
+#include "common/error.h"
 
 namespace ssao {
 

@@ -9,17 +9,17 @@
 #include <iostream>
 #include <memory>
 
-#include "commands.h"
-#include "error.h"
-#include "reference_cache.h"
-#include "render_outputs.h"
-#include "scene_library.h"
-#include "stage_profile.h"
-#include "sweep.h"
-#include "sweep_folder.h"
+#include "bench/commands.h"
+#include "bench/render_outputs.h"
+#include "bench/sweep.h"
+#include "bench/sweep_folder.h"
+#include "common/error.h"
+#include "common/stage_profile.h"
+#include "reference/reference_cache.h"
+#include "scenes/scene_library.h"
 #ifndef SSAOBENCH_RENDERER_ONLY
-#include "reference_source.h"
-#include "sweep_score.h"
+#include "bench/reference_source.h"
+#include "bench/sweep_score.h"
 #endif
 
 namespace ssao {

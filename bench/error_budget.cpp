@@ -1,4 +1,4 @@
-#include "error_budget.h"
+#include "bench/error_budget.h"
 
 #include <iostream>
 #include <limits>
@@ -7,10 +7,10 @@
 
 #include <tbb/parallel_for.h>
 
-#include "bootstrap.h"
-#include "compare.h"
-#include "oracle_catalogue.h"
-#include "sweep_render.h"
+#include "bench/metrics/bootstrap.h"
+#include "bench/metrics/compare.h"
+#include "bench/sweep_render.h"
+#include "reference/oracle_catalogue.h"
 
 namespace ssao {
 

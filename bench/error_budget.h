@@ -9,7 +9,7 @@
 
 #include <filesystem>
 
-#include "sweep_csv.h"
+#include "bench/sweep_csv.h"
 
 namespace ssao {
 

@@ -7,10 +7,10 @@
 #include <iostream>
 #include <sstream>
 
-#include "atomic_file.h"
-#include "commands.h"
-#include "error.h"
-#include "stage_profile.h"
+#include "bench/commands.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/stage_profile.h"
 
 namespace {
 

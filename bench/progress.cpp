@@ -1,4 +1,4 @@
-#include "progress.h"
+#include "bench/progress.h"
 
 #include <cstdio>
 

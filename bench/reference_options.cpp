@@ -1,9 +1,9 @@
-#include "reference_options.h"
+#include "bench/reference_options.h"
 #include <chrono>
 
 #include <iostream>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ssao {
 

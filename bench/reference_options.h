@@ -11,11 +11,11 @@
 #include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
 
-#include "reference_cache.h"
-#include "reference_settings.h"
-#include "scene.h"
-#include "scene_card.h"
-#include "scene_library.h"
+#include "reference/reference_cache.h"
+#include "reference/reference_settings.h"
+#include "scenes/scene.h"
+#include "scenes/scene_card.h"
+#include "scenes/scene_library.h"
 
 namespace ssao {
 

@@ -1,13 +1,13 @@
-#include "reference_source.h"
+#include "bench/reference_source.h"
 
 #include <chrono>
 #include <cstdio>
 
-#include "atomic_file.h"
-#include "oracles/oracle.h"
-#include "progress.h"
-#include "reference_cache.h"
-#include "system_info.h"
+#include "bench/progress.h"
+#include "common/atomic_file.h"
+#include "reference/oracles/oracle.h"
+#include "reference/reference_cache.h"
+#include "reference/system_info.h"
 
 namespace ssao {
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "ao_reference.h"
-#include "scene_card.h"
+#include "reference/ao_reference.h"
+#include "scenes/scene_card.h"
 
 namespace ssao {
 

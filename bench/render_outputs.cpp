@@ -1,11 +1,11 @@
-#include "render_outputs.h"
+#include "bench/render_outputs.h"
 
 #include <fstream>
 
-#include "atomic_file.h"
-#include "error.h"
-#include "stage_profile.h"
-#include "system_info.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/stage_profile.h"
+#include "reference/system_info.h"
 
 namespace ssao {
 

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gl/gl_context.h"
-#include "renderer.h"
+#include "renderers/gl/gl_context.h"
+#include "renderers/renderer.h"
 
 namespace ssao {
 

@@ -3,7 +3,7 @@
 // --references-only only that part, and score (sweep_score.h).
 #pragma once
 
-#include "sweep_render.h"
+#include "bench/sweep_render.h"
 
 namespace ssao {
 

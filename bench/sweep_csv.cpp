@@ -1,11 +1,11 @@
-#include "sweep_csv.h"
+#include "bench/sweep_csv.h"
 
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 
-#include "atomic_file.h"
-#include "error.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
 
 namespace ssao {
 

@@ -1,4 +1,4 @@
-#include "sweep_folder.h"
+#include "bench/sweep_folder.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -13,8 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.h"
-#include "error.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
 
 namespace ssao {
 

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <string>
 
-#include "sweep_csv.h"
-#include "sweep_render.h"
+#include "bench/sweep_csv.h"
+#include "bench/sweep_render.h"
 
 namespace ssao {
 

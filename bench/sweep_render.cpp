@@ -1,4 +1,4 @@
-#include "sweep_render.h"
+#include "bench/sweep_render.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,17 +10,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.h"
-#include "error.h"
-#include "gl/gl_context.h"
-#include "progress.h"
-#include "reference_cache.h"
-#include "render_outputs.h"
-#include "renderer.h"
-#include "scene_library.h"
-#include "ssao/registry.h"
-#include "stage_profile.h"
-#include "system_info.h"
+#include "bench/progress.h"
+#include "bench/render_outputs.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/stage_profile.h"
+#include "reference/reference_cache.h"
+#include "reference/system_info.h"
+#include "renderers/gl/gl_context.h"
+#include "renderers/renderer.h"
+#include "renderers/ssao/registry.h"
+#include "scenes/scene_library.h"
 
 namespace ssao {
 

@@ -15,13 +15,13 @@
 #include <string>
 #include <vector>
 
-#include "image.h"
-#include "oracle_catalogue.h"
-#include "reference_settings.h"
-#include "scene.h"
-#include "scene_card.h"
-#include "ssao/registry.h"
-#include "sweep_csv.h"
+#include "bench/sweep_csv.h"
+#include "common/image.h"
+#include "reference/oracle_catalogue.h"
+#include "reference/reference_settings.h"
+#include "renderers/ssao/registry.h"
+#include "scenes/scene.h"
+#include "scenes/scene_card.h"
 
 namespace ssao {
 

@@ -1,4 +1,4 @@
-#include "sweep_score.h"
+#include "bench/sweep_score.h"
 
 #include <cmath>
 #include <cstdio>
@@ -9,14 +9,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bias_variance.h"
-#include "bootstrap.h"
-#include "compare.h"
-#include "error.h"
-#include "image.h"
-#include "progress.h"
-#include "stage_profile.h"
-#include "sweep_render.h"
+#include "bench/metrics/bias_variance.h"
+#include "bench/metrics/bootstrap.h"
+#include "bench/metrics/compare.h"
+#include "bench/progress.h"
+#include "bench/sweep_render.h"
+#include "common/error.h"
+#include "common/image.h"
+#include "common/stage_profile.h"
 
 namespace ssao {
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "image.h"
-#include "sweep_csv.h"
+#include "bench/sweep_csv.h"
+#include "common/image.h"
 
 namespace ssao {
 

@@ -9,7 +9,6 @@ set(SSAOBENCH_FUZZ_SEED 1 CACHE STRING "libFuzzer's -seed for the CTest run")
 
 foreach(name gltf obj card exr_compare)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
-  target_include_directories(fuzz_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(fuzz_${name} PRIVATE ssao_scene ssaobench_warnings)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})

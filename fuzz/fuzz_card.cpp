@@ -2,10 +2,10 @@
 // does next (load_scene: the built-in generator or the model, the transform,
 // the precision check; a Camera for each view). A model the card names is
 // looked up beside it and is absent; built-ins are generated.
-#include "camera.h"
-#include "scene_card.h"
-#include "scene_checks.h"
-#include "scene_library.h"
+#include "fuzz/scene_checks.h"
+#include "scenes/camera.h"
+#include "scenes/scene_card.h"
+#include "scenes/scene_library.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const auto path = ssao::fuzz::write_input(data, size, "card.json");

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 
-#include "compare.h"
-#include "fuzz_input.h"
-#include "image.h"
+#include "bench/metrics/compare.h"
+#include "common/image.h"
+#include "fuzz/fuzz_input.h"
 
 namespace {
 

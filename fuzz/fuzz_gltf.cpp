@@ -5,8 +5,8 @@
 // (data: URIs, the GLB chunk) are read.
 #include <cstring>
 
-#include "loaders/model_loader.h"
-#include "scene_checks.h"
+#include "fuzz/scene_checks.h"
+#include "scenes/loaders/model_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const bool binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;

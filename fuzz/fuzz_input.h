@@ -17,7 +17,7 @@
 #include <fstream>
 #include <string>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ssao::fuzz {
 

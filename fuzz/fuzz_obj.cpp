@@ -4,8 +4,8 @@
 // after a line "#mtl" when there is one, so that MTL parsing is reached too.
 #include <string_view>
 
-#include "loaders/model_loader.h"
-#include "scene_checks.h"
+#include "fuzz/scene_checks.h"
+#include "scenes/loaders/model_loader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);

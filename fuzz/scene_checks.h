@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "fuzz_input.h"
-#include "scene.h"
+#include "fuzz/fuzz_input.h"
+#include "scenes/scene.h"
 
 namespace ssao::fuzz {
 

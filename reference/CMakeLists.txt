@@ -3,7 +3,7 @@
 # which the renderer-only build uses to find references made elsewhere.
 add_library(ssao_reference_files STATIC reference_settings.cpp reference_cache.cpp system_info.cpp
   oracle_catalogue.cpp)
-target_include_directories(ssao_reference_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(ssao_reference_files PUBLIC ${PROJECT_SOURCE_DIR})
 add_dependencies(ssao_reference_files ssaobench_version)
 target_include_directories(ssao_reference_files PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(ssao_reference_files PUBLIC ssao_scene
@@ -14,7 +14,7 @@ endif()
 
 add_library(ssao_reference STATIC ao_reference.cpp embree_scene.cpp embree_version.cpp
   oracles/oracle_registry.cpp oracles/onscreen.cpp oracles/depth_march.cpp)
-target_include_directories(ssao_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(ssao_reference PUBLIC ${PROJECT_SOURCE_DIR})
 # No errno from sqrt: lets the direction loops vectorize (results are unchanged).
 target_compile_options(ssao_reference PRIVATE -fno-math-errno)
 target_link_libraries(ssao_reference

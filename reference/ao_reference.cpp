@@ -1,6 +1,6 @@
-#include "ao_reference.h"
+#include "reference/ao_reference.h"
 
-#include "ao_render.h"
+#include "reference/ao_render.h"
 
 #include <algorithm>
 #include <array>
@@ -14,9 +14,9 @@
 #include <tbb/parallel_for.h>
 #include <xxhash.h>
 
-#include "camera.h"
-#include "error.h"
-#include "sampler.h"
+#include "common/error.h"
+#include "reference/sampler.h"
+#include "scenes/camera.h"
 
 namespace ssao {
 

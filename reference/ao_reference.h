@@ -23,9 +23,9 @@
 #include <cstdint>
 #include <functional>
 
-#include "embree_scene.h"
-#include "image.h"
-#include "reference_settings.h"
+#include "common/image.h"
+#include "reference/embree_scene.h"
+#include "reference/reference_settings.h"
 
 namespace ssao {
 

@@ -10,8 +10,8 @@
 #include <memory>
 #include <vector>
 
-#include "ao_reference.h"
-#include "camera.h"
+#include "reference/ao_reference.h"
+#include "scenes/camera.h"
 
 namespace ssao {
 

@@ -1,4 +1,4 @@
-#include "embree_scene.h"
+#include "reference/embree_scene.h"
 
 #include <stdexcept>
 #include <string>

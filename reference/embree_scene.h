@@ -10,7 +10,7 @@
 
 #include <embree3/rtcore.h>
 
-#include "scene.h"
+#include "scenes/scene.h"
 
 namespace ssao {
 

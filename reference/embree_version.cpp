@@ -1,6 +1,6 @@
 #include <embree3/rtcore.h>
 
-#include "system_info.h"
+#include "reference/system_info.h"
 
 namespace ssao {
 

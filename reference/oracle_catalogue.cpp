@@ -1,9 +1,9 @@
-#include "oracle_catalogue.h"
+#include "reference/oracle_catalogue.h"
 
 #include <cmath>
 #include <cstdio>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ssao {
 

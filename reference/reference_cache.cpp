@@ -1,4 +1,4 @@
-#include "reference_cache.h"
+#include "reference/reference_cache.h"
 
 #include <cctype>
 #include <cstdio>

@@ -11,9 +11,9 @@
 #include <optional>
 #include <string>
 
-#include "image.h"
-#include "reference_settings.h"
-#include "scene.h"
+#include "common/image.h"
+#include "reference/reference_settings.h"
+#include "scenes/scene.h"
 
 namespace ssao {
 

@@ -1,9 +1,9 @@
-#include "reference_settings.h"
+#include "reference/reference_settings.h"
 
 #include <cmath>
 #include <string>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ssao {
 

@@ -1,4 +1,4 @@
-#include "system_info.h"
+#include "reference/system_info.h"
 
 #include <fstream>
 

@@ -1,7 +1,7 @@
 # The headless OpenGL 4.5 renderer: context (EGL, OSMesa), passes, SSAO
 # variants. Depends on GL/EGL/OSMesa (loaded at run time through glad and
 # dlopen), GLM and the scene code only (whose EXR files it reads through
-# scenes/image.h, not OpenEXR itself).
+# common/image.h, not OpenEXR itself).
 
 # One glad2 loader, generated at build time, serves EGL and OSMesa.
 find_program(PYTHON3_SYSTEM NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
@@ -33,5 +33,5 @@ add_custom_command(
 add_library(ssao_renderer STATIC
   gl/gl_context.cpp gl/gl_util.cpp shader_library.cpp gpu_scene.cpp renderer.cpp kernel_dump.cpp
   ssao/registry.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
-target_include_directories(ssao_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(ssao_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ssao_renderer PUBLIC ssao_scene ssao_glad PRIVATE ssaobench_warnings)

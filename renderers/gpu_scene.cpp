@@ -1,4 +1,4 @@
-#include "gpu_scene.h"
+#include "renderers/gpu_scene.h"
 
 namespace ssao {
 

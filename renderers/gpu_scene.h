@@ -5,8 +5,8 @@
 // double, so that geometry far from the origin keeps float precision.
 #pragma once
 
-#include "gl/gl_util.h"
-#include "scene.h"
+#include "renderers/gl/gl_util.h"
+#include "scenes/scene.h"
 
 namespace ssao {
 

@@ -1,10 +1,10 @@
-#include "kernel_dump.h"
+#include "renderers/kernel_dump.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "gl/gl_util.h"
-#include "shader_library.h"
+#include "renderers/gl/gl_util.h"
+#include "renderers/shader_library.h"
 
 namespace ssao {
 

@@ -11,7 +11,7 @@
 
 #include <glm/glm.hpp>
 
-#include "ssao/registry.h"
+#include "renderers/ssao/registry.h"
 
 namespace ssao {
 

@@ -1,4 +1,4 @@
-#include "renderer.h"
+#include "renderers/renderer.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,12 +6,12 @@
 #include <functional>
 #include <map>
 
-#include "camera.h"
-#include "error.h"
-#include "gl/gl_util.h"
-#include "gpu_scene.h"
-#include "shader_library.h"
-#include "stage_profile.h"
+#include "common/error.h"
+#include "common/stage_profile.h"
+#include "renderers/gl/gl_util.h"
+#include "renderers/gpu_scene.h"
+#include "renderers/shader_library.h"
+#include "scenes/camera.h"
 
 namespace ssao {
 

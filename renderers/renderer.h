@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "gl/gl_context.h"
-#include "image.h"
-#include "scene.h"
-#include "ssao/registry.h"
+#include "common/image.h"
+#include "renderers/gl/gl_context.h"
+#include "renderers/ssao/registry.h"
+#include "scenes/scene.h"
 
 namespace ssao {
 

@@ -1,4 +1,4 @@
-#include "shader_library.h"
+#include "renderers/shader_library.h"
 
 #include <stdexcept>
 

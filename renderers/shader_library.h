@@ -6,7 +6,7 @@
 #include <map>
 #include <string>
 
-#include "ssao/registry.h"
+#include "renderers/ssao/registry.h"
 
 namespace ssao {
 

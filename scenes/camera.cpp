@@ -1,8 +1,8 @@
-#include "camera.h"
+#include "scenes/camera.h"
 
 #include <cmath>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ssao {
 

@@ -14,7 +14,7 @@
 
 #include <glm/glm.hpp>
 
-#include "scene.h"
+#include "scenes/scene.h"
 
 namespace ssao {
 

@@ -1,4 +1,4 @@
-#include "scene.h"
+#include "scenes/scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include <xxhash.h>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ssao {
 

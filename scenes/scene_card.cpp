@@ -1,10 +1,10 @@
-#include "scene_card.h"
+#include "scenes/scene_card.h"
 
 #include <cmath>
 #include <fstream>
 #include <set>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ssao {
 

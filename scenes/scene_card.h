@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scene.h"
+#include "scenes/scene.h"
 
 namespace ssao {
 

@@ -1,13 +1,13 @@
-#include "scene_library.h"
+#include "scenes/scene_library.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
-#include "builtin/builtin_scenes.h"
-#include "error.h"
-#include "loaders/model_loader.h"
+#include "common/error.h"
+#include "scenes/builtin/builtin_scenes.h"
+#include "scenes/loaders/model_loader.h"
 
 #ifndef SSAOBENCH_SOURCE_DIR
 #define SSAOBENCH_SOURCE_DIR "."
@@ -22,7 +22,7 @@ namespace {
 // small fraction of the AO radius, or the AO of a surface is noise of
 // rounding (far beyond that, Embree rejects the rays outright).
 constexpr double kWorldResolution = 1e-4; // of the AO radius, in double
-constexpr double kLocalResolution = 0.1; // of the AO radius, in float
+constexpr double kLocalResolution = 0.1;  // of the AO radius, in float
 
 std::string number(double x) {
     char text[32];

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "scene_card.h"
+#include "scenes/scene_card.h"
 
 namespace ssao {
 

@@ -1,6 +1,3 @@
-find_package(GTest REQUIRED)
-include(GoogleTest)
-
 add_executable(ssaobench_tests
   test_camera.cpp test_sampler.cpp test_loaders.cpp test_cards.cpp test_reference.cpp
   test_cli.cpp test_shared_scenes.cpp test_renderer.cpp test_sweep.cpp
@@ -13,3 +10,11 @@ target_compile_definitions(ssaobench_tests PRIVATE
   SSAOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(ssaobench_tests ssaobench)
 gtest_discover_tests(ssaobench_tests DISCOVERY_TIMEOUT 60)
+
+# Rooted includes and the layering (tests/check_includes.py), and the
+# checker's own planted violations.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Layering.IncludesAreRootedAndFollowTheLayers
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py ${PROJECT_SOURCE_DIR})
+add_test(NAME Layering.TheCheckerFindsPlantedViolations
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py --selftest)

@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "gl/gl_context.h"
+#include "renderers/gl/gl_context.h"
 
 namespace ssao::test {
 

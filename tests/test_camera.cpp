@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "camera.h"
-#include "error.h"
+#include "common/error.h"
+#include "scenes/camera.h"
 
 namespace ssao {
 namespace {

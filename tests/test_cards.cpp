@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "builtin/builtin_scenes.h"
-#include "error.h"
-#include "scene_library.h"
-#include "test_util.h"
+#include "common/error.h"
+#include "scenes/builtin/builtin_scenes.h"
+#include "scenes/scene_library.h"
+#include "tests/test_util.h"
 
 namespace ssao {
 namespace {

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <sys/wait.h>
 
-#include "run_ssaobench.h"
-#include "test_util.h"
+#include "tests/run_ssaobench.h"
+#include "tests/test_util.h"
 
 namespace ssao {
 namespace {
@@ -179,9 +179,9 @@ TEST(Cli, CheckRefusesBadTolerancesAndBaselineFigures) {
     const std::string base = (dir / "base.csv").string();
     ASSERT_EQ(ssaobench("check --update --baseline " + base + " " + (dir / "s").string()).exit_code,
               0);
-    const CommandResult nowhere = ssaobench("check --update --baseline " +
-                                            (dir / "gone" / "b.csv").string() + " " +
-                                            (dir / "s").string());
+    const CommandResult nowhere =
+        ssaobench("check --update --baseline " + (dir / "gone" / "b.csv").string() + " " +
+                  (dir / "s").string());
     EXPECT_EQ(nowhere.exit_code, 2) << nowhere.output; // was "cannot write (disk full?)"
     EXPECT_NE(nowhere.output.find("does not exist"), std::string::npos) << nowhere.output;
     const std::string check = "check --baseline " + base + " " + (dir / "s").string();

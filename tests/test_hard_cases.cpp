@@ -5,16 +5,16 @@
 #include <algorithm>
 #include <cmath>
 
-#include "builtin/builtin_scenes.h"
-#include "camera.h"
-#include "error.h"
-#include "gl/gl_context.h"
-#include "gl/gl_util.h"
-#include "renderer.h"
-#include "scene_library.h"
-#include "shader_library.h"
-#include "ssao/registry.h"
-#include "test_util.h"
+#include "common/error.h"
+#include "renderers/gl/gl_context.h"
+#include "renderers/gl/gl_util.h"
+#include "renderers/renderer.h"
+#include "renderers/shader_library.h"
+#include "renderers/ssao/registry.h"
+#include "scenes/builtin/builtin_scenes.h"
+#include "scenes/camera.h"
+#include "scenes/scene_library.h"
+#include "tests/test_util.h"
 
 namespace ssao {
 namespace {

@@ -8,14 +8,14 @@
 // is the independent check that the GLSL does what its comment says.
 #include <cmath>
 
-#include "camera.h"
-#include "gl/gl_context.h"
-#include "gl_test_context.h"
-#include "kernel_dump.h"
-#include "renderer.h"
-#include "scene_library.h"
-#include "ssao/registry.h"
-#include "test_util.h"
+#include "renderers/gl/gl_context.h"
+#include "renderers/kernel_dump.h"
+#include "renderers/renderer.h"
+#include "renderers/ssao/registry.h"
+#include "scenes/camera.h"
+#include "scenes/scene_library.h"
+#include "tests/gl_test_context.h"
+#include "tests/test_util.h"
 
 namespace ssao {
 namespace {

@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "error.h"
-#include "image.h"
-#include "loaders/model_loader.h"
-#include "test_util.h"
+#include "common/error.h"
+#include "common/image.h"
+#include "scenes/loaders/model_loader.h"
+#include "tests/test_util.h"
 
 namespace ssao {
 namespace {

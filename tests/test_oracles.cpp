@@ -10,14 +10,14 @@
 
 #include <tbb/global_control.h>
 
-#include "error.h"
-#include "gl/gl_context.h"
-#include "gl_test_context.h"
-#include "oracles/oracle.h"
-#include "reference_cache.h"
-#include "renderer.h"
-#include "scene_library.h"
-#include "test_util.h"
+#include "common/error.h"
+#include "reference/oracles/oracle.h"
+#include "reference/reference_cache.h"
+#include "renderers/gl/gl_context.h"
+#include "renderers/renderer.h"
+#include "scenes/scene_library.h"
+#include "tests/gl_test_context.h"
+#include "tests/test_util.h"
 
 namespace ssao {
 namespace {

@@ -8,15 +8,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "builtin/builtin_scenes.h"
-#include "camera.h"
-#include "corner_closed_form.h"
-#include "gl/gl_context.h"
-#include "gl_test_context.h"
-#include "renderer.h"
-#include "scene_library.h"
-#include "ssao/registry.h"
-#include "test_util.h"
+#include "renderers/gl/gl_context.h"
+#include "renderers/renderer.h"
+#include "renderers/ssao/registry.h"
+#include "scenes/builtin/builtin_scenes.h"
+#include "scenes/camera.h"
+#include "scenes/scene_library.h"
+#include "tests/corner_closed_form.h"
+#include "tests/gl_test_context.h"
+#include "tests/test_util.h"
 
 namespace ssao {
 namespace {

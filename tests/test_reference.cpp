@@ -6,12 +6,12 @@
 
 #include <tbb/global_control.h>
 
-#include "builtin/builtin_scenes.h"
-#include "corner_closed_form.h"
-#include "error.h"
-#include "reference_cache.h"
-#include "scene_library.h"
-#include "test_util.h"
+#include "common/error.h"
+#include "reference/reference_cache.h"
+#include "scenes/builtin/builtin_scenes.h"
+#include "scenes/scene_library.h"
+#include "tests/corner_closed_form.h"
+#include "tests/test_util.h"
 
 namespace ssao {
 namespace {

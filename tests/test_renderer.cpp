@@ -5,15 +5,15 @@
 #include <cstring>
 #include <functional>
 
-#include "builtin/builtin_scenes.h"
-#include "builtin/mesh_builder.h"
-#include "error.h"
-#include "gl/gl_context.h"
-#include "kernel_dump.h"
-#include "renderer.h"
-#include "scene_library.h"
-#include "ssao/registry.h"
-#include "test_util.h"
+#include "common/error.h"
+#include "renderers/gl/gl_context.h"
+#include "renderers/kernel_dump.h"
+#include "renderers/renderer.h"
+#include "renderers/ssao/registry.h"
+#include "scenes/builtin/builtin_scenes.h"
+#include "scenes/builtin/mesh_builder.h"
+#include "scenes/scene_library.h"
+#include "tests/test_util.h"
 
 namespace ssao {
 namespace {

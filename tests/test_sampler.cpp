@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sampler.h"
+#include "reference/sampler.h"
 
 namespace ssao::sampling {
 namespace {

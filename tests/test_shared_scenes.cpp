@@ -2,10 +2,10 @@
 // the triangle count its README gives, and every project card loads.
 #include <algorithm>
 
-#include "error.h"
-#include "loaders/model_loader.h"
-#include "scene_library.h"
-#include "test_util.h"
+#include "common/error.h"
+#include "scenes/loaders/model_loader.h"
+#include "scenes/scene_library.h"
+#include "tests/test_util.h"
 
 namespace ssao {
 namespace {

@@ -12,8 +12,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "run_ssaobench.h"
-#include "test_util.h"
+#include "tests/run_ssaobench.h"
+#include "tests/test_util.h"
 
 namespace ssao {
 namespace {

@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "ao_reference.h"
-#include "builtin/mesh_builder.h"
-#include "temp_dir.h"
+#include "reference/ao_reference.h"
+#include "scenes/builtin/mesh_builder.h"
+#include "tests/temp_dir.h"
 
 namespace ssao::test {
 

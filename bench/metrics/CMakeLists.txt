@@ -7,7 +7,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 add_library(ssao_metrics STATIC
   metric_image.cpp image_io.cpp colour_map.cpp picture.cpp
   rmse.cpp bootstrap.cpp bias_variance.cpp ssim.cpp flip.cpp vdp_style.cpp compare.cpp)
-target_include_directories(ssao_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(ssao_metrics PUBLIC ${PROJECT_SOURCE_DIR})
 # The colour tables (magma, viridis) are read from ../shared at run time; they
 # are not part of the project.
 target_compile_definitions(ssao_metrics PRIVATE
@@ -17,15 +17,11 @@ target_link_libraries(ssao_metrics
   PRIVATE PkgConfig::OIIO TBB::tbb ssaobench_warnings)
 
 if(SSAOBENCH_BUILD_TESTS)
-  find_package(GTest REQUIRED)
-  include(GoogleTest)
-
   add_executable(ssao_metrics_tests
     test_rmse.cpp test_bootstrap.cpp test_bias_variance.cpp test_ssim.cpp test_flip.cpp test_vdp_style.cpp
     test_compare.cpp)
   target_link_libraries(ssao_metrics_tests PRIVATE ssao_metrics ssao_scene GTest::gtest_main
                                                    ssaobench_warnings)
-  target_include_directories(ssao_metrics_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(ssao_metrics_tests PRIVATE
     SSAOBENCH_BINARY="$<TARGET_FILE:ssaobench>"
     SSAOBENCH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

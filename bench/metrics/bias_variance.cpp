@@ -1,11 +1,11 @@
 // The bias/variance split of bias_variance.h (issue 4).
-#include "bias_variance.h"
+#include "bench/metrics/bias_variance.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ssao::metrics {
 

@@ -1,4 +1,4 @@
-#include "bootstrap.h"
+#include "bench/metrics/bootstrap.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "metric_image.h"
+#include "bench/metrics/metric_image.h"
 
 namespace ssao::metrics {
 

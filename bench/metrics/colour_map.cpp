@@ -1,12 +1,12 @@
 // FLIP's colour tables and their lookup (flip.md section 6).
-#include "colour_map.h"
+#include "bench/metrics/colour_map.h"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ssao::metrics {
 

@@ -1,14 +1,14 @@
 // One reference/test pair scored by every metric, its JSON, table and maps.
-#include "compare.h"
-#include "stage_profile.h"
+#include "bench/metrics/compare.h"
+#include "common/stage_profile.h"
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "colour_map.h"
-#include "error.h"
-#include "image_io.h"
+#include "bench/metrics/colour_map.h"
+#include "bench/metrics/image_io.h"
+#include "common/error.h"
 
 namespace ssao::metrics {
 

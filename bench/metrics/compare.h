@@ -9,12 +9,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "flip.h"
-#include "image.h"
-#include "metric_image.h"
-#include "rmse.h"
-#include "ssim.h"
-#include "vdp_style.h"
+#include "bench/metrics/flip.h"
+#include "bench/metrics/metric_image.h"
+#include "bench/metrics/rmse.h"
+#include "bench/metrics/ssim.h"
+#include "bench/metrics/vdp_style.h"
+#include "common/image.h"
 
 namespace ssao::metrics {
 

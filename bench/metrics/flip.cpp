@@ -5,14 +5,14 @@
 // (clamp-to-edge borders), back to clamped linear RGB, Hunt-adjusted CIELAB;
 // edge and point detectors on the unfiltered luminance; then the HyAB colour
 // difference, its remapping, and FLIP = dEc ^ (1 - dEf).
-#include "flip.h"
+#include "bench/metrics/flip.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "error.h"
-#include "parallel.h"
+#include "bench/metrics/parallel.h"
+#include "common/error.h"
 
 namespace ssao::metrics {
 

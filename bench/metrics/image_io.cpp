@@ -1,13 +1,13 @@
 // Image files for the metrics through OpenImageIO (PNG and other formats) and
 // the project's EXR reader.
-#include "image_io.h"
+#include "bench/metrics/image_io.h"
 
 #include <cctype>
 
 #include <OpenImageIO/imageio.h>
 
-#include "atomic_file.h"
-#include "error.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
 
 namespace ssao::metrics {
 

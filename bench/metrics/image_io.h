@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "image.h"
-#include "metric_image.h"
+#include "bench/metrics/metric_image.h"
+#include "common/image.h"
 
 namespace ssao::metrics {
 

@@ -1,11 +1,11 @@
 // The pair every metric takes, its checks and the coverage rule (issue 4),
 // and the colour helpers the metrics share.
-#include "metric_image.h"
+#include "bench/metrics/metric_image.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ssao::metrics {
 

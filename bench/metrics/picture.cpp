@@ -1,5 +1,5 @@
 // The canvas and its 5x7 font (each glyph: 7 rows, bit 4 = leftmost column).
-#include "picture.h"
+#include "bench/metrics/picture.h"
 
 #include <cctype>
 

@@ -2,7 +2,7 @@
 // estimate r = a + e with per-pixel variance v, scored against a test t
 // independent of e, gives E[(t - r)^2] = (t - a)^2 + v: subtracting the mean
 // variance from the MSE removes the reference's own noise on average.
-#include "rmse.h"
+#include "bench/metrics/rmse.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "metric_image.h"
+#include "bench/metrics/metric_image.h"
 
 namespace ssao::metrics {
 

@@ -3,13 +3,13 @@
 // SSIM = (2 mx my + C1)(2 sxy + C2) / ((mx^2 + my^2 + C1)(sx^2 + sy^2 + C2)),
 // the local statistics weighted by an 11x11 circular Gaussian (sigma 1.5),
 // C1 = (0.01 L)^2, C2 = (0.03 L)^2 with L = 1, evaluated where the window fits.
-#include "ssim.h"
+#include "bench/metrics/ssim.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-#include "parallel.h"
+#include "bench/metrics/parallel.h"
 
 namespace ssao::metrics {
 

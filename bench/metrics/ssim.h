@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "metric_image.h"
+#include "bench/metrics/metric_image.h"
 
 namespace ssao::metrics {
 

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <random>
 
-#include "bias_variance.h"
-#include "error.h"
-#include "test_util_metrics.h"
+#include "bench/metrics/bias_variance.h"
+#include "bench/metrics/test_util_metrics.h"
+#include "common/error.h"
 
 namespace ssao::metrics {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "bootstrap.h"
-#include "rmse.h"
+#include "bench/metrics/bootstrap.h"
+#include "bench/metrics/rmse.h"
 
 namespace ssao::metrics {
 namespace {

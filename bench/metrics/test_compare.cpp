@@ -10,10 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "compare.h"
-#include "image.h"
-#include "run_ssaobench.h"
-#include "test_util_metrics.h"
+#include "bench/metrics/compare.h"
+#include "bench/metrics/test_util_metrics.h"
+#include "common/image.h"
+#include "tests/run_ssaobench.h"
 
 namespace ssao::metrics {
 namespace {

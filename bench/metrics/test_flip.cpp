@@ -7,11 +7,11 @@
 #include <limits>
 #include <sstream>
 
-#include "colour_map.h"
-#include "error.h"
-#include "flip.h"
-#include "image_io.h"
-#include "test_util_metrics.h"
+#include "bench/metrics/colour_map.h"
+#include "bench/metrics/flip.h"
+#include "bench/metrics/image_io.h"
+#include "bench/metrics/test_util_metrics.h"
+#include "common/error.h"
 
 namespace ssao::metrics {
 namespace {

@@ -4,9 +4,9 @@
 #include <limits>
 #include <random>
 
-#include "error.h"
-#include "rmse.h"
-#include "test_util_metrics.h"
+#include "bench/metrics/rmse.h"
+#include "bench/metrics/test_util_metrics.h"
+#include "common/error.h"
 
 namespace ssao::metrics {
 namespace {

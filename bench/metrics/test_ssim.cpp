@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "ssim.h"
-#include "test_util_metrics.h"
+#include "bench/metrics/ssim.h"
+#include "bench/metrics/test_util_metrics.h"
 
 namespace ssao::metrics {
 namespace {

@@ -2,7 +2,7 @@
 // temporary folder.
 #pragma once
 
-#include "temp_dir.h"
+#include "tests/temp_dir.h"
 
 #include <filesystem>
 #include <fstream>
@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "metric_image.h"
+#include "bench/metrics/metric_image.h"
 
 namespace ssao::metrics::test {
 

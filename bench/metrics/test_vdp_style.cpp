@@ -5,9 +5,9 @@
 #include <limits>
 #include <random>
 
-#include "error.h"
-#include "test_util_metrics.h"
-#include "vdp_style.h"
+#include "bench/metrics/test_util_metrics.h"
+#include "bench/metrics/vdp_style.h"
+#include "common/error.h"
 
 namespace ssao::metrics {
 namespace {

@@ -25,14 +25,14 @@
 // - Invalid pixels are outside the mask or NaN/Inf in the test image; they
 //   get the reference's value in both images. Luminance is clamped to
 //   [1e-5, 1e12] cd/m^2 (counted).
-#include "vdp_style.h"
+#include "bench/metrics/vdp_style.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "error.h"
-#include "parallel.h"
-#include "picture.h"
+#include "bench/metrics/parallel.h"
+#include "bench/metrics/picture.h"
+#include "common/error.h"
 
 namespace ssao::metrics {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "metric_image.h"
+#include "bench/metrics/metric_image.h"
 
 namespace ssao::metrics {
 

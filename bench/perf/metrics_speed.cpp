@@ -15,11 +15,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "flip.h"
-#include "metric_image.h"
-#include "rmse.h"
-#include "ssim.h"
-#include "vdp_style.h"
+#include "bench/metrics/flip.h"
+#include "bench/metrics/metric_image.h"
+#include "bench/metrics/rmse.h"
+#include "bench/metrics/ssim.h"
+#include "bench/metrics/vdp_style.h"
 
 namespace ssao::metrics {
 namespace {

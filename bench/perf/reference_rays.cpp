@@ -21,14 +21,14 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "ao_reference.h"
-#include "ao_render.h"
-#include "builtin/mesh_builder.h"
-#include "camera.h"
-#include "error.h"
-#include "sampler.h"
-#include "scene_library.h"
-#include "system_info.h"
+#include "common/error.h"
+#include "reference/ao_reference.h"
+#include "reference/ao_render.h"
+#include "reference/sampler.h"
+#include "reference/system_info.h"
+#include "scenes/builtin/mesh_builder.h"
+#include "scenes/camera.h"
+#include "scenes/scene_library.h"
 
 namespace ssao {
 namespace {

@@ -7,11 +7,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "error.h"
-#include "gl/gl_context.h"
-#include "renderer.h"
-#include "scene_library.h"
-#include "ssao/registry.h"
+#include "common/error.h"
+#include "renderers/gl/gl_context.h"
+#include "renderers/renderer.h"
+#include "renderers/ssao/registry.h"
+#include "scenes/scene_library.h"
 
 namespace ssao {
 namespace {

@@ -21,7 +21,7 @@
 #include <limits>
 #include <vector>
 
-#include "oracles/oracle.h"
+#include "reference/oracles/oracle.h"
 
 namespace ssao {
 

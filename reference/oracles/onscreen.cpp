@@ -7,7 +7,7 @@
 // reference's answer exactly.
 #include <vector>
 
-#include "oracles/oracle.h"
+#include "reference/oracles/oracle.h"
 
 namespace ssao {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "ao_render.h"
-#include "oracle_catalogue.h"
+#include "reference/ao_render.h"
+#include "reference/oracle_catalogue.h"
 
 namespace ssao {
 

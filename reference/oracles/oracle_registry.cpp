@@ -2,8 +2,8 @@
 #include <chrono>
 #include <limits>
 
-#include "error.h"
-#include "oracles/oracle.h"
+#include "common/error.h"
+#include "reference/oracles/oracle.h"
 
 namespace ssao {
 

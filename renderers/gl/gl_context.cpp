@@ -1,4 +1,4 @@
-#include "gl/gl_context.h"
+#include "renderers/gl/gl_context.h"
 
 #include <stdexcept>
 #include <vector>
@@ -7,7 +7,7 @@
 #include <glad/egl.h>
 #include <glad/gl.h>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ssao {
 

@@ -1,4 +1,4 @@
-#include "gl/gl_util.h"
+#include "renderers/gl/gl_util.h"
 
 #include <algorithm>
 #include <sstream>

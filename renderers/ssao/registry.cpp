@@ -1,11 +1,11 @@
-#include "ssao/registry.h"
+#include "renderers/ssao/registry.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ssao {
 

@@ -1,8 +1,8 @@
-#include "builtin_scenes.h"
+#include "scenes/builtin/builtin_scenes.h"
 
-#include "hard_cases.h"
-#include "mesh_builder.h"
-#include "orientation_cases.h"
+#include "scenes/builtin/hard_cases.h"
+#include "scenes/builtin/mesh_builder.h"
+#include "scenes/builtin/orientation_cases.h"
 
 namespace ssao {
 

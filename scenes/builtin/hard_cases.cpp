@@ -1,9 +1,9 @@
-#include "hard_cases.h"
+#include "scenes/builtin/hard_cases.h"
 
 #include <cmath>
 #include <cstdio>
 
-#include "mesh_builder.h"
+#include "scenes/builtin/mesh_builder.h"
 
 namespace ssao {
 

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "builtin_scenes.h"
+#include "scenes/builtin/builtin_scenes.h"
 
 namespace ssao {
 

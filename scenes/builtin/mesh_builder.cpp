@@ -1,4 +1,4 @@
-#include "mesh_builder.h"
+#include "scenes/builtin/mesh_builder.h"
 
 #include <algorithm>
 #include <array>

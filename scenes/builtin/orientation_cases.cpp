@@ -1,8 +1,8 @@
-#include "orientation_cases.h"
+#include "scenes/builtin/orientation_cases.h"
 
 #include <cstdio>
 
-#include "mesh_builder.h"
+#include "scenes/builtin/mesh_builder.h"
 
 namespace ssao {
 

@@ -10,8 +10,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <tiny_gltf.h>
 
-#include "error.h"
-#include "model_loader.h"
+#include "common/error.h"
+#include "scenes/loaders/model_loader.h"
 
 namespace ssao {
 

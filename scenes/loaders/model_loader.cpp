@@ -1,9 +1,9 @@
-#include "model_loader.h"
+#include "scenes/loaders/model_loader.h"
 
 #include <algorithm>
 #include <cctype>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ssao {
 

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "scene.h"
+#include "scenes/scene.h"
 
 namespace ssao {
 

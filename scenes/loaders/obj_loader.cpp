@@ -13,8 +13,8 @@
 #include <stb_image.h>
 #include <tiny_obj_loader.h>
 
-#include "error.h"
-#include "model_loader.h"
+#include "common/error.h"
+#include "scenes/loaders/model_loader.h"
 
 namespace ssao {
 

@@ -1,4 +1,4 @@
-#include "stage_profile.h"
+#include "common/stage_profile.h"
 
 #include <atomic>
 #include <cstdio>

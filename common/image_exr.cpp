@@ -9,9 +9,9 @@
 #include <algorithm>
 #include <thread>
 
-#include "atomic_file.h"
-#include "error.h"
-#include "image.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/image.h"
 
 namespace ssao {
 

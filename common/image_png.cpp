@@ -6,8 +6,8 @@
 #include <stb_image_write.h>
 #include <zlib.h>
 
-#include "atomic_file.h"
-#include "image.h"
+#include "common/atomic_file.h"
+#include "common/image.h"
 
 namespace ssao {
 

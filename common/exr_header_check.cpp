@@ -12,8 +12,8 @@
 #include <fstream>
 #include <string>
 
-#include "error.h"
-#include "image.h"
+#include "common/error.h"
+#include "common/image.h"
 
 namespace ssao {
 

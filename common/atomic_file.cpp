@@ -1,4 +1,4 @@
-#include "atomic_file.h"
+#include "common/atomic_file.h"
 
 #include <atomic>
 #include <cerrno>
@@ -10,7 +10,7 @@
 
 #include <unistd.h>
 
-#include "error.h"
+#include "common/error.h"
 
 namespace ssao {
 

@@ -1,0 +1,11 @@
+# What every layer may use: errors (error.h), writing through a temporary
+# name (atomic_file.h), images and their EXR and PNG files (image.h) and the
+# stage profile (stage_profile.h). It includes nothing else of the project.
+add_library(ssao_common STATIC
+  atomic_file.cpp image_exr.cpp exr_header_check.cpp image_png.cpp stage_profile.cpp)
+# Rooted includes: "common/image.h", "scenes/camera.h", as pbrt-v4 writes
+# <pbrt/util/image.h>; every library exports the repository root.
+target_include_directories(ssao_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(ssao_common SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(ssao_common
+  PRIVATE ssaobench_warnings OpenEXR::OpenEXR ZLIB::ZLIB ${STB_LIBRARY})

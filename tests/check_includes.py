@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""Checks the include lines of the sources against the project's layering.
+
+Every project header is included by its path from the repository root
+("scenes/camera.h"), so that each include line shows the layer it reaches
+into. The layers, each allowed the folders listed (bench/, tests/ and fuzz/
+may include any):
+
+  common/        common/ only
+  scenes/        common/, scenes/
+  reference/     common/, scenes/, reference/
+  renderers/     common/, scenes/, renderers/ (not reference/, not OpenImageIO)
+  bench/metrics/ common/, scenes/, bench/metrics/ (not renderers/ or reference/)
+
+Tests beside the code they test (test_*.cpp, test_*.h) may include any.
+
+Prints each violation as FILE:LINE: what; exits 1 if there is any.
+`--selftest` plants violations in a temporary tree and checks they are found.
+"""
+import os
+import re
+import sys
+import tempfile
+
+FOLDERS = ("common", "scenes", "reference", "renderers", "bench", "tests", "fuzz")
+ALLOWED = {
+    "common": ("common/",),
+    "scenes": ("common/", "scenes/"),
+    "reference": ("common/", "scenes/", "reference/"),
+    "renderers": ("common/", "scenes/", "renderers/"),
+    "bench/metrics": ("common/", "scenes/", "bench/metrics/"),
+}
+FORBIDDEN_SYSTEM = {"renderers": ("OpenImageIO/",)}
+GENERATED = ("version.h",)  # written into the build folder
+INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
+
+
+def layer_of(path):
+    for layer in sorted(ALLOWED, key=len, reverse=True):
+        if path == layer or path.startswith(layer + "/"):
+            return layer
+    return None
+
+
+def violations(root):
+    found = []
+    for folder in FOLDERS:
+        for dirpath, _, names in os.walk(os.path.join(root, folder)):
+            for name in sorted(names):
+                if not name.endswith((".h", ".cpp")):
+                    continue
+                path = os.path.relpath(os.path.join(dirpath, name), root)
+                layer = None if name.startswith("test_") else layer_of(path)
+                with open(os.path.join(root, path), encoding="utf-8") as f:
+                    for number, line in enumerate(f, 1):
+                        m = INCLUDE.match(line)
+                        if not m:
+                            continue
+                        kind, target = m.groups()
+                        where = f"{path}:{number}"
+                        if kind == "<":
+                            for bad in FORBIDDEN_SYSTEM.get(layer, ()):
+                                if target.startswith(bad):
+                                    found.append(f"{where}: {layer}/ may not include <{target}>")
+                            continue
+                        if target in GENERATED:
+                            continue
+                        if not os.path.isfile(os.path.join(root, target)):
+                            found.append(f'{where}: "{target}" is not a path from the repository root')
+                        elif layer and not target.startswith(ALLOWED[layer]):
+                            found.append(f'{where}: {layer}/ may not include "{target}"')
+    return found
+
+
+def selftest():
+    with tempfile.TemporaryDirectory() as root:
+        def write(path, text):
+            os.makedirs(os.path.dirname(os.path.join(root, path)), exist_ok=True)
+            with open(os.path.join(root, path), "w", encoding="utf-8") as f:
+                f.write(text)
+        write("common/error.h", "#pragma once\n")
+        write("scenes/camera.h", '#include "common/error.h"\n')
+        write("reference/ray.h", '#include "scenes/camera.h"\n')
+        write("renderers/bad.cpp", '#include "reference/ray.h"\n#include <OpenImageIO/imageio.h>\n')
+        write("bench/metrics/bad.cpp", '#include "renderers/bad.cpp"\n')
+        write("scenes/unrooted.cpp", '#include "camera.h"\n')
+        write("bench/ok.cpp", '#include "renderers/bad.cpp"\n#include "version.h"\n')
+        write("scenes/test_ok.cpp", '#include "renderers/bad.cpp"\n')
+        got = violations(root)
+        expected = ["renderers/bad.cpp:1", "renderers/bad.cpp:2", "bench/metrics/bad.cpp:1",
+                    "scenes/unrooted.cpp:1"]
+        missing = [e for e in expected if not any(g.startswith(e + ":") for g in got)]
+        if missing or len(got) != len(expected):
+            print("selftest failed: expected", expected, "got", got)
+            return 1
+    print("selftest: the planted violations are found, and only they")
+    return 0
+
+
+def main():
+    if "--selftest" in sys.argv:
+        return selftest()
+    root = sys.argv[1] if len(sys.argv) > 1 else "."
+    found = violations(root)
+    for v in found:
+        print(v)
+    print(f"check_includes: {len(found)} violation(s)")
+    return 1 if found else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
