@@ -7,6 +7,7 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "renderers/ssao/registry.h"
 #include "tests/run_ssaobench.h"
 #include "tests/test_util.h"
 
@@ -220,9 +221,9 @@ TEST(Cli, RenderBadInputIsAClearErrorWithExitCodeTwo) {
 TEST(Cli, MethodsListsTheRegistry) {
     const CommandResult r = ssaobench("methods");
     EXPECT_EQ(r.exit_code, 0);
-    for (const char* m : {"crytek", "starcraft2", "mittring", "alchemy", "hbao", "gtao",
-                          "hemi-uniform", "hemi-cosine", "hemi-stratified", "mis", "mis-paper"}) {
-        EXPECT_NE(r.output.find(std::string(m) + "\n"), std::string::npos) << m;
+    ASSERT_GE(ssao_methods().size(), 14u);
+    for (const SsaoMethod& m : ssao_methods()) {
+        EXPECT_NE(r.output.find(m.name + "\n"), std::string::npos) << m.name;
     }
 }
 

@@ -214,10 +214,14 @@ std::pair<double, double> plane_estimate(const std::string& method, int samples,
 
 TEST(Renderer, UnoccludedPlane) {
     REQUIRE_GL();
-    for (const char* method : {"hemi-uniform", "hemi-cosine", "hemi-stratified", "mis",
-                               "starcraft2", "mittring", "alchemy", "hbao", "gtao"}) {
-        const auto [mean, se] = plane_estimate(method, 24, 8);
-        EXPECT_GE(mean, 0.99) << method << " (standard error " << se << ")";
+    // Every method in the registry, so that a new one is tested here too:
+    // unoccluded is 1, but for those whose estimand says otherwise (below).
+    for (const SsaoMethod& m : ssao_methods()) {
+        if (m.name == "crytek" || m.name == "mis-paper" || m.name == "vbao") {
+            continue;
+        }
+        const auto [mean, se] = plane_estimate(m.name, std::max(24, m.min_samples), 8);
+        EXPECT_GE(mean, 0.99) << m.name << " (standard error " << se << ")";
     }
     // crytek's sphere of taps is half below the surface: about 0.5, plus the
     // drift of its range term toward 0.55 (ssao-variants.md section 1).
@@ -228,6 +232,13 @@ TEST(Renderer, UnoccludedPlane) {
     // reading (reading-notes.md item 6; ssao-variants.md, Monte Carlo over
     // 4e5 trials, itself within 1e-3). Tolerance: 4 standard errors over 8
     // seeds, plus that 1e-3.
+    // vbao's uniform sectors (the source's): a slice's own samples on the
+    // plane lie at its horizon, and the sector boundary's ceil marks the edge
+    // sector of each side occluded where they rise by rounding above it, so
+    // a flat floor reads 1 - 2/32 = 0.9375 at worst (measured 0.956; the
+    // registry-driven loop above found it).
+    const auto [vbao, vbao_se] = plane_estimate("vbao", 24, 8);
+    EXPECT_GT(vbao, 0.9375 - 4 * vbao_se) << vbao_se;
     const auto [mis, mis_se] = plane_estimate("mis", 1024, 8);
     EXPECT_NEAR(mis, 1.0, 4 * mis_se + 1e-3);
     const auto [paper, paper_se] = plane_estimate("mis-paper", 1024, 8);
