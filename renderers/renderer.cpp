@@ -176,8 +176,22 @@ struct Renderer::Impl {
         draw_fullscreen(shade_program.id(), t.shaded_fbo.id(), size);
     }
 
+    void ssao_pass(const Targets& t, GLuint program, bool shading_normal, glm::ivec2 size) const {
+        glBindTextureUnit(0, t.linear_depth.id());
+        glBindTextureUnit(1, shading_normal ? t.shading_normal.id() : t.geometric_normal.id());
+        draw_fullscreen(program, t.raw_fbo.id(), size);
+    }
+
     RenderOutput render(const View& view, const RenderSettings& s,
                         const std::vector<float>* reference_ao);
+    GLuint prepare_ssao(const SsaoMethod& method, const View& view, const RenderSettings& s,
+                        const RenderOutput& out);
+    void prepare_shading(const View& view, const RenderSettings& s,
+                         const glm::mat3& view_rotation) const;
+    void time_frames(const Camera& cam, const Targets& t, GLuint ssao, const RenderSettings& s,
+                     RenderOutput& out);
+    void read_back(const Targets& t, const RenderSettings& s, const glm::mat3& view_rotation,
+                   const std::vector<float>* reference_ao, ImageChannels& img) const;
 
     // The render targets at this size, kept between renders of one size.
     const Targets& targets(int width, int height) {
@@ -258,25 +272,12 @@ std::vector<float> flipped_rows(const std::vector<float>& top_first, int width, 
 
 } // namespace
 
-RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
-                                    const std::vector<float>* reference_ao) {
-    const SsaoMethod& method =
-        s.method_definition ? *s.method_definition : find_ssao_method(s.method);
-    RenderOutput out;
-    out.params = resolve_params(method, s.samples, s.params);
-    out.layout = method.layout(s.samples, out.params);
-    const Camera cam(view, s.width, s.height);
-    const glm::ivec2 size(s.width, s.height);
-    profile::Sequence stage("render: targets and SSAO program");
-    const Targets& t = targets(s.width, s.height);
-    gpu.set_eye(cam.eye());
-    const glm::mat3 view_rotation(glm::mat3(cam.view_rotation()));
-    set(gbuffer_program.id(), "u_view_rotation", view_rotation);
-    set(gbuffer_program.id(), "u_projection", glm::mat4(cam.projection_reversed_z()));
-
+// The SSAO program of the method with its uniforms for this render.
+GLuint Renderer::Impl::prepare_ssao(const SsaoMethod& method, const View& view,
+                                    const RenderSettings& s, const RenderOutput& out) {
     const GLuint sp = ssao_programs->get(ssao_fragment_source(method, out.params));
     const double tan_half = std::tan(0.5 * view.fov_y_deg * M_PI / 180.0);
-    set(sp, "u_size", size);
+    set(sp, "u_size", glm::ivec2(s.width, s.height));
     set(sp, "u_tan_half_fov_y", static_cast<float>(tan_half));
     set(sp, "u_aspect", static_cast<float>(s.width) / static_cast<float>(s.height));
     set(sp, "u_radius", static_cast<float>(scene.ao_radius_world * s.radius_scale));
@@ -287,15 +288,26 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
     set(sp, "u_grid_rows", grid_rows(out.layout.outer));
     set(sp, "u_seed", static_cast<unsigned>(s.seed));
     set(sp, "u_clamp", s.clamp_ao ? 1 : 0);
+    return sp;
+}
+
+void Renderer::Impl::prepare_shading(const View& view, const RenderSettings& s,
+                                     const glm::mat3& view_rotation) const {
     const GLuint shp = shade_program.id();
-    set(shp, "u_size", size);
+    const double tan_half = std::tan(0.5 * view.fov_y_deg * M_PI / 180.0);
+    set(shp, "u_size", glm::ivec2(s.width, s.height));
     set(shp, "u_tan_half_fov_y", static_cast<float>(tan_half));
     set(shp, "u_aspect", static_cast<float>(s.width) / static_cast<float>(s.height));
     set(shp, "u_light_direction_view", view_rotation * scene.light.direction);
     set(shp, "u_light_color", scene.light.color);
     set(shp, "u_ambient", s.ambient);
+}
 
-    stage.next("render: frames (warm-up and timed)");
+// The warm-up frames, then the timed ones: each pass timed on its own, the
+// median, min and max of the timed frames kept.
+void Renderer::Impl::time_frames(const Camera& cam, const Targets& t, GLuint ssao,
+                                 const RenderSettings& s, RenderOutput& out) {
+    const glm::ivec2 size(s.width, s.height);
     PassTimer timer(context.timer_queries_trustworthy());
     out.timing_mode = context.timer_queries_trustworthy()
                           ? "GL_TIME_ELAPSED queries"
@@ -309,12 +321,7 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, counters.id());
         std::map<std::string, double> pass;
         pass["gbuffer"] = timer.time([&] { gbuffer_pass(cam, t); });
-        pass["ssao"] = timer.time([&] {
-            glBindTextureUnit(0, t.linear_depth.id());
-            glBindTextureUnit(1, s.ssao_shading_normal ? t.shading_normal.id()
-                                                       : t.geometric_normal.id());
-            draw_fullscreen(sp, t.raw_fbo.id(), size);
-        });
+        pass["ssao"] = timer.time([&] { ssao_pass(t, ssao, s.ssao_shading_normal, size); });
         if (s.blur) {
             pass["blur"] = timer.time([&] { blur_pass(t, size, s.blur_settings); });
         }
@@ -336,9 +343,14 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
     out.frame = summarize(frame_ms);
     glGetNamedBufferSubData(counters.id(), 0, sizeof out.zero_weight_samples,
                             &out.zero_weight_samples);
+}
 
-    stage.next("render: read-back and extra shading");
-    ImageChannels& img = out.image;
+// The G-buffer, the raw and blurred AO and the shaded images (with the
+// reference's AO too, when given) read back into `img`.
+void Renderer::Impl::read_back(const Targets& t, const RenderSettings& s,
+                               const glm::mat3& view_rotation,
+                               const std::vector<float>* reference_ao, ImageChannels& img) const {
+    const glm::ivec2 size(s.width, s.height);
     img = ImageChannels(s.width, s.height);
     img.channels["depth"] = gl::read_texture(t.linear_depth.id(), s.width, s.height, 1);
     std::vector<float>& mask = img.add_channel("mask");
@@ -367,6 +379,28 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
         shade_into("shaded_reference", t.ao_input.id(), false);
     }
     gl::check("read-back");
+}
+
+RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
+                                    const std::vector<float>* reference_ao) {
+    const SsaoMethod& method =
+        s.method_definition ? *s.method_definition : find_ssao_method(s.method);
+    RenderOutput out;
+    out.params = resolve_params(method, s.samples, s.params);
+    out.layout = method.layout(s.samples, out.params);
+    const Camera cam(view, s.width, s.height);
+    profile::Sequence stage("render: targets and SSAO program");
+    const Targets& t = targets(s.width, s.height);
+    gpu.set_eye(cam.eye());
+    const glm::mat3 view_rotation(glm::mat3(cam.view_rotation()));
+    set(gbuffer_program.id(), "u_view_rotation", view_rotation);
+    set(gbuffer_program.id(), "u_projection", glm::mat4(cam.projection_reversed_z()));
+    const GLuint ssao = prepare_ssao(method, view, s, out);
+    prepare_shading(view, s, view_rotation);
+    stage.next("render: frames (warm-up and timed)");
+    time_frames(cam, t, ssao, s, out);
+    stage.next("render: read-back and extra shading");
+    read_back(t, s, view_rotation, reference_ao, out.image);
     return out;
 }
 

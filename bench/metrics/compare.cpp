@@ -193,6 +193,99 @@ CompareResult score(const Pair& pair, const CompareOptions& o) {
     return r;
 }
 
+namespace {
+
+// Each metric's part of compare's JSON.
+nlohmann::json rmse_json(const ErrorStats& e, const LoadedPair& loaded) {
+    nlohmann::json m = {{"RMSE", e.rmse},
+                        {"MAE", e.mae},
+                        {"MSE", e.mse},
+                        {"PSNR_dB", number(e.psnr_db)},
+                        {"PSNR_on", e.psnr_on},
+                        {"nonfinite_scored_as", e.worst_error},
+                        {"pooled_pixels", e.pooled},
+                        {"left_out_pixels", e.left_out},
+                        {"nonfinite_test_pixels", e.nonfinite_test}};
+    if (std::isinf(e.psnr_db)) {
+        m["PSNR_note"] = "identical images: infinite";
+    }
+    if (e.has_noise_floor) {
+        m["noise_channel"] = loaded.noise_channel;
+        m["reference_noise_floor"] = e.noise_floor;
+        m["mean_reference_variance"] = e.mean_reference_variance;
+        m["corrected_RMSE"] = e.corrected_rmse;
+    }
+    return m;
+}
+
+nlohmann::json ssim_json(const SsimResult& s) {
+    nlohmann::json m = {{"computed", s.computed},
+                        {"pooled_pixels", s.pooled},
+                        {"left_out_mask", s.left_out_mask},
+                        {"left_out_border", s.left_out_border},
+                        {"nonfinite_test_pixels", s.nonfinite_test},
+                        {"window", "11x11 Gaussian, sigma 1.5; K1 0.01, K2 0.03, range 1"}};
+    if (s.computed) {
+        m["SSIM"] = s.mean;
+    } else {
+        m["note"] = s.note;
+    }
+    return m;
+}
+
+nlohmann::json flip_json(const FlipResult& f) {
+    nlohmann::json m = {{"mode", f.mode},
+                        {"ppd", f.ppd},
+                        {"mean", f.stats.mean},
+                        {"weighted_median", f.stats.weighted_median},
+                        {"q1_weighted", f.stats.q1},
+                        {"q3_weighted", f.stats.q3},
+                        {"min", f.stats.min},
+                        {"max", f.stats.max},
+                        {"histogram_weighted_per_megapixel", f.stats.histogram},
+                        {"pooled_pixels", f.stats.pooled},
+                        {"left_out_pixels", f.left_out},
+                        {"nonfinite_test_pixels", f.nonfinite_test}};
+    if (f.hdr) {
+        m["tone_mapper"] = tone_mapper_name(f.tone_mapper);
+        m["start_exposure"] = f.hdr->start;
+        m["stop_exposure"] = f.hdr->stop;
+        m["exposures"] = f.hdr->exposures;
+        m["replaced_nonfinite_pixels"] = {{"reference", f.hdr->replaced_nonfinite[0]},
+                                          {"test", f.hdr->replaced_nonfinite[1]}};
+        m["clamped_negative_pixels"] = {{"reference", f.hdr->clamped_negative[0]},
+                                        {"test", f.hdr->clamped_negative[1]}};
+        m["rules_applied"] = f.hdr->rules;
+    }
+    return m;
+}
+
+nlohmann::json vdp_json(const VdpResult& v, const CompareOptions& o) {
+    const VdpOptions defaults;
+    return {{"mean_P", v.mean},
+            {"share_P_ge_0.75", v.share_075},
+            {"max_P", v.max},
+            {"pooled_pixels", v.pooled},
+            {"left_out_mask", v.left_out_mask},
+            {"left_out_nonfinite", v.left_out_nonfinite},
+            {"clamped_luminance_pixels", v.clamped_luminance},
+            {"clamped_display_pixels", v.clamped_display},
+            {"bands", v.bands},
+            {"luminance_model", v.luminance_model},
+            {"scale_k", v.scale_k},
+            {"notes", v.notes},
+            {"parameters",
+             {{"ppd", o.ppd},
+              {"adaptation_cd_m2", defaults.adaptation_cd_m2},
+              {"display_peak_cd_m2", defaults.display_peak_cd_m2},
+              {"display_black_cd_m2", defaults.display_black_cd_m2},
+              {"masking_slope", defaults.masking_slope},
+              {"beta", defaults.beta},
+              {"csf_peak_sensitivity", defaults.peak_sensitivity}}}};
+}
+
+} // namespace
+
 nlohmann::json to_json(const LoadedPair& loaded, const CompareResult& r, const CompareOptions& o) {
     const Pair& p = loaded.pair;
     nlohmann::json j;
@@ -208,92 +301,16 @@ nlohmann::json to_json(const LoadedPair& loaded, const CompareResult& r, const C
     j["nonfinite_test_pixels"] = p.nonfinite_test;
     j["ppd"] = o.ppd;
     if (r.rmse) {
-        const ErrorStats& e = *r.rmse;
-        nlohmann::json m = {{"RMSE", e.rmse},
-                            {"MAE", e.mae},
-                            {"MSE", e.mse},
-                            {"PSNR_dB", number(e.psnr_db)},
-                            {"PSNR_on", e.psnr_on},
-                            {"nonfinite_scored_as", e.worst_error},
-                            {"pooled_pixels", e.pooled},
-                            {"left_out_pixels", e.left_out},
-                            {"nonfinite_test_pixels", e.nonfinite_test}};
-        if (std::isinf(e.psnr_db)) {
-            m["PSNR_note"] = "identical images: infinite";
-        }
-        if (e.has_noise_floor) {
-            m["noise_channel"] = loaded.noise_channel;
-            m["reference_noise_floor"] = e.noise_floor;
-            m["mean_reference_variance"] = e.mean_reference_variance;
-            m["corrected_RMSE"] = e.corrected_rmse;
-        }
-        j["rmse"] = m;
+        j["rmse"] = rmse_json(*r.rmse, loaded);
     }
     if (r.ssim) {
-        const SsimResult& s = *r.ssim;
-        nlohmann::json m = {{"computed", s.computed},
-                            {"pooled_pixels", s.pooled},
-                            {"left_out_mask", s.left_out_mask},
-                            {"left_out_border", s.left_out_border},
-                            {"nonfinite_test_pixels", s.nonfinite_test},
-                            {"window", "11x11 Gaussian, sigma 1.5; K1 0.01, K2 0.03, range 1"}};
-        if (s.computed) {
-            m["SSIM"] = s.mean;
-        } else {
-            m["note"] = s.note;
-        }
-        j["ssim"] = m;
+        j["ssim"] = ssim_json(*r.ssim);
     }
     if (r.flip) {
-        const FlipResult& f = *r.flip;
-        nlohmann::json m = {{"mode", f.mode},
-                            {"ppd", f.ppd},
-                            {"mean", f.stats.mean},
-                            {"weighted_median", f.stats.weighted_median},
-                            {"q1_weighted", f.stats.q1},
-                            {"q3_weighted", f.stats.q3},
-                            {"min", f.stats.min},
-                            {"max", f.stats.max},
-                            {"histogram_weighted_per_megapixel", f.stats.histogram},
-                            {"pooled_pixels", f.stats.pooled},
-                            {"left_out_pixels", f.left_out},
-                            {"nonfinite_test_pixels", f.nonfinite_test}};
-        if (f.hdr) {
-            m["tone_mapper"] = tone_mapper_name(f.tone_mapper);
-            m["start_exposure"] = f.hdr->start;
-            m["stop_exposure"] = f.hdr->stop;
-            m["exposures"] = f.hdr->exposures;
-            m["replaced_nonfinite_pixels"] = {{"reference", f.hdr->replaced_nonfinite[0]},
-                                              {"test", f.hdr->replaced_nonfinite[1]}};
-            m["clamped_negative_pixels"] = {{"reference", f.hdr->clamped_negative[0]},
-                                            {"test", f.hdr->clamped_negative[1]}};
-            m["rules_applied"] = f.hdr->rules;
-        }
-        j["flip"] = m;
+        j["flip"] = flip_json(*r.flip);
     }
     if (r.vdp) {
-        const VdpResult& v = *r.vdp;
-        const VdpOptions defaults;
-        j["vdp_style"] = {{"mean_P", v.mean},
-                          {"share_P_ge_0.75", v.share_075},
-                          {"max_P", v.max},
-                          {"pooled_pixels", v.pooled},
-                          {"left_out_mask", v.left_out_mask},
-                          {"left_out_nonfinite", v.left_out_nonfinite},
-                          {"clamped_luminance_pixels", v.clamped_luminance},
-                          {"clamped_display_pixels", v.clamped_display},
-                          {"bands", v.bands},
-                          {"luminance_model", v.luminance_model},
-                          {"scale_k", v.scale_k},
-                          {"notes", v.notes},
-                          {"parameters",
-                           {{"ppd", o.ppd},
-                            {"adaptation_cd_m2", defaults.adaptation_cd_m2},
-                            {"display_peak_cd_m2", defaults.display_peak_cd_m2},
-                            {"display_black_cd_m2", defaults.display_black_cd_m2},
-                            {"masking_slope", defaults.masking_slope},
-                            {"beta", defaults.beta},
-                            {"csf_peak_sensitivity", defaults.peak_sensitivity}}}};
+        j["vdp_style"] = vdp_json(*r.vdp, o);
     }
     j["notes"] = r.notes;
     return j;

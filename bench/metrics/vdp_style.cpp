@@ -28,6 +28,7 @@
 #include "bench/metrics/vdp_style.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "bench/metrics/parallel.h"
@@ -184,20 +185,12 @@ std::vector<float> vdp_luminance(const Planes& image, Encoding encoding, const V
     return out;
 }
 
-VdpResult vdp_style(const Pair& pair, const VdpOptions& o) {
-    const int w = pair.reference.width;
-    const int h = pair.reference.height;
+namespace {
+
+// Invalid pixels (outside the mask, or NaN/Inf in the test) get the
+// reference's value in the test image; returns that image.
+Planes mark_valid(const Pair& pair, VdpResult& r) {
     const std::size_t n = pair.reference.pixel_count();
-    if (std::min(w, h) < 8) {
-        throw InputError("VDP-style needs images of at least 8x8 pixels, got " + std::to_string(w) +
-                         "x" + std::to_string(h));
-    }
-    if (!(o.ppd > 0) || !std::isfinite(o.ppd) || !(o.adaptation_cd_m2 > 0) ||
-        !(o.display_peak_cd_m2 > o.display_black_cd_m2) || !(o.display_black_cd_m2 >= 0)) {
-        throw InputError("VDP-style: ppd, adaptation luminance and display peak must be > 0, "
-                         "black >= 0 and below the peak");
-    }
-    VdpResult r;
     r.valid.assign(n, 0);
     Planes test = pair.test;
     for (std::size_t i = 0; i < n; ++i) {
@@ -213,6 +206,13 @@ VdpResult vdp_style(const Pair& pair, const VdpOptions& o) {
             ++r.pooled;
         }
     }
+    return test;
+}
+
+// The luminance model: scene-referred scaling (HDR, k from the reference's
+// geometric mean) or the luma-display model.
+void choose_luminance_model(const Pair& pair, const VdpOptions& o, VdpResult& r) {
+    const std::size_t n = pair.reference.pixel_count();
     if (pair.encoding == Encoding::LinearHdr) {
         const std::vector<float> y = vdp_luminance(pair.reference, pair.encoding, o, 1.0, nullptr);
         double ymax = 0;
@@ -241,7 +241,12 @@ VdpResult vdp_style(const Pair& pair, const VdpOptions& o) {
             " V^2.2 + " + std::to_string(o.display_black_cd_m2) +
             ", V = sRGB encoding of the linear luminance";
     }
-    std::vector<float> lum[2] = {
+}
+
+// Both images' absolute luminance, clamped to [kMinLuminance, kMaxLuminance].
+std::array<std::vector<float>, 2> luminances(const Pair& pair, const Planes& test,
+                                             const VdpOptions& o, VdpResult& r) {
+    std::array<std::vector<float>, 2> lum = {
         vdp_luminance(pair.reference, pair.encoding, o, r.scale_k, &r.clamped_display),
         vdp_luminance(test, pair.encoding, o, r.scale_k, &r.clamped_display)};
     for (auto& l : lum) {
@@ -253,6 +258,13 @@ VdpResult vdp_style(const Pair& pair, const VdpOptions& o) {
         }
     }
 
+    return lum;
+}
+
+// Per pixel, the sum over the bands of D_k^beta.
+std::vector<double> band_sum(const std::array<std::vector<float>, 2>& lum, int w, int h,
+                             const VdpOptions& o, VdpResult& r) {
+    const std::size_t n = static_cast<std::size_t>(w) * h;
     const std::vector<Level> g_ref = pyramid(lum[0], w, h);
     const std::vector<Level> g_test = pyramid(lum[1], w, h);
     const std::vector<std::vector<float>> f_ref = full_resolution_lowpass(g_ref);
@@ -292,6 +304,12 @@ VdpResult vdp_style(const Pair& pair, const VdpOptions& o) {
             }
         });
     }
+    return sum;
+}
+
+// Probability summation and the scalars over the valid pixels.
+void summarize(const std::vector<double>& sum, VdpResult& r) {
+    const std::size_t n = sum.size();
     r.probability.assign(n, 0.0f);
     double total = 0;
     std::size_t above = 0;
@@ -312,6 +330,27 @@ VdpResult vdp_style(const Pair& pair, const VdpOptions& o) {
     } else {
         r.notes.push_back("no valid pixel");
     }
+}
+
+} // namespace
+
+VdpResult vdp_style(const Pair& pair, const VdpOptions& o) {
+    const int w = pair.reference.width;
+    const int h = pair.reference.height;
+    if (std::min(w, h) < 8) {
+        throw InputError("VDP-style needs images of at least 8x8 pixels, got " + std::to_string(w) +
+                         "x" + std::to_string(h));
+    }
+    if (!(o.ppd > 0) || !std::isfinite(o.ppd) || !(o.adaptation_cd_m2 > 0) ||
+        !(o.display_peak_cd_m2 > o.display_black_cd_m2) || !(o.display_black_cd_m2 >= 0)) {
+        throw InputError("VDP-style: ppd, adaptation luminance and display peak must be > 0, "
+                         "black >= 0 and below the peak");
+    }
+    VdpResult r;
+    const Planes test = mark_valid(pair, r);
+    choose_luminance_model(pair, o, r);
+    const std::array<std::vector<float>, 2> lum = luminances(pair, test, o, r);
+    summarize(band_sum(lum, w, h, o, r), r);
     return r;
 }
 
