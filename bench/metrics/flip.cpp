@@ -8,6 +8,7 @@
 #include "bench/metrics/flip.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -221,14 +222,17 @@ struct Prepared {
     std::vector<float> edge, point;
 };
 
-// `rgb`: linear RGB already clamped to [0, 1] (the output of section 2 step 1).
-Prepared prepare(const std::vector<float>* rgb, int width, int height, const Kernels& k) {
+using Planes3 = std::array<std::vector<float>, 3>;
+
+// Step 3: linear RGB to YyCxCz, and the luminance (Yy + 16) / 116 that
+// section 3 filters.
+void to_opponent(const std::vector<float>* rgb, int width, int height, Planes3& opp,
+                 std::vector<float>& luma) {
     const std::size_t n = static_cast<std::size_t>(width) * height;
-    std::vector<float> opp[3]; // Yy, Cx, Cz (step 3)
     for (auto& p : opp) {
         p.resize(n);
     }
-    std::vector<float> luma(n); // (Yy + 16) / 116, section 3
+    luma.resize(n);
     parallel_rows(height, [&](int y) {
         for (std::size_t i = static_cast<std::size_t>(y) * width;
              i < static_cast<std::size_t>(y + 1) * width; ++i) {
@@ -245,36 +249,42 @@ Prepared prepare(const std::vector<float>* rgb, int width, int height, const Ker
             luma[i] = (yy + 16.0f) / 116.0f;
         }
     });
+}
 
-    // Step 4: Yy and Cx with their Gaussians; Cz with the sum of two.
-    std::vector<float> tmp[2], filtered[3], extra(n);
+// Step 4: Yy and Cx with their Gaussians; Cz with the sum of two (the
+// second into `extra`). `tmp` is scratch, left sized n.
+void filter_opponent(const Planes3& opp, int width, int height, const Kernels& k, Planes3& filtered,
+                     std::vector<float>& extra, std::array<std::vector<float>, 2>& tmp) {
+    const std::size_t n = static_cast<std::size_t>(width) * height;
     for (auto& t : tmp) {
         t.resize(n);
     }
     for (auto& f : filtered) {
         f.resize(n);
     }
-    {
-        float* outs[2] = {tmp[0].data(), tmp[1].data()};
-        const Kernel* ks[2] = {&k.yy, &k.cx};
-        filter_rows(opp[0].data(), outs, ks, 1, width, height);
-        filter_rows(opp[1].data(), outs + 1, ks + 1, 1, width, height);
-        filter_columns(tmp[0].data(), filtered[0].data(), k.yy, width, height);
-        filter_columns(tmp[1].data(), filtered[1].data(), k.cx, width, height);
-        const Kernel* cz[2] = {&k.cz1, &k.cz2};
-        filter_rows(opp[2].data(), outs, cz, 2, width, height);
-        filter_columns(tmp[0].data(), filtered[2].data(), k.cz1, width, height);
-        filter_columns(tmp[1].data(), extra.data(), k.cz2, width, height);
-    }
+    extra.resize(n);
+    float* outs[2] = {tmp[0].data(), tmp[1].data()};
+    const Kernel* ks[2] = {&k.yy, &k.cx};
+    filter_rows(opp[0].data(), outs, ks, 1, width, height);
+    filter_rows(opp[1].data(), outs + 1, ks + 1, 1, width, height);
+    filter_columns(tmp[0].data(), filtered[0].data(), k.yy, width, height);
+    filter_columns(tmp[1].data(), filtered[1].data(), k.cx, width, height);
+    const Kernel* cz[2] = {&k.cz1, &k.cz2};
+    filter_rows(opp[2].data(), outs, cz, 2, width, height);
+    filter_columns(tmp[0].data(), filtered[2].data(), k.cz1, width, height);
+    filter_columns(tmp[1].data(), extra.data(), k.cz2, width, height);
+}
 
-    Prepared p;
-    for (auto& l : p.lab) {
-        l.resize(n);
+// Steps 5 and 6: the filtered YyCxCz back to linear RGB, clamped, then to
+// Hunt-Lab.
+void to_hunt_lab(const Planes3& filtered, const std::vector<float>& extra, int width, int height,
+                 std::vector<float> (&lab_out)[3]) {
+    for (auto& l : lab_out) {
+        l.resize(static_cast<std::size_t>(width) * height);
     }
     parallel_rows(height, [&](int y) {
         for (std::size_t i = static_cast<std::size_t>(y) * width;
              i < static_cast<std::size_t>(y + 1) * width; ++i) {
-            // Step 5: YyCxCz -> XYZ -> linear RGB, clamped.
             const float cz = filtered[2][i] + extra[i];
             const float yn = (filtered[0][i] + 16.0f) / 116.0f;
             const float xn = yn + filtered[1][i] / 500.0f;
@@ -286,22 +296,27 @@ Prepared prepare(const std::vector<float>* rgb, int width, int height, const Ker
                                kXyzToRgb[r][2] * xyz[2]);
             }
             float lab[3];
-            rgb_to_hunt_lab(c, lab); // step 6
-            p.lab[0][i] = lab[0];
-            p.lab[1][i] = lab[1];
-            p.lab[2][i] = lab[2];
+            rgb_to_hunt_lab(c, lab);
+            lab_out[0][i] = lab[0];
+            lab_out[1][i] = lab[1];
+            lab_out[2][i] = lab[2];
         }
     });
+}
 
-    // Section 3: one horizontal pass (g, d1, d2), then the vertical passes.
+// Section 3: the edge and point feature magnitudes of the luminance: one
+// horizontal pass (g, d1, d2), then the vertical passes (ex, ey scratch).
+void features(const std::vector<float>& luma, int width, int height, const Kernels& k,
+              std::array<std::vector<float>, 2>& scratch, Prepared& p) {
+    const std::size_t n = static_cast<std::size_t>(width) * height;
     std::vector<float> hg(n), hd1(n), hd2(n);
     {
         float* outs[3] = {hg.data(), hd1.data(), hd2.data()};
         const Kernel* ks[3] = {&k.g, &k.d1, &k.d2};
         filter_rows(luma.data(), outs, ks, 3, width, height);
     }
-    std::vector<float>& ex = tmp[0];
-    std::vector<float>& ey = tmp[1];
+    std::vector<float>& ex = scratch[0];
+    std::vector<float>& ey = scratch[1];
     filter_columns(hd1.data(), ex.data(), k.g, width, height);
     filter_columns(hg.data(), ey.data(), k.d1, width, height);
     p.edge.resize(n);
@@ -314,6 +329,20 @@ Prepared prepare(const std::vector<float>* rgb, int width, int height, const Ker
     for (std::size_t i = 0; i < n; ++i) {
         p.point[i] = std::sqrt(ex[i] * ex[i] + ey[i] * ey[i]);
     }
+}
+
+// `rgb`: linear RGB already clamped to [0, 1] (the output of section 2 step 1).
+Prepared prepare(const std::vector<float>* rgb, int width, int height, const Kernels& k) {
+    Planes3 opp;
+    std::vector<float> luma;
+    to_opponent(rgb, width, height, opp, luma);
+    Planes3 filtered;
+    std::vector<float> extra;
+    std::array<std::vector<float>, 2> scratch;
+    filter_opponent(opp, width, height, k, filtered, extra, scratch);
+    Prepared p;
+    to_hunt_lab(filtered, extra, width, height, p.lab);
+    features(luma, width, height, k, scratch, p);
     return p;
 }
 
@@ -481,28 +510,11 @@ std::vector<float> ldr_flip(const Planes& reference, const Planes& test, double 
     return flip_linear(r, t, reference.width, reference.height, k);
 }
 
-HdrFlipMaps hdr_flip(const Planes& reference, const Planes& test, const FlipOptions& o,
-                     const std::vector<std::uint8_t>& covered) {
-    check_pair(reference, test, o.ppd);
-    if (o.exposures < 0) {
-        throw InputError("HDR-FLIP: the number of exposures must be >= 1 (or 0: automatic)");
-    }
-    HdrFlipMaps m;
-    const Planes ref = hdr_input(reference, m.replaced_nonfinite[0], m.clamped_negative[0]);
-    const Planes tst = hdr_input(test, m.replaced_nonfinite[1], m.clamped_negative[1]);
-    if (m.replaced_nonfinite[0] + m.replaced_nonfinite[1] > 0) {
-        m.rules.push_back("NaN -> 0 and +Inf -> 65504 in " +
-                          std::to_string(m.replaced_nonfinite[0]) + " reference and " +
-                          std::to_string(m.replaced_nonfinite[1]) + " test pixels");
-    }
-    if (m.clamped_negative[0] + m.clamped_negative[1] > 0) {
-        m.rules.push_back("negative values clamped to 0 in " +
-                          std::to_string(m.clamped_negative[0]) + " reference and " +
-                          std::to_string(m.clamped_negative[1]) + " test pixels");
-    }
+namespace {
 
-    const Curve c = curve(o.tone_mapper);
-    const float xmax = x_max(c);
+// The reference's luminance over the covered pixels (the whole frame when
+// none is covered): what the automatic exposures are chosen from.
+std::vector<float> covered_luminance(const Planes& ref, const std::vector<std::uint8_t>& covered) {
     std::vector<float> lum;
     lum.reserve(ref.pixel_count());
     for (std::size_t i = 0; i < ref.pixel_count(); ++i) {
@@ -515,43 +527,44 @@ HdrFlipMaps hdr_flip(const Planes& reference, const Planes& test, const FlipOpti
             lum.push_back(luminance(ref.c[0][i], ref.c[1][i], ref.c[2][i]));
         }
     }
-    float start = 0.0f, stop = 0.0f;
-    if (!o.start_exposure || !o.stop_exposure) {
-        float ymax = 0.0f;
+    return lum;
+}
+
+// The automatic start and stop exposures, log2(x_max / Y_max) and
+// log2(x_max / Y_median) (0 and 0 for a black reference); notes the rules
+// applied in `rules`.
+std::pair<float, float> automatic_exposures(const std::vector<float>& lum, float xmax,
+                                            std::vector<std::string>& rules) {
+    float ymax = 0.0f;
+    for (float v : lum) {
+        ymax = std::max(ymax, v);
+    }
+    if (ymax <= 0.0f) {
+        rules.push_back("reference is black: start = stop = 0");
+        return {0.0f, 0.0f};
+    }
+    auto median = [](std::vector<float> v) {
+        std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+        return v[v.size() / 2];
+    };
+    float ymedian = median(lum);
+    if (ymedian <= 0.0f) {
+        std::vector<float> positive;
         for (float v : lum) {
-            ymax = std::max(ymax, v);
-        }
-        if (ymax <= 0.0f) {
-            m.rules.push_back("reference is black: start = stop = 0");
-        } else {
-            auto median = [](std::vector<float> v) {
-                std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2),
-                                 v.end());
-                return v[v.size() / 2];
-            };
-            float ymedian = median(lum);
-            if (ymedian <= 0.0f) {
-                std::vector<float> positive;
-                for (float v : lum) {
-                    if (v > 0.0f) {
-                        positive.push_back(v);
-                    }
-                }
-                ymedian = median(positive);
-                m.rules.push_back("median luminance <= 0: median of the positive luminances used");
+            if (v > 0.0f) {
+                positive.push_back(v);
             }
-            start = std::log2(xmax / ymax);
-            stop = std::log2(xmax / ymedian);
         }
+        ymedian = median(positive);
+        rules.push_back("median luminance <= 0: median of the positive luminances used");
     }
-    m.start = o.start_exposure.value_or(start);
-    m.stop = o.stop_exposure.value_or(stop);
-    if (!(m.start <= m.stop)) {
-        throw InputError("HDR-FLIP: start exposure " + std::to_string(m.start) +
-                         " is greater than stop exposure " + std::to_string(m.stop));
-    }
-    m.exposures =
-        o.exposures > 0 ? o.exposures : std::max(2, static_cast<int>(std::ceil(m.stop - m.start)));
+    return {std::log2(xmax / ymax), std::log2(xmax / ymedian)};
+}
+
+// The LDR-FLIP of each exposure; per pixel, the largest and its exposure's
+// index in [0, 1].
+void flip_over_exposures(const Planes& ref, const Planes& tst, const FlipOptions& o, const Curve& c,
+                         HdrFlipMaps& m) {
     const Kernels k = make_kernels(o.ppd);
     const std::size_t n = ref.pixel_count();
     m.error.assign(n, 0.0f);
@@ -574,6 +587,43 @@ HdrFlipMaps hdr_flip(const Planes& reference, const Planes& test, const FlipOpti
             }
         }
     }
+}
+
+} // namespace
+
+HdrFlipMaps hdr_flip(const Planes& reference, const Planes& test, const FlipOptions& o,
+                     const std::vector<std::uint8_t>& covered) {
+    check_pair(reference, test, o.ppd);
+    if (o.exposures < 0) {
+        throw InputError("HDR-FLIP: the number of exposures must be >= 1 (or 0: automatic)");
+    }
+    HdrFlipMaps m;
+    const Planes ref = hdr_input(reference, m.replaced_nonfinite[0], m.clamped_negative[0]);
+    const Planes tst = hdr_input(test, m.replaced_nonfinite[1], m.clamped_negative[1]);
+    if (m.replaced_nonfinite[0] + m.replaced_nonfinite[1] > 0) {
+        m.rules.push_back("NaN -> 0 and +Inf -> 65504 in " +
+                          std::to_string(m.replaced_nonfinite[0]) + " reference and " +
+                          std::to_string(m.replaced_nonfinite[1]) + " test pixels");
+    }
+    if (m.clamped_negative[0] + m.clamped_negative[1] > 0) {
+        m.rules.push_back("negative values clamped to 0 in " +
+                          std::to_string(m.clamped_negative[0]) + " reference and " +
+                          std::to_string(m.clamped_negative[1]) + " test pixels");
+    }
+    const Curve c = curve(o.tone_mapper);
+    std::pair<float, float> automatic{0.0f, 0.0f};
+    if (!o.start_exposure || !o.stop_exposure) {
+        automatic = automatic_exposures(covered_luminance(ref, covered), x_max(c), m.rules);
+    }
+    m.start = o.start_exposure.value_or(automatic.first);
+    m.stop = o.stop_exposure.value_or(automatic.second);
+    if (!(m.start <= m.stop)) {
+        throw InputError("HDR-FLIP: start exposure " + std::to_string(m.start) +
+                         " is greater than stop exposure " + std::to_string(m.stop));
+    }
+    m.exposures =
+        o.exposures > 0 ? o.exposures : std::max(2, static_cast<int>(std::ceil(m.stop - m.start)));
+    flip_over_exposures(ref, tst, o, c, m);
     return m;
 }
 

@@ -354,61 +354,55 @@ VdpResult vdp_style(const Pair& pair, const VdpOptions& o) {
     return r;
 }
 
-std::vector<std::uint8_t> vdp_style_picture(const Pair& pair, const VdpResult& result,
-                                            int& picture_width, int& picture_height) {
-    const int w = pair.reference.width;
-    const int h = pair.reference.height;
-    // The grey context: the reference as a display shows it.
+namespace {
+
+// The grey context of the picture: the reference as a display shows it.
+std::vector<float> display_grey(const Pair& pair) {
     std::vector<float> grey(pair.reference.pixel_count());
     if (pair.encoding == Encoding::LinearHdr) {
         const Planes tm = reinhard(pair.reference);
         for (std::size_t i = 0; i < grey.size(); ++i) {
             grey[i] = srgb_encode(luminance(tm.c[0][i], tm.c[1][i], tm.c[2][i]));
         }
-    } else {
-        for (std::size_t i = 0; i < grey.size(); ++i) {
-            const float y = pair.reference.c.size() == 1
-                                ? pair.reference.c[0][i]
-                                : luminance(srgb_decode(pair.reference.c[0][i]),
-                                            srgb_decode(pair.reference.c[1][i]),
-                                            srgb_decode(pair.reference.c[2][i]));
-            grey[i] = srgb_encode(y > 0.0f ? std::min(y, 1.0f) : 0.0f);
-        }
+        return grey;
     }
-    struct Band {
-        float from;
-        Rgb8 colour;
-        const char* label;
-    };
-    const Band bands[] = {{0.95f, {230, 30, 30}, ">=0.95"},
-                          {0.75f, {240, 220, 0}, "0.75-0.95"},
-                          {0.5f, {40, 200, 40}, "0.5-0.75"},
-                          {0.25f, {40, 90, 255}, "0.25-0.5"}};
-    const int scale = std::max(w, h) >= 1024 ? 2 : 1;
-    const int pad = 4 * scale;
-    const int swatch = 7 * scale;
-    const std::string title = "VDP-STYLE P:";
-    int legend_w = pad + Canvas::text_width(title, scale) + pad;
-    for (const Band& b : bands) {
-        legend_w += swatch + 2 * scale + Canvas::text_width(b.label, scale) + pad;
+    for (std::size_t i = 0; i < grey.size(); ++i) {
+        const float y = pair.reference.c.size() == 1
+                            ? pair.reference.c[0][i]
+                            : luminance(srgb_decode(pair.reference.c[0][i]),
+                                        srgb_decode(pair.reference.c[1][i]),
+                                        srgb_decode(pair.reference.c[2][i]));
+        grey[i] = srgb_encode(y > 0.0f ? std::min(y, 1.0f) : 0.0f);
     }
-    const std::string none = "<0.25 NONE";
-    legend_w += Canvas::text_width(none, scale) + pad;
-    const int legend_h = Canvas::text_height(scale) + 2 * pad;
-    picture_width = std::max(w, legend_w);
-    picture_height = h + legend_h;
-    Canvas canvas(picture_width, picture_height, {255, 255, 255});
-    canvas.fill_rect(w, 0, picture_width - w, h, {210, 210, 210}); // beside a narrow image
+    return grey;
+}
+
+struct ProbabilityBand {
+    float from;
+    Rgb8 colour;
+    const char* label;
+};
+constexpr ProbabilityBand kBands[] = {{0.95f, {230, 30, 30}, ">=0.95"},
+                                      {0.75f, {240, 220, 0}, "0.75-0.95"},
+                                      {0.5f, {40, 200, 40}, "0.5-0.75"},
+                                      {0.25f, {40, 90, 255}, "0.25-0.5"}};
+constexpr const char* kTitle = "VDP-STYLE P:";
+constexpr const char* kNone = "<0.25 NONE";
+
+// The image: grey, tinted by the band of each valid pixel's P; invalid
+// pixels (background, NaN) dimmed and untinted.
+void paint_probability(Canvas& canvas, const std::vector<float>& grey, const VdpResult& result,
+                       int w, int h) {
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
             const std::size_t i = static_cast<std::size_t>(y) * w + x;
             float g = std::clamp(grey[i], 0.0f, 1.0f);
             if (!result.valid[i]) {
-                g *= 0.5f; // background and NaN pixels: dimmed, no colour
+                g *= 0.5f;
             }
             const float p = result.probability[i];
             float rgb[3] = {g, g, g};
-            for (const Band& b : bands) {
+            for (const ProbabilityBand& b : kBands) {
                 if (result.valid[i] && p >= b.from) {
                     for (int c = 0; c < 3; ++c) {
                         rgb[c] = 0.35f * g + 0.65f * (b.colour[c] / 255.0f);
@@ -422,19 +416,49 @@ std::vector<std::uint8_t> vdp_style_picture(const Pair& pair, const VdpResult& r
                         static_cast<std::uint8_t>(std::lround(255 * rgb[2]))});
         }
     }
+}
+
+// The legend's width at this text scale.
+int legend_width(int scale, int pad, int swatch) {
+    int width = pad + Canvas::text_width(kTitle, scale) + pad;
+    for (const ProbabilityBand& b : kBands) {
+        width += swatch + 2 * scale + Canvas::text_width(b.label, scale) + pad;
+    }
+    return width + Canvas::text_width(kNone, scale) + pad;
+}
+
+// The legend below the image, from row `top`: the title, "none", then the
+// bands from the lowest.
+void draw_legend(Canvas& canvas, int top, int scale, int pad, int swatch) {
     const Rgb8 ink = {0, 0, 0};
     int x = pad;
-    const int ty = h + pad;
-    canvas.text(x, ty, title, scale, ink);
-    x += Canvas::text_width(title, scale) + pad;
-    canvas.text(x, ty, none, scale, ink);
-    x += Canvas::text_width(none, scale) + pad;
-    for (auto it = std::rbegin(bands); it != std::rend(bands); ++it) {
-        canvas.fill_rect(x, ty, swatch, swatch, it->colour);
+    canvas.text(x, top, kTitle, scale, ink);
+    x += Canvas::text_width(kTitle, scale) + pad;
+    canvas.text(x, top, kNone, scale, ink);
+    x += Canvas::text_width(kNone, scale) + pad;
+    for (auto it = std::rbegin(kBands); it != std::rend(kBands); ++it) {
+        canvas.fill_rect(x, top, swatch, swatch, it->colour);
         x += swatch + 2 * scale;
-        canvas.text(x, ty, it->label, scale, ink);
+        canvas.text(x, top, it->label, scale, ink);
         x += Canvas::text_width(it->label, scale) + pad;
     }
+}
+
+} // namespace
+
+std::vector<std::uint8_t> vdp_style_picture(const Pair& pair, const VdpResult& result,
+                                            int& picture_width, int& picture_height) {
+    const int w = pair.reference.width;
+    const int h = pair.reference.height;
+    const int scale = std::max(w, h) >= 1024 ? 2 : 1;
+    const int pad = 4 * scale;
+    const int swatch = 7 * scale;
+    picture_width = std::max(w, legend_width(scale, pad, swatch));
+    picture_height = h + Canvas::text_height(scale) + 2 * pad;
+    Canvas canvas(picture_width, picture_height, {255, 255, 255});
+    canvas.fill_rect(w, 0, picture_width - w, h, {210, 210, 210}); // beside a narrow image
+    paint_probability(canvas, display_grey(pair), result, w, h);
+    draw_legend(canvas, h + pad, scale, pad, swatch);
     return canvas.rgb;
 }
 
