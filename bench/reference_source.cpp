@@ -174,7 +174,7 @@ ReferenceSource::get_oracle(const View& view, const std::string& name,
                       stats, [&](double f) { bar.update(f); });
     bar.finish();
     for (std::size_t v = 0; v < variants.size(); ++v) {
-        out[v] = finish_oracle(view, name, variants[v], std::move(images[v]), stats);
+        out[v] = finish_oracle(view, name, variants[v], std::move(images[v]), stats, false);
     }
     return out;
 }
@@ -182,7 +182,7 @@ ReferenceSource::get_oracle(const View& view, const std::string& name,
 // Annotates an oracle's image and stores it in the cache.
 ReferenceSource::Result ReferenceSource::finish_oracle(const View& view, const std::string& name,
                                                        double variant, ImageChannels image,
-                                                       const ReferenceStats& stats) {
+                                                       const ReferenceStats& stats, bool paired) {
     const Oracle& oracle = find_oracle(name);
     const std::string key = oracle_cache_key(
         reference_cache_key(scene_, view, oracle_settings(settings_)), name, variant);
@@ -199,7 +199,7 @@ ReferenceSource::Result ReferenceSource::finish_oracle(const View& view, const s
     if (oracle.info.takes_thickness) {
         a["oracle.thickness"] = std::to_string(variant) + " R";
     }
-    if (paired_thickness_ && (name == "heightfield" || name == "thick")) {
+    if (paired) {
         a["oracle.rendered_with"] = "heightfield and thick in one march (reference.seconds is "
                                     "the pair's)";
     }
@@ -228,11 +228,12 @@ std::vector<ReferenceSource::Result> ReferenceSource::render_paired(const View& 
                              threads_, stats, [&](double f) { bar.update(f); });
     bar.finish();
     std::vector<Result> heightfield;
-    heightfield.push_back(finish_oracle(view, "heightfield", 0.0, std::move(images[0]), stats));
+    heightfield.push_back(
+        finish_oracle(view, "heightfield", 0.0, std::move(images[0]), stats, true));
     std::vector<Result> thick;
     for (std::size_t v = 0; v < paired_thickness_->size(); ++v) {
-        thick.push_back(
-            finish_oracle(view, "thick", (*paired_thickness_)[v], std::move(images[v + 1]), stats));
+        thick.push_back(finish_oracle(view, "thick", (*paired_thickness_)[v],
+                                      std::move(images[v + 1]), stats, true));
     }
     const bool heightfield_asked = name == "heightfield";
     waiting_[view.name + "|" + (heightfield_asked ? "thick" : "heightfield")] =

@@ -46,8 +46,9 @@ class ReferenceSource {
     }
 
   private:
+    // `paired`: rendered by render_paired (its metadata says so).
     Result finish_oracle(const View& view, const std::string& name, double variant,
-                         ImageChannels image, const ReferenceStats& stats);
+                         ImageChannels image, const ReferenceStats& stats, bool paired);
     std::vector<Result> render_paired(const View& view, const std::string& name);
     std::optional<std::vector<double>> paired_thickness_;
     std::map<std::string, std::vector<Result>> waiting_; // by view name and oracle name

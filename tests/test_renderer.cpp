@@ -314,8 +314,8 @@ TEST(Renderer, BadMethodsSamplesAndParameters) {
     EXPECT_NO_THROW(resolve_params(mis, 24, {{"target", "uniform"}}));
     // Numbers: the whole text a finite number, within the parameter's range.
     const SsaoMethod& alchemy = find_ssao_method("alchemy");
-    for (const char* bad :
-         {"", "abc", "1e", "1.5x", "1.2.3", "0x10", " 1", "nan", "inf", "1e999", "-1", "--1"}) {
+    for (const char* bad : {"", "abc", "1e", "1.5x", "1.2.3", "0x10", " 1", "nan", "inf", "1e999",
+                            "-1", "--1", "+-1", "++1"}) {
         EXPECT_THROW(resolve_params(alchemy, 8, {{"sigma", bad}}), InputError) << bad;
     }
     EXPECT_NO_THROW(resolve_params(alchemy, 8, {{"sigma", "2.5e-1"}}));

@@ -1,9 +1,9 @@
 #include "renderers/ssao/registry.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include "common/error.h"
 
@@ -327,9 +327,14 @@ void check_value(const MethodParam& param, const std::string& value) {
         }
         return;
     }
-    char* end = nullptr;
-    const double number = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0' || !std::isfinite(number) ||
+    // std::from_chars: the whole text, whatever the C locale's decimal point;
+    // the character check keeps out what it would also take (inf, nan).
+    double number = 0;
+    const char* first =
+        value.data() + (value.size() > 1 && value[0] == '+' && value[1] != '-' ? 1 : 0);
+    const char* last = value.data() + value.size();
+    const auto [stop, error] = std::from_chars(first, last, number);
+    if (value.empty() || error != std::errc() || stop != last || !std::isfinite(number) ||
         value.find_first_not_of("0123456789.eE+-") != std::string::npos) {
         throw InputError(flag + "a finite number");
     }
