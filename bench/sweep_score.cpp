@@ -12,6 +12,7 @@
 #include "bench/metrics/bias_variance.h"
 #include "bench/metrics/bootstrap.h"
 #include "bench/metrics/compare.h"
+#include "bench/metrics/metric_unit.h"
 #include "bench/progress.h"
 #include "bench/sweep_render.h"
 #include "common/error.h"
@@ -24,80 +25,96 @@ namespace {
 
 // row_kind: "method" (an SSAO method's render) or "oracle" (an oracle's
 // image: a reference point with samples 0, not a contestant).
-const std::vector<std::string> kColumns = {"scene",
-                                           "view",
-                                           "method",
-                                           "row_kind",
-                                           "params",
-                                           "samples",
-                                           "fetches",
-                                           "seed",
-                                           "accumulate",
-                                           "radius_scale",
-                                           "width",
-                                           "height",
-                                           "ao_radius",
-                                           "ref_rays",
-                                           "gbuffer_ms",
-                                           "gbuffer_min_ms",
-                                           "gbuffer_max_ms",
-                                           "ssao_ms",
-                                           "ssao_min_ms",
-                                           "ssao_max_ms",
-                                           "blur_ms",
-                                           "blur_min_ms",
-                                           "blur_max_ms",
-                                           "shading_ms",
-                                           "shading_min_ms",
-                                           "shading_max_ms",
-                                           "frame_ms",
-                                           "fps",
-                                           "timing_mode",
-                                           "gl_renderer",
-                                           "gl_version",
-                                           "rmse_ao",
-                                           "rmse_ao_ci_low",
-                                           "rmse_ao_ci_high",
-                                           "rmse_ao_blurred",
-                                           "rmse_ao_blurred_ci_low",
-                                           "rmse_ao_blurred_ci_high",
-                                           "rmse_shaded",
-                                           "rmse_shaded_ci_low",
-                                           "rmse_shaded_ci_high",
-                                           "rmse_shaded_blurred",
-                                           "rmse_shaded_blurred_ci_low",
-                                           "rmse_shaded_blurred_ci_high",
-                                           "noise_floor",
-                                           "rmse_ao_corrected",
-                                           "mae_ao",
-                                           "mean_ao",
-                                           "mean_ao_reference",
-                                           "psnr_ao",
-                                           "ssim_ao",
-                                           "flip_ao",
-                                           "vdp_mean",
-                                           "vdp_share_075",
-                                           "own_channel",
-                                           "rmse_own",
-                                           "rmse_own_ci_low",
-                                           "rmse_own_ci_high",
-                                           "limit_samples",
-                                           "bias_ao",
-                                           "stddev_ao",
-                                           "variance_share",
-                                           "bias_ao_direct",
-                                           "zero_weight_samples",
-                                           "worst_error",
-                                           "worst_x",
-                                           "worst_y",
-                                           "share_over_0_1",
-                                           "nonfinite",
-                                           "code_version",
-                                           "cpu",
-                                           "isa",
-                                           "embree_version",
-                                           "row_dir",
-                                           "reference"};
+const std::vector<std::string> kLayout = {"scene",
+                                          "view",
+                                          "method",
+                                          "row_kind",
+                                          "params",
+                                          "samples",
+                                          "fetches",
+                                          "seed",
+                                          "accumulate",
+                                          "radius_scale",
+                                          "width",
+                                          "height",
+                                          "ao_radius",
+                                          "ref_rays",
+                                          "gbuffer_ms",
+                                          "gbuffer_min_ms",
+                                          "gbuffer_max_ms",
+                                          "ssao_ms",
+                                          "ssao_min_ms",
+                                          "ssao_max_ms",
+                                          "blur_ms",
+                                          "blur_min_ms",
+                                          "blur_max_ms",
+                                          "shading_ms",
+                                          "shading_min_ms",
+                                          "shading_max_ms",
+                                          "frame_ms",
+                                          "fps",
+                                          "timing_mode",
+                                          "gl_renderer",
+                                          "gl_version",
+                                          "rmse_ao",
+                                          "rmse_ao_ci_low",
+                                          "rmse_ao_ci_high",
+                                          "rmse_ao_blurred",
+                                          "rmse_ao_blurred_ci_low",
+                                          "rmse_ao_blurred_ci_high",
+                                          "rmse_shaded",
+                                          "rmse_shaded_ci_low",
+                                          "rmse_shaded_ci_high",
+                                          "rmse_shaded_blurred",
+                                          "rmse_shaded_blurred_ci_low",
+                                          "rmse_shaded_blurred_ci_high",
+                                          "noise_floor",
+                                          "rmse_ao_corrected",
+                                          "mae_ao",
+                                          "mean_ao",
+                                          "mean_ao_reference",
+                                          "psnr_ao",
+                                          "<metrics>", // each metric's columns (metric_unit.h)
+                                          "own_channel",
+                                          "rmse_own",
+                                          "rmse_own_ci_low",
+                                          "rmse_own_ci_high",
+                                          "limit_samples",
+                                          "bias_ao",
+                                          "stddev_ao",
+                                          "variance_share",
+                                          "bias_ao_direct",
+                                          "zero_weight_samples",
+                                          "worst_error",
+                                          "worst_x",
+                                          "worst_y",
+                                          "share_over_0_1",
+                                          "nonfinite",
+                                          "code_version",
+                                          "cpu",
+                                          "isa",
+                                          "embree_version",
+                                          "row_dir",
+                                          "reference"};
+
+// kLayout with "<metrics>" replaced by every metric unit's sweep columns
+// (built on first use: other files' statics may ask for it).
+const std::vector<std::string>& columns() {
+    static const std::vector<std::string> built = [] {
+        std::vector<std::string> out;
+        for (const std::string& c : kLayout) {
+            if (c != "<metrics>") {
+                out.push_back(c);
+                continue;
+            }
+            for (const metrics::MetricUnit* m : metrics::metric_units()) {
+                out.insert(out.end(), m->sweep_columns.begin(), m->sweep_columns.end());
+            }
+        }
+        return out;
+    }();
+    return built;
+}
 
 // Where the raw AO is furthest from the reference (covered pixels), the
 // share of pixels off by more than 0.1, and NaN/Inf pixels (the hard-case
@@ -287,10 +304,15 @@ void score_fields(std::map<std::string, std::string>& v, const RowScores& s) {
     v["mean_ao"] = csv_number(s.mean_ao);
     v["mean_ao_reference"] = csv_number(s.mean_ao_reference);
     v["psnr_ao"] = csv_number(e.psnr_db);
-    v["ssim_ao"] = s.ao.ssim && s.ao.ssim->computed ? csv_number(s.ao.ssim->mean) : "";
-    v["flip_ao"] = s.ao.flip ? csv_number(s.ao.flip->stats.mean) : "";
-    v["vdp_mean"] = s.ao.vdp ? csv_number(s.ao.vdp->mean) : "";
-    v["vdp_share_075"] = s.ao.vdp ? csv_number(s.ao.vdp->share_075) : "";
+    for (const metrics::MetricUnit* m : metrics::metric_units()) {
+        if (!m->sweep_values) {
+            continue;
+        }
+        const std::vector<std::optional<double>> values = m->sweep_values(s.ao);
+        for (std::size_t i = 0; i < m->sweep_columns.size(); ++i) {
+            v[m->sweep_columns[i]] = values.at(i) ? csv_number(*values[i]) : "";
+        }
+    }
     put_scored(v, "rmse_own", s.own);
     if (s.split) {
         v["limit_samples"] = std::to_string(s.limit_samples);
@@ -321,7 +343,7 @@ nlohmann::json read_json(const std::filesystem::path& path) {
 } // namespace
 
 const std::vector<std::string>& sweep_columns() {
-    return kColumns;
+    return columns();
 }
 
 // The last reference and limit read (rows come grouped by view and method).
@@ -343,13 +365,47 @@ SweepScorer::SweepScorer(std::filesystem::path out, std::string metrics, bool ma
       cache_(std::make_unique<Cache>()) {
     metrics::CompareOptions check;
     metrics::parse_metric_list(metrics_, check);
-    const CsvTable t = open_csv(out_ / "sweep.csv", kColumns);
+    const CsvTable t = open_csv(out_ / "sweep.csv", columns());
     for (const auto& row : t.rows) {
         done_.insert(sweep_row_key(t, row));
     }
 }
 
 SweepScorer::~SweepScorer() = default;
+
+namespace {
+
+// The limit render's sample count (its ssaobench.limit_samples attribute);
+// InputError naming the file when it has none or not a count.
+int limit_sample_count(const ImageChannels& limit, const std::filesystem::path& path) {
+    const std::string limit_samples = limit.attribute("ssaobench.limit_samples");
+    if (limit_samples.empty()) {
+        throw InputError(path.string() +
+                         ": not a limit render (no ssaobench.limit_samples attribute)");
+    }
+    try {
+        return std::stoi(limit_samples);
+    } catch (const std::exception&) {
+        throw InputError(path.string() + ": ssaobench.limit_samples '" + limit_samples +
+                         "' is not a sample count");
+    }
+}
+
+// The progress line of a scored row.
+void print_row(std::map<std::string, std::string>& v, double rmse, bool oracle) {
+    if (oracle) {
+        std::printf("%-16s %-6s %-22s RMSE %.5f\n", v["scene"].c_str(), v["view"].c_str(),
+                    v["method"].c_str(), rmse);
+    } else {
+        std::printf("%-16s %-6s %-16s N=%-4s seed %s: RMSE %.5f (blurred %s), frame %s ms\n",
+                    v["scene"].c_str(), v["view"].c_str(), v["method"].c_str(),
+                    v["samples"].c_str(), v["seed"].c_str(), rmse, v["rmse_ao_blurred"].c_str(),
+                    v["frame_ms"].c_str());
+    }
+    std::fflush(stdout);
+}
+
+} // namespace
 
 void SweepScorer::score(const std::vector<std::string>& renders_row, const ImageChannels* given) {
     CsvTable renders{renders_columns(), {}};
@@ -374,17 +430,7 @@ void SweepScorer::score(const std::vector<std::string>& renders_row, const Image
     if (!field("limit").empty()) {
         const ImageChannels& limit =
             cache_->get(out_, field("limit"), cache_->limit_file, cache_->limit);
-        const std::string limit_samples = limit.attribute("ssaobench.limit_samples");
-        if (limit_samples.empty()) {
-            throw InputError((out_ / field("limit")).string() +
-                             ": not a limit render (no ssaobench.limit_samples attribute)");
-        }
-        try {
-            s.limit_samples = std::stoi(limit_samples);
-        } catch (const std::exception&) {
-            throw InputError((out_ / field("limit")).string() + ": ssaobench.limit_samples '" +
-                             limit_samples + "' is not a sample count");
-        }
+        s.limit_samples = limit_sample_count(limit, out_ / field("limit"));
         const profile::Scope split("score: bias/variance split");
         s.split =
             split_against_limit(ref, image, std::stoi(field("samples")), limit, s.limit_samples);
@@ -409,7 +455,7 @@ void SweepScorer::score(const std::vector<std::string>& renders_row, const Image
     v["row_dir"] = field("row_dir");
     v["reference"] = field("reference");
     std::vector<std::string> row;
-    for (const std::string& c : kColumns) {
+    for (const std::string& c : columns()) {
         row.push_back(v[c]);
     }
     {
@@ -418,16 +464,7 @@ void SweepScorer::score(const std::vector<std::string>& renders_row, const Image
     }
     done_.insert(key);
     ++new_rows_;
-    if (oracle) {
-        std::printf("%-16s %-6s %-22s RMSE %.5f\n", v["scene"].c_str(), v["view"].c_str(),
-                    v["method"].c_str(), s.ao.rmse->rmse);
-    } else {
-        std::printf("%-16s %-6s %-16s N=%-4s seed %s: RMSE %.5f (blurred %s), frame %s ms\n",
-                    v["scene"].c_str(), v["view"].c_str(), v["method"].c_str(),
-                    v["samples"].c_str(), v["seed"].c_str(), s.ao.rmse->rmse,
-                    v["rmse_ao_blurred"].c_str(), v["frame_ms"].c_str());
-    }
-    std::fflush(stdout);
+    print_row(v, s.ao.rmse->rmse, oracle);
 }
 
 void SweepScorer::score_pending() {

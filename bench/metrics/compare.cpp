@@ -8,6 +8,7 @@
 
 #include "bench/metrics/colour_map.h"
 #include "bench/metrics/image_io.h"
+#include "bench/metrics/metric_unit.h"
 #include "common/error.h"
 
 namespace ssao::metrics {
@@ -69,11 +70,9 @@ std::string file_kind(const ImageChannels& image) {
     return encoding.empty() ? "exr" : encoding;
 }
 
-nlohmann::json number(double v) {
-    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
+} // namespace
 
-std::string fixed(double v, int digits = 6) {
+std::string fixed(double v, int digits) {
     if (std::isinf(v)) {
         return v > 0 ? "inf" : "-inf";
     }
@@ -82,32 +81,51 @@ std::string fixed(double v, int digits = 6) {
     return buf;
 }
 
-} // namespace
+nlohmann::json json_number(double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+std::optional<ColourMap> colour_map_or_note(const std::string& name,
+                                            std::vector<std::string>& notes) {
+    std::optional<ColourMap> m = find_colour_map(name);
+    if (!m) {
+        notes.push_back("colour table " + colour_map_path(name).string() + " not found: the " +
+                        name + " picture is written in grey");
+    }
+    return m;
+}
+
+const std::vector<const MetricUnit*>& metric_units() {
+    static const std::vector<const MetricUnit*> units = {&rmse_unit(), &ssim_unit(), &flip_unit(),
+                                                         &vdp_unit()};
+    return units;
+}
 
 void parse_metric_list(const std::string& list, CompareOptions& o) {
-    o.rmse = o.ssim = o.flip = o.vdp = false;
+    std::string names;
+    for (const MetricUnit* m : metric_units()) {
+        o.*(m->enabled) = false;
+        names += (names.empty() ? "" : ", ") + std::string(m->name);
+    }
     std::stringstream in(list);
     std::string item;
     int count = 0;
     while (std::getline(in, item, ',')) {
         ++count;
-        if (item == "rmse") {
-            o.rmse = true;
-        } else if (item == "ssim") {
-            o.ssim = true;
-        } else if (item == "flip") {
-            o.flip = true;
-        } else if (item == "vdp") {
-            o.vdp = true;
-        } else if (item == "all") {
-            o.rmse = o.ssim = o.flip = o.vdp = true;
-        } else {
+        bool known = item == "all";
+        for (const MetricUnit* m : metric_units()) {
+            if (item == m->name || item == "all") {
+                o.*(m->enabled) = true;
+                known = true;
+            }
+        }
+        if (!known) {
             throw InputError("--metrics: unknown metric '" + item +
-                             "' (expected a comma-separated list of rmse, ssim, flip, vdp)");
+                             "' (expected a comma-separated list of " + names + ")");
         }
     }
     if (count == 0) {
-        throw InputError("--metrics: empty list (expected rmse, ssim, flip, vdp)");
+        throw InputError("--metrics: empty list (expected " + names + ")");
     }
 }
 
@@ -163,128 +181,16 @@ CompareResult score(const Pair& pair, const CompareOptions& o) {
                          fixed(o.ppd));
     }
     CompareResult r;
-    if (o.rmse) {
-        const profile::Scope stage("score: RMSE, MAE, noise floor");
-        r.rmse = error_stats(pair);
-    }
-    if (o.ssim) {
-        const profile::Scope stage("score: SSIM");
-        r.ssim = ssim(pair);
-        if (!r.ssim->computed) {
-            r.notes.push_back("SSIM not computed: " + r.ssim->note);
-        }
-    }
-    if (o.flip) {
-        FlipOptions fo;
-        fo.ppd = o.ppd;
-        const profile::Scope stage("score: FLIP");
-        r.flip = flip(pair, fo);
-    }
-    if (o.vdp) {
-        if (std::min(pair.reference.width, pair.reference.height) < 8) {
-            r.notes.push_back("VDP-style not computed: the image is smaller than 8x8 pixels");
-        } else {
-            VdpOptions vo;
-            vo.ppd = o.ppd;
-            const profile::Scope stage("score: VDP-style");
-            r.vdp = vdp_style(pair, vo);
+    for (const MetricUnit* m : metric_units()) {
+        if (o.*(m->enabled)) {
+            const profile::Scope stage(m->profile_stage);
+            m->score(pair, o, r);
         }
     }
     return r;
 }
 
-namespace {
-
-// Each metric's part of compare's JSON.
-nlohmann::json rmse_json(const ErrorStats& e, const LoadedPair& loaded) {
-    nlohmann::json m = {{"RMSE", e.rmse},
-                        {"MAE", e.mae},
-                        {"MSE", e.mse},
-                        {"PSNR_dB", number(e.psnr_db)},
-                        {"PSNR_on", e.psnr_on},
-                        {"nonfinite_scored_as", e.worst_error},
-                        {"pooled_pixels", e.pooled},
-                        {"left_out_pixels", e.left_out},
-                        {"nonfinite_test_pixels", e.nonfinite_test}};
-    if (std::isinf(e.psnr_db)) {
-        m["PSNR_note"] = "identical images: infinite";
-    }
-    if (e.has_noise_floor) {
-        m["noise_channel"] = loaded.noise_channel;
-        m["reference_noise_floor"] = e.noise_floor;
-        m["mean_reference_variance"] = e.mean_reference_variance;
-        m["corrected_RMSE"] = e.corrected_rmse;
-    }
-    return m;
-}
-
-nlohmann::json ssim_json(const SsimResult& s) {
-    nlohmann::json m = {{"computed", s.computed},
-                        {"pooled_pixels", s.pooled},
-                        {"left_out_mask", s.left_out_mask},
-                        {"left_out_border", s.left_out_border},
-                        {"nonfinite_test_pixels", s.nonfinite_test},
-                        {"window", "11x11 Gaussian, sigma 1.5; K1 0.01, K2 0.03, range 1"}};
-    if (s.computed) {
-        m["SSIM"] = s.mean;
-    } else {
-        m["note"] = s.note;
-    }
-    return m;
-}
-
-nlohmann::json flip_json(const FlipResult& f) {
-    nlohmann::json m = {{"mode", f.mode},
-                        {"ppd", f.ppd},
-                        {"mean", f.stats.mean},
-                        {"weighted_median", f.stats.weighted_median},
-                        {"q1_weighted", f.stats.q1},
-                        {"q3_weighted", f.stats.q3},
-                        {"min", f.stats.min},
-                        {"max", f.stats.max},
-                        {"histogram_weighted_per_megapixel", f.stats.histogram},
-                        {"pooled_pixels", f.stats.pooled},
-                        {"left_out_pixels", f.left_out},
-                        {"nonfinite_test_pixels", f.nonfinite_test}};
-    if (f.hdr) {
-        m["tone_mapper"] = tone_mapper_name(f.tone_mapper);
-        m["start_exposure"] = f.hdr->start;
-        m["stop_exposure"] = f.hdr->stop;
-        m["exposures"] = f.hdr->exposures;
-        m["replaced_nonfinite_pixels"] = {{"reference", f.hdr->replaced_nonfinite[0]},
-                                          {"test", f.hdr->replaced_nonfinite[1]}};
-        m["clamped_negative_pixels"] = {{"reference", f.hdr->clamped_negative[0]},
-                                        {"test", f.hdr->clamped_negative[1]}};
-        m["rules_applied"] = f.hdr->rules;
-    }
-    return m;
-}
-
-nlohmann::json vdp_json(const VdpResult& v, const CompareOptions& o) {
-    const VdpOptions defaults;
-    return {{"mean_P", v.mean},
-            {"share_P_ge_0.75", v.share_075},
-            {"max_P", v.max},
-            {"pooled_pixels", v.pooled},
-            {"left_out_mask", v.left_out_mask},
-            {"left_out_nonfinite", v.left_out_nonfinite},
-            {"clamped_luminance_pixels", v.clamped_luminance},
-            {"clamped_display_pixels", v.clamped_display},
-            {"bands", v.bands},
-            {"luminance_model", v.luminance_model},
-            {"scale_k", v.scale_k},
-            {"notes", v.notes},
-            {"parameters",
-             {{"ppd", o.ppd},
-              {"adaptation_cd_m2", defaults.adaptation_cd_m2},
-              {"display_peak_cd_m2", defaults.display_peak_cd_m2},
-              {"display_black_cd_m2", defaults.display_black_cd_m2},
-              {"masking_slope", defaults.masking_slope},
-              {"beta", defaults.beta},
-              {"csf_peak_sensitivity", defaults.peak_sensitivity}}}};
-}
-
-} // namespace
+namespace {} // namespace
 
 nlohmann::json to_json(const LoadedPair& loaded, const CompareResult& r, const CompareOptions& o) {
     const Pair& p = loaded.pair;
@@ -300,17 +206,10 @@ nlohmann::json to_json(const LoadedPair& loaded, const CompareResult& r, const C
     j["left_out_pixels"] = p.left_out;
     j["nonfinite_test_pixels"] = p.nonfinite_test;
     j["ppd"] = o.ppd;
-    if (r.rmse) {
-        j["rmse"] = rmse_json(*r.rmse, loaded);
-    }
-    if (r.ssim) {
-        j["ssim"] = ssim_json(*r.ssim);
-    }
-    if (r.flip) {
-        j["flip"] = flip_json(*r.flip);
-    }
-    if (r.vdp) {
-        j["vdp_style"] = vdp_json(*r.vdp, o);
+    for (const MetricUnit* m : metric_units()) {
+        if (nlohmann::json part = m->json(loaded, r, o); !part.is_null()) {
+            j[m->json_key] = std::move(part);
+        }
     }
     j["notes"] = r.notes;
     return j;
@@ -337,49 +236,8 @@ std::string to_table(const LoadedPair& loaded, const CompareResult& r, const Com
         std::snprintf(buf, sizeof buf, "  %-44s %s\n", name.c_str(), value.c_str());
         out << buf;
     };
-    if (r.rmse) {
-        const ErrorStats& e = *r.rmse;
-        const bool hdr = p.encoding == Encoding::LinearHdr;
-        row(hdr ? "RMSE (linear HDR)" : "RMSE", fixed(e.rmse));
-        row(hdr ? "MAE (linear HDR)" : "MAE", fixed(e.mae));
-        row("PSNR dB (" + e.psnr_on + ")", fixed(e.psnr_db, 3));
-        if (e.has_noise_floor) {
-            row("reference noise floor (" + loaded.noise_channel + ")", fixed(e.noise_floor));
-            row("corrected RMSE", fixed(e.corrected_rmse));
-        } else {
-            row("reference noise floor", "n/a (no standard-error channel)");
-        }
-    }
-    if (r.ssim && r.ssim->computed) {
-        row("SSIM (mean)", fixed(r.ssim->mean));
-    }
-    if (r.flip) {
-        const FlipResult& f = *r.flip;
-        char ppd[32];
-        std::snprintf(ppd, sizeof ppd, "%.3g", o.ppd);
-        row(f.mode + " mean (" + ppd + " ppd)", fixed(f.stats.mean));
-        row(f.mode + " weighted median", fixed(f.stats.weighted_median));
-        row(f.mode + " quartiles (weighted)", fixed(f.stats.q1) + ", " + fixed(f.stats.q3));
-        row(f.mode + " min, max", fixed(f.stats.min) + ", " + fixed(f.stats.max));
-        if (f.hdr) {
-            row("HDR-FLIP exposures (" + std::string(tone_mapper_name(f.tone_mapper)) + ")",
-                std::to_string(f.hdr->exposures) + " from " + fixed(f.hdr->start, 4) + " to " +
-                    fixed(f.hdr->stop, 4));
-            for (const std::string& rule : f.hdr->rules) {
-                row("HDR-FLIP rule applied", rule);
-            }
-        }
-    }
-    if (r.vdp) {
-        const VdpResult& v = *r.vdp;
-        row("VDP-style mean P", fixed(v.mean));
-        row("VDP-style share P >= 0.75", fixed(v.share_075));
-        row("VDP-style max P", fixed(v.max));
-        if (v.clamped_luminance + v.clamped_display > 0) {
-            row("VDP-style clamped pixels", std::to_string(v.clamped_luminance) + " luminance, " +
-                                                std::to_string(v.clamped_display) +
-                                                " display range");
-        }
+    for (const MetricUnit* m : metric_units()) {
+        m->table(loaded, r, o, row);
     }
     for (const std::string& n : r.notes) {
         out << "note: " << n << "\n";
@@ -407,49 +265,11 @@ std::vector<std::filesystem::path> write_maps(const LoadedPair& loaded, const Co
             e[i] = std::isfinite(v) ? static_cast<float>(v) : 1.0f; // NaN/Inf: worst (shown 1)
         }
     }
-    auto colour_map = [&](const std::string& name) -> std::optional<ColourMap> {
-        std::optional<ColourMap> m = find_colour_map(name);
-        if (!m) {
-            notes.push_back("colour table " + colour_map_path(name).string() + " not found: the " +
-                            name + " picture is written in grey");
+    MapSink sink{dir, exr, written, notes};
+    for (const MetricUnit* m : metric_units()) {
+        if (m->maps) {
+            m->maps(loaded, r, sink);
         }
-        return m;
-    };
-    if (r.flip) {
-        const std::optional<ColourMap> magma = colour_map("magma");
-        const std::filesystem::path png = dir / "flip.png";
-        write_png_rgb8(png, colour_mapped(r.flip->error, magma ? &*magma : nullptr),
-                       p.reference.width, p.reference.height);
-        written.push_back(png);
-        exr.channels["FLIP"] = r.flip->error;
-        if (!r.flip->exposure.empty()) {
-            const std::optional<ColourMap> viridis = colour_map("viridis");
-            const std::filesystem::path e = dir / "flip_exposure.png";
-            write_png_rgb8(e, colour_mapped(r.flip->exposure, viridis ? &*viridis : nullptr),
-                           p.reference.width, p.reference.height);
-            written.push_back(e);
-            exr.channels["FLIP_exposure"] = r.flip->exposure;
-        }
-    }
-    if (r.ssim && r.ssim->computed) {
-        std::vector<std::uint8_t> grey(r.ssim->map.size());
-        for (std::size_t i = 0; i < grey.size(); ++i) {
-            const float s = r.ssim->map[i];
-            grey[i] = static_cast<std::uint8_t>(
-                static_cast<int>(255.0f * (s > 0.0f ? std::min(s, 1.0f) : 0.0f) + 0.5f));
-        }
-        const std::filesystem::path png = dir / "ssim.png";
-        write_png_grey8(png, grey, p.reference.width, p.reference.height);
-        written.push_back(png);
-        exr.channels["SSIM"] = r.ssim->map;
-    }
-    if (r.vdp) {
-        int w = 0, h = 0;
-        const std::vector<std::uint8_t> picture = vdp_style_picture(p, *r.vdp, w, h);
-        const std::filesystem::path png = dir / "vdp_style.png";
-        write_png_rgb8(png, picture, w, h);
-        written.push_back(png);
-        exr.channels["VDP_style_P"] = r.vdp->probability;
     }
     if (with_exr) {
         const std::filesystem::path exr_path = dir / "maps.exr";

@@ -6,6 +6,9 @@
 // edge and point detectors on the unfiltered luminance; then the HyAB colour
 // difference, its remapping, and FLIP = dEc ^ (1 - dEf).
 #include "bench/metrics/flip.h"
+#include "bench/metrics/image_io.h"
+#include "bench/metrics/metric_unit.h"
+#include "bench/metrics/picture.h"
 
 #include <algorithm>
 #include <array>
@@ -720,6 +723,104 @@ FlipResult flip(const Pair& pair, const FlipOptions& o) {
     }
     res.stats = pool_flip(res.error, pair.covered);
     return res;
+}
+
+namespace {
+
+nlohmann::json flip_object(const FlipResult& f) {
+    nlohmann::json m = {{"mode", f.mode},
+                        {"ppd", f.ppd},
+                        {"mean", f.stats.mean},
+                        {"weighted_median", f.stats.weighted_median},
+                        {"q1_weighted", f.stats.q1},
+                        {"q3_weighted", f.stats.q3},
+                        {"min", f.stats.min},
+                        {"max", f.stats.max},
+                        {"histogram_weighted_per_megapixel", f.stats.histogram},
+                        {"pooled_pixels", f.stats.pooled},
+                        {"left_out_pixels", f.left_out},
+                        {"nonfinite_test_pixels", f.nonfinite_test}};
+    if (f.hdr) {
+        m["tone_mapper"] = tone_mapper_name(f.tone_mapper);
+        m["start_exposure"] = f.hdr->start;
+        m["stop_exposure"] = f.hdr->stop;
+        m["exposures"] = f.hdr->exposures;
+        m["replaced_nonfinite_pixels"] = {{"reference", f.hdr->replaced_nonfinite[0]},
+                                          {"test", f.hdr->replaced_nonfinite[1]}};
+        m["clamped_negative_pixels"] = {{"reference", f.hdr->clamped_negative[0]},
+                                        {"test", f.hdr->clamped_negative[1]}};
+        m["rules_applied"] = f.hdr->rules;
+    }
+    return m;
+}
+
+void flip_table(const LoadedPair&, const CompareResult& r, const CompareOptions& o,
+                const TableRow& row) {
+    if (!r.flip) {
+        return;
+    }
+    const FlipResult& f = *r.flip;
+    char ppd[32];
+    std::snprintf(ppd, sizeof ppd, "%.3g", o.ppd);
+    row(f.mode + " mean (" + ppd + " ppd)", fixed(f.stats.mean));
+    row(f.mode + " weighted median", fixed(f.stats.weighted_median));
+    row(f.mode + " quartiles (weighted)", fixed(f.stats.q1) + ", " + fixed(f.stats.q3));
+    row(f.mode + " min, max", fixed(f.stats.min) + ", " + fixed(f.stats.max));
+    if (f.hdr) {
+        row("HDR-FLIP exposures (" + std::string(tone_mapper_name(f.tone_mapper)) + ")",
+            std::to_string(f.hdr->exposures) + " from " + fixed(f.hdr->start, 4) + " to " +
+                fixed(f.hdr->stop, 4));
+        for (const std::string& rule : f.hdr->rules) {
+            row("HDR-FLIP rule applied", rule);
+        }
+    }
+}
+
+void flip_maps(const LoadedPair& loaded, const CompareResult& r, MapSink& sink) {
+    if (!r.flip) {
+        return;
+    }
+    const int w = loaded.pair.reference.width;
+    const int h = loaded.pair.reference.height;
+    const std::optional<ColourMap> magma = colour_map_or_note("magma", sink.notes);
+    const std::filesystem::path png = sink.dir / "flip.png";
+    write_png_rgb8(png, colour_mapped(r.flip->error, magma ? &*magma : nullptr), w, h);
+    sink.written.push_back(png);
+    sink.exr.channels["FLIP"] = r.flip->error;
+    if (!r.flip->exposure.empty()) {
+        const std::optional<ColourMap> viridis = colour_map_or_note("viridis", sink.notes);
+        const std::filesystem::path e = sink.dir / "flip_exposure.png";
+        write_png_rgb8(e, colour_mapped(r.flip->exposure, viridis ? &*viridis : nullptr), w, h);
+        sink.written.push_back(e);
+        sink.exr.channels["FLIP_exposure"] = r.flip->exposure;
+    }
+}
+
+} // namespace
+
+const MetricUnit& flip_unit() {
+    static const MetricUnit unit{
+        .name = "flip",
+        .profile_stage = "score: FLIP",
+        .enabled = &CompareOptions::flip,
+        .score =
+            [](const Pair& p, const CompareOptions& o, CompareResult& r) {
+                FlipOptions fo;
+                fo.ppd = o.ppd;
+                r.flip = flip(p, fo);
+            },
+        .json_key = "flip",
+        .json =
+            [](const LoadedPair&, const CompareResult& r, const CompareOptions&) {
+                return r.flip ? flip_object(*r.flip) : nlohmann::json();
+            },
+        .table = flip_table,
+        .maps = flip_maps,
+        .sweep_columns = {"flip_ao"},
+        .sweep_values = [](const CompareResult& r) -> std::vector<std::optional<double>> {
+            return {r.flip ? std::optional<double>(r.flip->stats.mean) : std::nullopt};
+        }};
+    return unit;
 }
 
 } // namespace ssao::metrics

@@ -3,6 +3,7 @@
 // independent of e, gives E[(t - r)^2] = (t - a)^2 + v: subtracting the mean
 // variance from the MSE removes the reference's own noise on average.
 #include "bench/metrics/rmse.h"
+#include "bench/metrics/metric_unit.h"
 
 #include <algorithm>
 #include <cmath>
@@ -100,6 +101,71 @@ ErrorStats error_stats(const Pair& pair) {
         s.corrected_rmse = std::sqrt(std::max(0.0, s.mse - s.mean_reference_variance));
     }
     return s;
+}
+
+namespace {
+
+nlohmann::json rmse_object(const ErrorStats& e, const LoadedPair& loaded) {
+    nlohmann::json m = {{"RMSE", e.rmse},
+                        {"MAE", e.mae},
+                        {"MSE", e.mse},
+                        {"PSNR_dB", json_number(e.psnr_db)},
+                        {"PSNR_on", e.psnr_on},
+                        {"nonfinite_scored_as", e.worst_error},
+                        {"pooled_pixels", e.pooled},
+                        {"left_out_pixels", e.left_out},
+                        {"nonfinite_test_pixels", e.nonfinite_test}};
+    if (std::isinf(e.psnr_db)) {
+        m["PSNR_note"] = "identical images: infinite";
+    }
+    if (e.has_noise_floor) {
+        m["noise_channel"] = loaded.noise_channel;
+        m["reference_noise_floor"] = e.noise_floor;
+        m["mean_reference_variance"] = e.mean_reference_variance;
+        m["corrected_RMSE"] = e.corrected_rmse;
+    }
+    return m;
+}
+
+void rmse_table(const LoadedPair& loaded, const CompareResult& r, const CompareOptions&,
+                const TableRow& row) {
+    if (!r.rmse) {
+        return;
+    }
+    const ErrorStats& e = *r.rmse;
+    const bool hdr = loaded.pair.encoding == Encoding::LinearHdr;
+    row(hdr ? "RMSE (linear HDR)" : "RMSE", fixed(e.rmse));
+    row(hdr ? "MAE (linear HDR)" : "MAE", fixed(e.mae));
+    row("PSNR dB (" + e.psnr_on + ")", fixed(e.psnr_db, 3));
+    if (e.has_noise_floor) {
+        row("reference noise floor (" + loaded.noise_channel + ")", fixed(e.noise_floor));
+        row("corrected RMSE", fixed(e.corrected_rmse));
+    } else {
+        row("reference noise floor", "n/a (no standard-error channel)");
+    }
+}
+
+} // namespace
+
+// RMSE, MAE, PSNR and the noise floor. Its sweep columns (rmse_ao and the
+// rest, with their bootstrap intervals) are the sweep's own, always on.
+const MetricUnit& rmse_unit() {
+    static const MetricUnit unit{
+        .name = "rmse",
+        .profile_stage = "score: RMSE, MAE, noise floor",
+        .enabled = &CompareOptions::rmse,
+        .score = [](const Pair& p, const CompareOptions&,
+                    CompareResult& r) { r.rmse = error_stats(p); },
+        .json_key = "rmse",
+        .json =
+            [](const LoadedPair& l, const CompareResult& r, const CompareOptions&) {
+                return r.rmse ? rmse_object(*r.rmse, l) : nlohmann::json();
+            },
+        .table = rmse_table,
+        .maps = nullptr,
+        .sweep_columns = {},
+        .sweep_values = nullptr};
+    return unit;
 }
 
 } // namespace ssao::metrics

@@ -4,6 +4,9 @@
 // the local statistics weighted by an 11x11 circular Gaussian (sigma 1.5),
 // C1 = (0.01 L)^2, C2 = (0.03 L)^2 with L = 1, evaluated where the window fits.
 #include "bench/metrics/ssim.h"
+#include "bench/metrics/image_io.h"
+#include "bench/metrics/metric_unit.h"
+#include "common/image.h"
 
 #include <algorithm>
 #include <array>
@@ -192,6 +195,74 @@ SsimResult ssim(const Pair& pair) {
     r.computed = true;
     r.mean = sum / static_cast<double>(r.pooled);
     return r;
+}
+
+namespace {
+
+nlohmann::json ssim_object(const SsimResult& s) {
+    nlohmann::json m = {{"computed", s.computed},
+                        {"pooled_pixels", s.pooled},
+                        {"left_out_mask", s.left_out_mask},
+                        {"left_out_border", s.left_out_border},
+                        {"nonfinite_test_pixels", s.nonfinite_test},
+                        {"window", "11x11 Gaussian, sigma 1.5; K1 0.01, K2 0.03, range 1"}};
+    if (s.computed) {
+        m["SSIM"] = s.mean;
+    } else {
+        m["note"] = s.note;
+    }
+    return m;
+}
+
+void ssim_maps(const LoadedPair& loaded, const CompareResult& r, MapSink& sink) {
+    if (!r.ssim || !r.ssim->computed) {
+        return;
+    }
+    std::vector<std::uint8_t> grey(r.ssim->map.size());
+    for (std::size_t i = 0; i < grey.size(); ++i) {
+        const float s = r.ssim->map[i];
+        grey[i] = static_cast<std::uint8_t>(
+            static_cast<int>(255.0f * (s > 0.0f ? std::min(s, 1.0f) : 0.0f) + 0.5f));
+    }
+    const std::filesystem::path png = sink.dir / "ssim.png";
+    write_png_grey8(png, grey, loaded.pair.reference.width, loaded.pair.reference.height);
+    sink.written.push_back(png);
+    sink.exr.channels["SSIM"] = r.ssim->map;
+}
+
+} // namespace
+
+const MetricUnit& ssim_unit() {
+    static const MetricUnit unit{
+        .name = "ssim",
+        .profile_stage = "score: SSIM",
+        .enabled = &CompareOptions::ssim,
+        .score =
+            [](const Pair& p, const CompareOptions&, CompareResult& r) {
+                r.ssim = ssim(p);
+                if (!r.ssim->computed) {
+                    r.notes.push_back("SSIM not computed: " + r.ssim->note);
+                }
+            },
+        .json_key = "ssim",
+        .json =
+            [](const LoadedPair&, const CompareResult& r, const CompareOptions&) {
+                return r.ssim ? ssim_object(*r.ssim) : nlohmann::json();
+            },
+        .table =
+            [](const LoadedPair&, const CompareResult& r, const CompareOptions&,
+               const TableRow& row) {
+                if (r.ssim && r.ssim->computed) {
+                    row("SSIM (mean)", fixed(r.ssim->mean));
+                }
+            },
+        .maps = ssim_maps,
+        .sweep_columns = {"ssim_ao"},
+        .sweep_values = [](const CompareResult& r) -> std::vector<std::optional<double>> {
+            return {r.ssim && r.ssim->computed ? std::optional<double>(r.ssim->mean)
+                                               : std::nullopt};
+        }};
+    return unit;
 }
 
 } // namespace ssao::metrics

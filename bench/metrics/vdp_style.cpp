@@ -26,6 +26,9 @@
 //   get the reference's value in both images. Luminance is clamped to
 //   [1e-5, 1e12] cd/m^2 (counted).
 #include "bench/metrics/vdp_style.h"
+#include "bench/metrics/image_io.h"
+#include "bench/metrics/metric_unit.h"
+#include "common/image.h"
 
 #include <algorithm>
 #include <array>
@@ -460,6 +463,94 @@ std::vector<std::uint8_t> vdp_style_picture(const Pair& pair, const VdpResult& r
     paint_probability(canvas, display_grey(pair), result, w, h);
     draw_legend(canvas, h + pad, scale, pad, swatch);
     return canvas.rgb;
+}
+
+namespace {
+
+nlohmann::json vdp_object(const VdpResult& v, const CompareOptions& o) {
+    const VdpOptions defaults;
+    return {{"mean_P", v.mean},
+            {"share_P_ge_0.75", v.share_075},
+            {"max_P", v.max},
+            {"pooled_pixels", v.pooled},
+            {"left_out_mask", v.left_out_mask},
+            {"left_out_nonfinite", v.left_out_nonfinite},
+            {"clamped_luminance_pixels", v.clamped_luminance},
+            {"clamped_display_pixels", v.clamped_display},
+            {"bands", v.bands},
+            {"luminance_model", v.luminance_model},
+            {"scale_k", v.scale_k},
+            {"notes", v.notes},
+            {"parameters",
+             {{"ppd", o.ppd},
+              {"adaptation_cd_m2", defaults.adaptation_cd_m2},
+              {"display_peak_cd_m2", defaults.display_peak_cd_m2},
+              {"display_black_cd_m2", defaults.display_black_cd_m2},
+              {"masking_slope", defaults.masking_slope},
+              {"beta", defaults.beta},
+              {"csf_peak_sensitivity", defaults.peak_sensitivity}}}};
+}
+
+void vdp_table(const LoadedPair&, const CompareResult& r, const CompareOptions&,
+               const TableRow& row) {
+    if (!r.vdp) {
+        return;
+    }
+    const VdpResult& v = *r.vdp;
+    row("VDP-style mean P", fixed(v.mean));
+    row("VDP-style share P >= 0.75", fixed(v.share_075));
+    row("VDP-style max P", fixed(v.max));
+    if (v.clamped_luminance + v.clamped_display > 0) {
+        row("VDP-style clamped pixels", std::to_string(v.clamped_luminance) + " luminance, " +
+                                            std::to_string(v.clamped_display) + " display range");
+    }
+}
+
+void vdp_maps(const LoadedPair& loaded, const CompareResult& r, MapSink& sink) {
+    if (!r.vdp) {
+        return;
+    }
+    int w = 0, h = 0;
+    const std::vector<std::uint8_t> picture = vdp_style_picture(loaded.pair, *r.vdp, w, h);
+    const std::filesystem::path png = sink.dir / "vdp_style.png";
+    write_png_rgb8(png, picture, w, h);
+    sink.written.push_back(png);
+    sink.exr.channels["VDP_style_P"] = r.vdp->probability;
+}
+
+} // namespace
+
+const MetricUnit& vdp_unit() {
+    static const MetricUnit unit{
+        .name = "vdp",
+        .profile_stage = "score: VDP-style",
+        .enabled = &CompareOptions::vdp,
+        .score =
+            [](const Pair& p, const CompareOptions& o, CompareResult& r) {
+                if (std::min(p.reference.width, p.reference.height) < 8) {
+                    r.notes.push_back(
+                        "VDP-style not computed: the image is smaller than 8x8 pixels");
+                    return;
+                }
+                VdpOptions vo;
+                vo.ppd = o.ppd;
+                r.vdp = vdp_style(p, vo);
+            },
+        .json_key = "vdp_style",
+        .json =
+            [](const LoadedPair&, const CompareResult& r, const CompareOptions& o) {
+                return r.vdp ? vdp_object(*r.vdp, o) : nlohmann::json();
+            },
+        .table = vdp_table,
+        .maps = vdp_maps,
+        .sweep_columns = {"vdp_mean", "vdp_share_075"},
+        .sweep_values = [](const CompareResult& r) -> std::vector<std::optional<double>> {
+            if (!r.vdp) {
+                return {std::nullopt, std::nullopt};
+            }
+            return {r.vdp->mean, r.vdp->share_075};
+        }};
+    return unit;
 }
 
 } // namespace ssao::metrics
