@@ -280,8 +280,12 @@ class DirReferences {
         if (present) {
             for (std::size_t v = 0; v < files.size(); ++v) {
                 images.push_back(read_exr(out_ / files[v].second));
-                if (images.back().attribute("ssaobench.cache_key") !=
-                    oracle_cache_key(reference_key, name, variants[v])) {
+                // Oracles made before they were traced cosine-only hold the
+                // same AO bits (and AO_uniform besides): accepted too.
+                const std::string found = images.back().attribute("ssaobench.cache_key");
+                if (found != oracle_cache_key(reference_key, name, variants[v]) &&
+                    found != oracle_cache_key(reference_cache_key(scene, view, settings), name,
+                                              variants[v])) {
                     throw InputError((out_ / files[v].second).string() +
                                      " was made with other settings; sweep into a new folder");
                 }

@@ -12,6 +12,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "common/image.h"
+#include "reference/reference_cache.h"
+#include "scenes/scene_library.h"
 #include "tests/run_ssaobench.h"
 #include "tests/test_util.h"
 
@@ -605,6 +608,51 @@ TEST(Sweep, AFolderInUseIsRefusedNamingItsHolder) {
 // A resume keeps what a row means (the manifest) and trusts no row whose
 // files are gone: they are done again, once; tables with a key twice are
 // refused by check and analyze.
+// A folder made before the oracles were traced cosine-only holds oracle
+// files under the two-definition key (the same AO bits): a resume that must
+// read one accepts it, and still refuses a file of other settings.
+TEST(Sweep, ResumeAcceptsOraclesOfTheTwoDefinitionKey) {
+    TempDir dir;
+    const std::string sweep = "sweep --scenes corner --methods mis --samples 8 --width 24 "
+                              "--height 24 --ref-rays 16 --frames 1 --limit-samples 32 "
+                              "--oracles onscreen --cache " +
+                              (dir / "cache").string() + " --out " + (dir / "s").string();
+    ASSERT_EQ(ssaobench(sweep).exit_code, 0);
+    const Scene scene = load_scene(resolve_scene_card("corner", "."));
+    ReferenceSettings rs;
+    rs.width = rs.height = 24;
+    rs.rays = 16;
+    rs.ao_radius_world = scene.ao_radius_world;
+    const std::filesystem::path file = dir / "s" / "oracles" / "corner-0-r1-onscreen.exr";
+    ImageChannels oracle = read_exr(file);
+    ASSERT_EQ(oracle.attribute("ssaobench.cache_key"),
+              oracle_cache_key(reference_cache_key(scene, scene.views[0], oracle_settings(rs)),
+                               "onscreen", 0.0));
+    // As an older sweep wrote it, and not yet listed in references.csv.
+    const auto forget = [&](const std::string& key) {
+        oracle.attributes["ssaobench.cache_key"] = key;
+        write_exr(oracle, file);
+        std::vector<std::string> kept;
+        for (const std::string& line : lines(dir / "s" / "references.csv")) {
+            if (line.find("oracles/") == std::string::npos) {
+                kept.push_back(line);
+            }
+        }
+        std::ofstream out(dir / "s" / "references.csv", std::ios::trunc);
+        for (const std::string& line : kept) {
+            out << line << "\n";
+        }
+    };
+    forget(oracle_cache_key(reference_cache_key(scene, scene.views[0], rs), "onscreen", 0.0));
+    const Result resumed = ssaobench(sweep);
+    EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
+    forget("another key");
+    const Result refused = ssaobench(sweep);
+    EXPECT_EQ(refused.exit_code, 2) << refused.output;
+    EXPECT_NE(refused.output.find("was made with other settings"), std::string::npos)
+        << refused.output;
+}
+
 TEST(Sweep, ResumeChecksSettingsAndFilesAndDuplicatesAreRefused) {
     TempDir dir;
     const std::string options = "sweep --scenes corner --methods hbao,mis --samples 8 "
