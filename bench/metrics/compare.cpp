@@ -190,8 +190,6 @@ CompareResult score(const Pair& pair, const CompareOptions& o) {
     return r;
 }
 
-namespace {} // namespace
-
 nlohmann::json to_json(const LoadedPair& loaded, const CompareResult& r, const CompareOptions& o) {
     const Pair& p = loaded.pair;
     nlohmann::json j;
