@@ -174,21 +174,22 @@ ReferenceSource::get_oracle(const View& view, const std::string& name,
                       stats, [&](double f) { bar.update(f); });
     bar.finish();
     for (std::size_t v = 0; v < variants.size(); ++v) {
-        out[v] = finish_oracle(view, name, variants[v], std::move(images[v]), stats, false);
+        out[v] = finish_oracle({view, reference_key, stats, false}, name, variants[v],
+                               std::move(images[v]));
     }
     return out;
 }
 
 // Annotates an oracle's image and stores it in the cache.
-ReferenceSource::Result ReferenceSource::finish_oracle(const View& view, const std::string& name,
-                                                       double variant, ImageChannels image,
-                                                       const ReferenceStats& stats, bool paired) {
+ReferenceSource::Result ReferenceSource::finish_oracle(const OraclePass& pass,
+                                                       const std::string& name, double variant,
+                                                       ImageChannels image) {
+    const View& view = pass.view;
     const Oracle& oracle = find_oracle(name);
-    const std::string key = oracle_cache_key(
-        reference_cache_key(scene_, view, oracle_settings(settings_)), name, variant);
+    const std::string key = oracle_cache_key(pass.reference_key, name, variant);
     Result r;
     r.image = std::move(image);
-    r.stats = stats;
+    r.stats = pass.stats;
     annotate(r.image, card_, scene_, view, oracle_settings(settings_), r.stats, threads_, key);
     auto& a = r.image.attributes;
     a["ssaobench.kind"] = "oracle";
@@ -199,7 +200,7 @@ ReferenceSource::Result ReferenceSource::finish_oracle(const View& view, const s
     if (oracle.info.takes_thickness) {
         a["oracle.thickness"] = std::to_string(variant) + " R";
     }
-    if (paired) {
+    if (pass.paired) {
         a["oracle.rendered_with"] = "heightfield and thick in one march (reference.seconds is "
                                     "the pair's)";
     }
@@ -227,13 +228,14 @@ std::vector<ReferenceSource::Result> ReferenceSource::render_paired(const View& 
         render_depth_marches(embree(), view, oracle_settings(settings_), *paired_thickness_,
                              threads_, stats, [&](double f) { bar.update(f); });
     bar.finish();
+    const OraclePass pass{view, reference_cache_key(scene_, view, oracle_settings(settings_)),
+                          stats, true};
     std::vector<Result> heightfield;
-    heightfield.push_back(
-        finish_oracle(view, "heightfield", 0.0, std::move(images[0]), stats, true));
+    heightfield.push_back(finish_oracle(pass, "heightfield", 0.0, std::move(images[0])));
     std::vector<Result> thick;
     for (std::size_t v = 0; v < paired_thickness_->size(); ++v) {
-        thick.push_back(finish_oracle(view, "thick", (*paired_thickness_)[v],
-                                      std::move(images[v + 1]), stats, true));
+        thick.push_back(
+            finish_oracle(pass, "thick", (*paired_thickness_)[v], std::move(images[v + 1])));
     }
     const bool heightfield_asked = name == "heightfield";
     waiting_[view.name + "|" + (heightfield_asked ? "thick" : "heightfield")] =

@@ -46,9 +46,16 @@ class ReferenceSource {
     }
 
   private:
-    // `paired`: rendered by render_paired (its metadata says so).
-    Result finish_oracle(const View& view, const std::string& name, double variant,
-                         ImageChannels image, const ReferenceStats& stats, bool paired);
+    // What every image of one oracle pass shares; `paired`: rendered by
+    // render_paired (its metadata says so).
+    struct OraclePass {
+        const View& view;
+        std::string reference_key; // of oracle_settings(settings_)
+        ReferenceStats stats;
+        bool paired;
+    };
+    Result finish_oracle(const OraclePass& pass, const std::string& name, double variant,
+                         ImageChannels image);
     std::vector<Result> render_paired(const View& view, const std::string& name);
     std::optional<std::vector<double>> paired_thickness_;
     std::map<std::string, std::vector<Result>> waiting_; // by view name and oracle name

@@ -261,6 +261,9 @@ class DirReferences {
         const std::vector<double> variants = thick ? thickness : std::vector<double>{0.0};
         const std::string reference_key =
             reference_cache_key(scene, view, oracle_settings(settings));
+        // Oracles made before they were traced cosine-only hold the same AO
+        // bits (and AO_uniform besides): their key is accepted too.
+        const std::string two_definition_key = reference_cache_key(scene, view, settings);
         std::vector<std::pair<std::string, std::string>> files;
         bool present = true;
         for (double t : variants) {
@@ -280,12 +283,9 @@ class DirReferences {
         if (present) {
             for (std::size_t v = 0; v < files.size(); ++v) {
                 images.push_back(read_exr(out_ / files[v].second));
-                // Oracles made before they were traced cosine-only hold the
-                // same AO bits (and AO_uniform besides): accepted too.
                 const std::string found = images.back().attribute("ssaobench.cache_key");
                 if (found != oracle_cache_key(reference_key, name, variants[v]) &&
-                    found != oracle_cache_key(reference_cache_key(scene, view, settings), name,
-                                              variants[v])) {
+                    found != oracle_cache_key(two_definition_key, name, variants[v])) {
                     throw InputError((out_ / files[v].second).string() +
                                      " was made with other settings; sweep into a new folder");
                 }

@@ -20,27 +20,6 @@ void add(const char* stage, double seconds);
 // The table of every stage so far: calls, total seconds, share of `wall_s`.
 void print(std::ostream& out, double wall_s);
 
-class Scope {
-  public:
-    explicit Scope(const char* stage) : stage_(enabled() ? stage : nullptr) {
-        if (stage_) {
-            start_ = std::chrono::steady_clock::now();
-        }
-    }
-    ~Scope() {
-        if (stage_) {
-            add(stage_,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
-        }
-    }
-    Scope(const Scope&) = delete;
-    Scope& operator=(const Scope&) = delete;
-
-  private:
-    const char* stage_ = nullptr;
-    std::chrono::steady_clock::time_point start_{};
-};
-
 // Successive stages of one block: each next() ends the stage before.
 class Sequence {
   public:
@@ -66,6 +45,15 @@ class Sequence {
   private:
     const char* stage_ = nullptr;
     std::chrono::steady_clock::time_point start_{};
+};
+
+// Adds its lifetime to `stage`.
+class Scope {
+  public:
+    explicit Scope(const char* stage) : sequence_(stage) {}
+
+  private:
+    Sequence sequence_;
 };
 
 } // namespace ssao::profile
