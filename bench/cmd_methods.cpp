@@ -8,6 +8,19 @@
 
 namespace ssao {
 
+namespace {
+
+void print_param(const MethodParam& p) {
+    std::cout << "  --param " << p.name << "=" << p.default_value << "  " << p.help;
+    if (p.tunable()) {
+        std::cout << " [tune searches " << p.tune_lowest << " to " << p.tune_highest
+                  << (p.tune_log ? ", log scale" : "") << "]";
+    }
+    std::cout << "\n";
+}
+
+} // namespace
+
 Subcommand add_methods_command(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("methods", "List the SSAO methods: citation, estimated "
                                                   "quantity, how samples map onto loops");
@@ -17,9 +30,12 @@ Subcommand add_methods_command(CLI::App& app) {
                               << "\n  estimates: " << m.estimates << "\n  samples:   " << m.samples
                               << " (N >= " << m.min_samples << ", at most " << kMaxSamples << ")\n";
                     for (const MethodParam& p : m.params) {
-                        std::cout << "  --param " << p.name << "=" << p.default_value << "  "
-                                  << p.help << "\n";
+                        print_param(p);
                     }
+                }
+                std::cout << "every method also has\n";
+                for (const MethodParam& p : common_params()) {
+                    print_param(p);
                 }
             }};
 }

@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
     commands.push_back(ssao::add_check_command(app));
     commands.push_back(ssao::add_analyze_command(app));
     commands.push_back(ssao::add_reproduce_command(app));
+    commands.push_back(ssao::add_tune_command(app));
 #endif
     try {
         app.parse(argc, argv);

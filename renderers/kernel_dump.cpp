@@ -21,6 +21,7 @@ KernelDump::KernelDump(const SsaoMethod& method, int samples,
     impl_->program = gl::link_compute_program(kernel_dump_source(method, resolved));
     const SampleLayout layout = method.layout(samples, resolved);
     const GLuint p = impl_->program.id();
+    set_param_uniforms(p, method, resolved);
     glProgramUniform1i(p, glGetUniformLocation(p, "u_outer"), layout.outer);
     glProgramUniform1i(p, glGetUniformLocation(p, "u_inner"), layout.inner);
     glProgramUniform1i(p, glGetUniformLocation(p, "u_samples"), samples);

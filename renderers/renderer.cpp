@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <optional>
 
 #include "common/error.h"
 #include "common/stage_profile.h"
@@ -109,6 +110,21 @@ struct Targets {
     gl::Framebuffer gbuffer, raw_fbo, half_fbo, blurred_fbo, shaded_fbo;
 };
 
+// A fresh image of the G-buffer's linear depth and its coverage mask.
+void read_depth_and_mask(const Targets& t, int width, int height, ImageChannels& img) {
+    img = ImageChannels(width, height);
+    img.channels["depth"] = gl::read_texture(t.linear_depth.id(), width, height, 1);
+    std::vector<float>& mask = img.add_channel("mask");
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+        mask[i] = img.channels["depth"][i] > 0 ? 1.0f : 0.0f;
+    }
+}
+
+bool same_view(const View& a, const View& b) {
+    return a.eye == b.eye && a.target == b.target && a.up == b.up && a.fov_y_deg == b.fov_y_deg &&
+           a.near == b.near && a.far == b.far;
+}
+
 } // namespace
 
 struct Renderer::Impl {
@@ -192,6 +208,8 @@ struct Renderer::Impl {
                      RenderOutput& out);
     void read_back(const Targets& t, const RenderSettings& s, const glm::mat3& view_rotation,
                    const std::vector<float>* reference_ao, ImageChannels& img) const;
+    void draw_ao_only(const Camera& cam, const View& view, const Targets& t, GLuint ssao,
+                      const RenderSettings& s, RenderOutput& out);
 
     // The render targets at this size, kept between renders of one size.
     const Targets& targets(int width, int height) {
@@ -199,6 +217,7 @@ struct Renderer::Impl {
             cached_targets.reset();
             cached_targets = std::make_unique<Targets>(width, height);
             cached_size = glm::ivec2(width, height);
+            gbuffer_view.reset();
         }
         return *cached_targets;
     }
@@ -211,6 +230,7 @@ struct Renderer::Impl {
     gl::Buffer counters;
     std::unique_ptr<Targets> cached_targets;
     glm::ivec2 cached_size{0, 0};
+    std::optional<View> gbuffer_view; // what the cached targets' G-buffer shows
     std::shared_ptr<SsaoPrograms> ssao_programs;
 };
 
@@ -280,7 +300,9 @@ GLuint Renderer::Impl::prepare_ssao(const SsaoMethod& method, const View& view,
     set(sp, "u_size", glm::ivec2(s.width, s.height));
     set(sp, "u_tan_half_fov_y", static_cast<float>(tan_half));
     set(sp, "u_aspect", static_cast<float>(s.width) / static_cast<float>(s.height));
-    set(sp, "u_radius", static_cast<float>(scene.ao_radius_world * s.radius_scale));
+    set(sp, "u_radius",
+        static_cast<float>(scene.ao_radius_world * s.radius_scale *
+                           common_param_value(out.params, kRadiusParam)));
     set(sp, "u_proj_scale", static_cast<float>(s.height / (2.0 * tan_half)));
     set(sp, "u_samples", s.samples);
     set(sp, "u_outer", out.layout.outer);
@@ -288,6 +310,9 @@ GLuint Renderer::Impl::prepare_ssao(const SsaoMethod& method, const View& view,
     set(sp, "u_grid_rows", grid_rows(out.layout.outer));
     set(sp, "u_seed", static_cast<unsigned>(s.seed));
     set(sp, "u_clamp", s.clamp_ao ? 1 : 0);
+    set(sp, "u_ao_scale", static_cast<float>(common_param_value(out.params, kAoScaleParam)));
+    set(sp, "u_ao_offset", static_cast<float>(common_param_value(out.params, kAoOffsetParam)));
+    set_param_uniforms(sp, method, out.params);
     return sp;
 }
 
@@ -351,12 +376,7 @@ void Renderer::Impl::read_back(const Targets& t, const RenderSettings& s,
                                const glm::mat3& view_rotation,
                                const std::vector<float>* reference_ao, ImageChannels& img) const {
     const glm::ivec2 size(s.width, s.height);
-    img = ImageChannels(s.width, s.height);
-    img.channels["depth"] = gl::read_texture(t.linear_depth.id(), s.width, s.height, 1);
-    std::vector<float>& mask = img.add_channel("mask");
-    for (std::size_t i = 0; i < mask.size(); ++i) {
-        mask[i] = img.channels["depth"][i] > 0 ? 1.0f : 0.0f;
-    }
+    read_depth_and_mask(t, s.width, s.height, img);
     store_normals(img, "Ng", gl::read_texture(t.geometric_normal.id(), s.width, s.height, 4),
                   view_rotation);
     store_normals(img, "Ns", gl::read_texture(t.shading_normal.id(), s.width, s.height, 4),
@@ -381,6 +401,24 @@ void Renderer::Impl::read_back(const Targets& t, const RenderSettings& s,
     gl::check("read-back");
 }
 
+void Renderer::Impl::draw_ao_only(const Camera& cam, const View& view, const Targets& t,
+                                  GLuint ssao, const RenderSettings& s, RenderOutput& out) {
+    const glm::ivec2 size(s.width, s.height);
+    if (!gbuffer_view || !same_view(*gbuffer_view, view)) {
+        gbuffer_pass(cam, t);
+        gbuffer_view = view;
+    }
+    ssao_pass(t, ssao, s.ssao_shading_normal, size);
+    ImageChannels& img = out.image;
+    read_depth_and_mask(t, s.width, s.height, img);
+    img.channels["AO"] = gl::read_texture(t.ao_raw.id(), s.width, s.height, 1);
+    if (s.blur) {
+        blur_pass(t, size, s.blur_settings);
+        img.channels["AO_blurred"] = gl::read_texture(t.ao_blurred.id(), s.width, s.height, 1);
+    }
+    gl::check("AO-only frame");
+}
+
 RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
                                     const std::vector<float>* reference_ao) {
     const SsaoMethod& method =
@@ -397,8 +435,14 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
     set(gbuffer_program.id(), "u_projection", glm::mat4(cam.projection_reversed_z()));
     const GLuint ssao = prepare_ssao(method, view, s, out);
     prepare_shading(view, s, view_rotation);
+    if (s.ao_only) {
+        stage.next("render: AO only");
+        draw_ao_only(cam, view, t, ssao, s, out);
+        return out;
+    }
     stage.next("render: frames (warm-up and timed)");
     time_frames(cam, t, ssao, s, out);
+    gbuffer_view = view;
     stage.next("render: read-back and extra shading");
     read_back(t, s, view_rotation, reference_ao, out.image);
     return out;

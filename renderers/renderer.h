@@ -36,6 +36,10 @@ struct RenderSettings {
     float ambient = 0.4f;
     bool clamp_ao = true;      // false: the raw estimate (tests of an estimator's mean)
     double radius_scale = 1.0; // the AO radius is the scene's times this
+    // Only what a search's objective reads (ssaobench tune): AO, AO_blurred
+    // with the blur, mask and depth, one untimed frame, and the G-buffer
+    // drawn again only when the view or size differs from the last render's.
+    bool ao_only = false;
     // When set, used instead of looking `method` up in the registry (the
     // benchmarks' bare fetch loop, which is not an SSAO method).
     const SsaoMethod* method_definition = nullptr;

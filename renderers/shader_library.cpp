@@ -1,6 +1,9 @@
 #include "renderers/shader_library.h"
 
+#include <cstdlib>
 #include <stdexcept>
+
+#include <glad/gl.h>
 
 namespace ssao {
 
@@ -37,17 +40,23 @@ std::string expand_includes(const std::string& source) {
     return out;
 }
 
+std::string glsl_name(const std::string& param) {
+    std::string name = param;
+    for (char& c : name) {
+        c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    }
+    return name;
+}
+
 std::string method_source(const SsaoMethod& method,
                           const std::map<std::string, std::string>& params) {
     std::string defines;
     for (const MethodParam& p : method.params) {
         const std::string& value = params.at(p.name);
-        std::string name = p.name;
-        for (char& c : name) {
-            c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-        }
-        if (p.choices.empty()) {
-            defines += "#define P_" + name + " float(" + value + ")\n";
+        const std::string name = glsl_name(p.name);
+        if (p.choices.empty()) { // a uniform: a search over it reuses the program
+            defines += "uniform float u_param_" + name + ";\n#define P_" + name + " u_param_" +
+                       name + "\n";
         } else {
             defines += "#define P_" + name + "_" + value + " 1\n";
         }
@@ -57,6 +66,17 @@ std::string method_source(const SsaoMethod& method,
 }
 
 } // namespace
+
+void set_param_uniforms(unsigned program, const SsaoMethod& method,
+                        const std::map<std::string, std::string>& params) {
+    for (const MethodParam& p : method.params) {
+        if (p.choices.empty()) {
+            const std::string uniform = "u_param_" + glsl_name(p.name);
+            glProgramUniform1f(program, glGetUniformLocation(program, uniform.c_str()),
+                               std::strtof(params.at(p.name).c_str(), nullptr));
+        }
+    }
+}
 
 std::string ssao_method_source(const SsaoMethod& method,
                                const std::map<std::string, std::string>& params) {

@@ -13,10 +13,15 @@ namespace ssao {
 // The text of an embedded shader file; std::runtime_error if absent.
 const std::string& shader_text(const std::string& file);
 
-// "#version 450 core", the method's parameters as #defines (P_<name> for
-// numbers, P_<name>_<value> for choices), the common prelude, the method.
+// "#version 450 core", the method's parameters (P_<name> for numbers, a
+// uniform u_param_<name>; P_<name>_<value> #defined for choices), the common
+// prelude, the method. The source depends on the choices only.
 std::string ssao_fragment_source(const SsaoMethod& method,
                                  const std::map<std::string, std::string>& params);
+
+// Sets a program's u_param_<name> uniforms from resolved parameters.
+void set_param_uniforms(unsigned program, const SsaoMethod& method,
+                        const std::map<std::string, std::string>& params);
 
 // The method without an entry point (tests add their own compute entry).
 std::string ssao_method_source(const SsaoMethod& method,

@@ -208,7 +208,8 @@ namespace {
 std::vector<glm::vec4> run_glsl(const std::string& method, const std::vector<glm::vec2>& xi,
                                 const std::string& body, std::uint32_t* zero_weights = nullptr) {
     const SsaoMethod& m = find_ssao_method(method);
-    const std::string source = ssao_method_source(m, resolve_params(m, 24, {})) + R"(
+    const std::map<std::string, std::string> params = resolve_params(m, 24, {});
+    const std::string source = ssao_method_source(m, params) + R"(
 layout(local_size_x = 1) in;
 layout(std430, binding = 5) readonly buffer Inputs { vec2 xi[]; };
 layout(std430, binding = 6) writeonly buffer Outputs { vec4 out_value[]; };
@@ -216,6 +217,7 @@ void main() {
     int i = int(gl_GlobalInvocationID.x);
     )" + body + "\n}\n";
     gl::Program program = gl::link_compute_program(source);
+    set_param_uniforms(program.id(), m, params);
     gl::Buffer in = gl::make_buffer(xi.data(), xi.size() * sizeof(glm::vec2));
     gl::Buffer out = gl::make_buffer(nullptr, xi.size() * sizeof(glm::vec4));
     const std::uint32_t zero = 0;

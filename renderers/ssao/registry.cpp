@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
 
 #include "common/error.h"
 
@@ -57,15 +59,25 @@ SampleLayout mis_march_layout(int n, const MethodParams& params) {
     return {per_technique, steps, 2 * per_technique * steps, 2 * per_technique};
 }
 
+// A parameter with the range `ssaobench tune` searches.
+MethodParam searched(MethodParam p, double lowest, double highest, bool log_scale) {
+    p.tune_lowest = lowest;
+    p.tune_highest = highest;
+    p.tune_log = log_scale;
+    return p;
+}
+
 // Chosen on the built-in scenes only (never on the shared ones).
 const MethodParam kSteps{
     "steps", "2", {}, "march steps per direction up to R (N = directions x steps)"};
-const MethodParam kThickness{"thickness",
-                             "1",
-                             {},
-                             "thickness T of every depth texel, in units of R, measured along "
-                             "the view ray as the thick oracle does",
-                             0.0};
+// Searched over the thick oracle's thicknesses and a little beyond.
+const MethodParam kThickness = searched({"thickness",
+                                         "1",
+                                         {},
+                                         "thickness T of every depth texel, in units of R, "
+                                         "measured along the view ray as the thick oracle does",
+                                         0.0},
+                                        0.05, 4.0, true);
 
 const MethodParam kTarget{"target",
                           "cos",
@@ -131,8 +143,10 @@ std::vector<SsaoMethod> tap_methods() {
          .samples = "N taps in a screen-space disk, one depth fetch each",
          .min_samples = 1,
          .layout = taps,
-         .params = {
-             {"sigma", "1", {}, "intensity sigma in units of the AO radius (uncalibrated)", 0.0}}}};
+         // The paper leaves sigma to the artist; searched over 0.1 to 4.
+         .params = {searched(
+             {"sigma", "1", {}, "intensity sigma in units of the AO radius (uncalibrated)", 0.0},
+             0.1, 4.0, true)}}};
 }
 
 // The horizon-based methods.
@@ -168,21 +182,25 @@ std::vector<SsaoMethod> horizon_methods() {
               "(XeGTAO's XE_GTAO_DEFAULT_RADIUS_MULTIPLIER, tuned against ray-traced AO with f)",
               1e-3,
               1e3},
-             {"falloff",
-              "0.615",
-              {},
-              "falloff range f in units of R_e: full weight to (1 - f) R_e, none at R_e "
-              "(XeGTAO's XE_GTAO_DEFAULT_FALLOFF_RANGE)",
-              1e-3,
-              1.0},
-             {"thin_occluder",
-              "0",
-              {},
-              "XeGTAO's thin-occluder compensation c: a sample's falloff distance takes its "
-              "depth difference times 1 + c, so occluders far in front or behind fade sooner (0: "
-              "off, the source's default; its suggested range is 0 to 0.7)",
-              0.0,
-              1e3}}}};
+             // Not searched: the common radius is the same degree of freedom.
+             searched({"falloff",
+                       "0.615",
+                       {},
+                       "falloff range f in units of R_e: full weight to (1 - f) R_e, none at R_e "
+                       "(XeGTAO's XE_GTAO_DEFAULT_FALLOFF_RANGE)",
+                       1e-3,
+                       1.0},
+                      0.05, 1.0, false),
+             searched({"thin_occluder",
+                       "0",
+                       {},
+                       "XeGTAO's thin-occluder compensation c: a sample's falloff distance takes "
+                       "its depth difference times 1 + c, so occluders far in front or behind "
+                       "fade sooner (0: off, the source's default; its suggested range is 0 to "
+                       "0.7)",
+                       0.0,
+                       1e3},
+                      0.0, 0.7, false)}}};
 }
 
 // The hemisphere estimators of the paper's Eq. 8 and its MIS.
@@ -259,12 +277,14 @@ std::vector<SsaoMethod> thickness_methods() {
          .min_samples = 2,
          .layout = gtao_layout,
          .params =
-             {{"thickness",
-               "1",
-               {},
-               "thickness T of every depth texel, in units of R, along the view ray in depth (the "
-               "thick oracle's slab); chosen as the marched methods' on the built-in scenes",
-               0.0},
+             {searched({"thickness",
+                        "1",
+                        {},
+                        "thickness T of every depth texel, in units of R, along the view ray in "
+                        "depth (the thick oracle's slab); chosen as the marched methods' on the "
+                        "built-in scenes",
+                        0.0},
+                       0.05, 4.0, true),
               {"weight",
                "uniform",
                {"uniform", "cos"},
@@ -371,6 +391,61 @@ MethodParamFlag parse_method_param_flag(const std::string& flag) {
     return {flag.substr(0, dot), flag.substr(dot + 1, eq - dot - 1), flag.substr(eq + 1)};
 }
 
+const std::vector<MethodParam>& common_params() {
+    static const std::vector<MethodParam> params = {
+        searched({kRadiusParam,
+                  "1",
+                  {},
+                  "the method's AO radius in units of the scene's R (the reference keeps R)",
+                  1e-3,
+                  1e3},
+                 0.25, 4.0, true),
+        {kAoScaleParam,
+         "1",
+         {},
+         "calibration a of ao' = clamp(a ao + b), applied to the clamped estimate (tune fits it "
+         "in closed form)",
+         -1e3,
+         1e3},
+        {kAoOffsetParam, "0", {}, "calibration b of ao' = clamp(a ao + b)", -1e3, 1e3}};
+    return params;
+}
+
+const MethodParam* find_param(const SsaoMethod& method, const std::string& name) {
+    for (const auto* list : {&method.params, &common_params()}) {
+        for (const MethodParam& p : *list) {
+            if (p.name == name) {
+                return &p;
+            }
+        }
+    }
+    return nullptr;
+}
+
+std::vector<const MethodParam*> tunable_params(const SsaoMethod& method) {
+    std::vector<const MethodParam*> out = {find_param(method, kRadiusParam)};
+    for (const MethodParam& p : method.params) {
+        if (p.tunable()) {
+            out.push_back(&p);
+        }
+    }
+    return out;
+}
+
+double common_param_value(const std::map<std::string, std::string>& params,
+                          const std::string& name) {
+    const auto it = params.find(name);
+    if (it != params.end()) {
+        return std::strtod(it->second.c_str(), nullptr); // checked by resolve_params
+    }
+    for (const MethodParam& p : common_params()) {
+        if (p.name == name) {
+            return std::strtod(p.default_value.c_str(), nullptr);
+        }
+    }
+    throw std::logic_error("no common parameter '" + name + "'");
+}
+
 std::map<std::string, std::string> resolve_params(const SsaoMethod& method, int samples,
                                                   const std::map<std::string, std::string>& given) {
     if (samples < method.min_samples || samples > kMaxSamples) {
@@ -383,18 +458,18 @@ std::map<std::string, std::string> resolve_params(const SsaoMethod& method, int 
         out[p.name] = p.default_value;
     }
     for (const auto& [key, value] : given) {
-        const auto it = std::find_if(method.params.begin(), method.params.end(),
-                                     [&](const MethodParam& p) { return p.name == key; });
-        if (it == method.params.end()) {
+        const MethodParam* param = find_param(method, key);
+        if (!param) {
             std::string valid;
-            for (const MethodParam& p : method.params) {
-                valid += (valid.empty() ? "" : ", ") + p.name;
+            for (const auto* list : {&method.params, &common_params()}) {
+                for (const MethodParam& p : *list) {
+                    valid += (valid.empty() ? "" : ", ") + p.name;
+                }
             }
             throw InputError("--param " + key + "=" + value + ": method '" + method.name +
-                             "' has no parameter '" + key +
-                             "' (it has: " + (valid.empty() ? "none" : valid) + ")");
+                             "' has no parameter '" + key + "' (it has: " + valid + ")");
         }
-        check_value(*it, value);
+        check_value(*param, value);
         out[key] = value;
     }
     return out;

@@ -33,7 +33,24 @@ struct MethodParam {
     // A number's valid range: the values the shader stays finite for.
     double lowest = -1e30;
     double highest = 1e30;
+    // The range `ssaobench tune` searches (the source's where it gives one);
+    // tunable when tune_lowest < tune_highest. A scale (a radius, a
+    // thickness) is searched on a log scale.
+    double tune_lowest = 0;
+    double tune_highest = 0;
+    bool tune_log = false;
+    bool tunable() const { return tune_lowest < tune_highest; }
 };
+
+// The parameters every method has, applied by the renderer around the
+// method's shader: the method's AO radius in units of the scene's R (the
+// reference keeps R), and the calibration ao' = clamp(ao_scale * ao +
+// ao_offset) of its clamped estimate. A row names them only when they are
+// set, so a sweep at the defaults names the same rows as before they existed.
+inline constexpr const char* kRadiusParam = "radius";
+inline constexpr const char* kAoScaleParam = "ao_scale";
+inline constexpr const char* kAoOffsetParam = "ao_offset";
+const std::vector<MethodParam>& common_params();
 
 struct SsaoMethod {
     std::string name;
@@ -54,9 +71,15 @@ const std::vector<SsaoMethod>& ssao_methods();
 // InputError listing the valid names when there is none called `name`.
 const SsaoMethod& find_ssao_method(const std::string& name);
 
-// Checks N against the method's range and KEY=VALUE settings against its
-// parameters (InputError naming what is wrong); returns every parameter
-// with its value, defaults filled in.
+// What `ssaobench tune` searches for a method: the common radius, then the
+// method's own tunable numbers (its choices and loop counts are kept).
+std::vector<const MethodParam*> tunable_params(const SsaoMethod& method);
+// The method's parameter or common parameter called `name`, or null.
+const MethodParam* find_param(const SsaoMethod& method, const std::string& name);
+// A common parameter's value in resolved parameters (its default when unset).
+double common_param_value(const std::map<std::string, std::string>& params,
+                          const std::string& name);
+
 // One --param flag, METHOD.KEY=VALUE, split into its parts (checked later by
 // resolve_params); InputError naming the flag when it has another form.
 struct MethodParamFlag {
@@ -64,6 +87,10 @@ struct MethodParamFlag {
 };
 MethodParamFlag parse_method_param_flag(const std::string& flag);
 
+// Checks N against the method's range and KEY=VALUE settings against its
+// parameters and the common ones (InputError naming what is wrong); returns
+// every parameter of the method with its value, defaults filled in, and the
+// common parameters that were given.
 std::map<std::string, std::string> resolve_params(const SsaoMethod& method, int samples,
                                                   const std::map<std::string, std::string>& given);
 

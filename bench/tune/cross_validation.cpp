@@ -1,0 +1,282 @@
+#include "bench/tune/cross_validation.h"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "common/error.h"
+
+namespace ssao::tune {
+
+namespace {
+
+double parse_bound(const std::string& text, const std::string& item) {
+    double x = 0;
+    const auto [stop, error] = std::from_chars(text.data(), text.data() + text.size(), x);
+    if (text.empty() || error != std::errc() || stop != text.data() + text.size() ||
+        !std::isfinite(x)) {
+        throw InputError("--params " + item + ": expected METHOD.KEY=LO:HI with finite numbers");
+    }
+    return x;
+}
+
+std::string param_names(const SsaoMethod& method) {
+    std::string names;
+    for (const auto* list : {&method.params, &common_params()}) {
+        for (const MethodParam& p : *list) {
+            names += (names.empty() ? "" : ", ") + p.name;
+        }
+    }
+    return names;
+}
+
+// The parameter an override names, checked (InputError naming it).
+const MethodParam& overridden_param(const SsaoMethod& method, const std::string& key,
+                                    std::pair<double, double> range) {
+    const std::string item = "--params " + method.name + "." + key;
+    const MethodParam* p = find_param(method, key);
+    if (!p) {
+        throw InputError(item + ": method '" + method.name + "' has no parameter '" + key +
+                         "' (it has: " + param_names(method) + ")");
+    }
+    if (!p->choices.empty()) {
+        throw InputError(item + ": a choice, not a number; tune searches numbers only");
+    }
+    if (key == kAoScaleParam || key == kAoOffsetParam) {
+        throw InputError(item + ": the calibration, fitted in closed form (see --calibration)");
+    }
+    if (range.first < p->lowest || range.second > p->highest) {
+        throw InputError(item + ": bounds outside the parameter's range [" + value_text(p->lowest) +
+                         ", " + value_text(p->highest) + "]");
+    }
+    return *p;
+}
+
+double start_value(const MethodParam& p, const Params& fixed) {
+    const auto it = fixed.find(p.name);
+    return std::strtod((it != fixed.end() ? it->second : p.default_value).c_str(), nullptr);
+}
+
+template <class Map> const typename Map::mapped_type* lookup(const Map& map, const std::string& k) {
+    const auto it = map.find(k);
+    return it == map.end() ? nullptr : &it->second;
+}
+
+} // namespace
+
+void parse_bound_override(const std::string& item, BoundOverrides& into) {
+    const MethodParamFlag f = parse_method_param_flag(item);
+    const auto colon = f.value.find(':');
+    if (colon == std::string::npos) {
+        throw InputError("--params " + item + ": expected METHOD.KEY=LO:HI");
+    }
+    const double lo = parse_bound(f.value.substr(0, colon), item);
+    const double hi = parse_bound(f.value.substr(colon + 1), item);
+    if (!(lo < hi)) {
+        throw InputError("--params " + item + ": expected LO < HI");
+    }
+    into[f.method][f.key] = {lo, hi};
+}
+
+std::vector<Dimension> search_box(const SsaoMethod& method, const TuneOptions& options) {
+    static const std::map<std::string, std::pair<double, double>> none;
+    static const Params no_params;
+    const auto* overrides_found = lookup(options.bounds, method.name);
+    const auto& overrides = overrides_found ? *overrides_found : none;
+    const auto* fixed_found = lookup(options.fixed, method.name);
+    const Params& fixed = fixed_found ? *fixed_found : no_params;
+    std::vector<const MethodParam*> searched;
+    for (const MethodParam* p : tunable_params(method)) {
+        if (!fixed.count(p->name) || overrides.count(p->name)) { // --param alone fixes it
+            searched.push_back(p);
+        }
+    }
+    for (const auto& [key, range] : overrides) {
+        const MethodParam& p = overridden_param(method, key, range);
+        if (std::find(searched.begin(), searched.end(), &p) == searched.end()) {
+            searched.push_back(&p);
+        }
+    }
+    std::vector<Dimension> box;
+    for (const MethodParam* p : searched) {
+        const auto* range = lookup(overrides, p->name);
+        Dimension d{p->name, range ? range->first : p->tune_lowest,
+                    range ? range->second : p->tune_highest, p->tune_log, 0};
+        d.log_scale = d.log_scale && d.lowest > 0;
+        d.start = std::clamp(start_value(*p, fixed), d.lowest, d.highest);
+        const auto* starts = lookup(options.starts, method.name);
+        if (starts && starts->count(p->name)) {
+            d.start = std::clamp(starts->at(p->name), d.lowest, d.highest);
+        }
+        box.push_back(d);
+    }
+    return box;
+}
+
+namespace {
+
+Params to_params(const std::vector<Dimension>& box, const std::vector<double>& values) {
+    Params p;
+    for (std::size_t i = 0; i < box.size(); ++i) {
+        p[box[i].name] = value_text(values[i]);
+    }
+    return p;
+}
+
+// What the fits of one method share.
+struct FitContext {
+    MethodObjective& objective;
+    const std::vector<Dimension>& box;
+    const TuneOptions& options;
+    Params defaults; // the box's starts
+};
+
+Fit run_fit(FitContext& c, Fit fit, const std::vector<int>& train, const std::vector<int>& test) {
+    const SearchResult r = minimize(
+        c.box,
+        [&](const std::vector<double>& values) {
+            return c.objective.fit(to_params(c.box, values), train).rmse;
+        },
+        c.options.search);
+    const Params best = to_params(c.box, r.best);
+    const MethodObjective::Score score = c.objective.fit(best, train);
+    fit.params = best;
+    if (c.options.objective.calibrate) {
+        fit.params[kAoScaleParam] = value_text(score.calibration.scale);
+        fit.params[kAoOffsetParam] = value_text(score.calibration.offset);
+    }
+    fit.evaluations = r.evaluations;
+    fit.renders = r.evaluations * static_cast<int>(train.size());
+    fit.stop = r.stop;
+    fit.rmse_train = score.rmse;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    fit.rmse_held_out = test.empty() ? nan : c.objective.score(best, test, score.calibration);
+    fit.rmse_default = test.empty() ? nan : c.objective.score(c.defaults, test, {});
+    fit.rmse_default_calibrated =
+        test.empty()
+            ? nan
+            : c.objective.score(c.defaults, test, c.objective.fit(c.defaults, train).calibration);
+    return fit;
+}
+
+Fit new_fit(const std::string& held_out, std::vector<std::string> trained_on) {
+    Fit f;
+    f.held_out = held_out;
+    f.trained_on = std::move(trained_on);
+    return f;
+}
+
+std::string describe(const std::string& method, const Fit& f) {
+    std::string params;
+    for (const auto& [k, v] : f.params) {
+        params += " " + k + "=" + v;
+    }
+    const bool self = f.trained_on == std::vector<std::string>{f.held_out};
+    return method +
+           (f.held_out == "*" ? " on all scenes"
+            : self            ? " on " + f.held_out + " alone"
+                              : " for " + f.held_out) +
+           ": " + std::to_string(f.evaluations) + " evaluations, RMSE " + value_text(f.rmse_train) +
+           " trained" +
+           (std::isnan(f.rmse_held_out) ? "" : ", " + value_text(f.rmse_held_out) + " scored") +
+           ";" + params;
+}
+
+} // namespace
+
+MethodTuning tune_method(const SsaoMethod& method, const std::vector<TuneView>& views,
+                         const TuneOptions& options,
+                         const std::function<void(const std::string&)>& progress) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::string> scenes;
+    std::map<std::string, std::vector<int>> views_of;
+    for (std::size_t i = 0; i < views.size(); ++i) {
+        if (!views_of.count(views[i].scene)) {
+            scenes.push_back(views[i].scene);
+        }
+        views_of[views[i].scene].push_back(static_cast<int>(i));
+    }
+    const auto* fixed = lookup(options.fixed, method.name);
+    MethodObjective objective(method, fixed ? *fixed : Params{}, views, options.objective);
+    MethodTuning out{method.name, search_box(method, options), {}, {}, 0, 0};
+    std::vector<double> starts;
+    for (const Dimension& d : out.box) {
+        starts.push_back(round_significant(d.start));
+    }
+    FitContext c{objective, out.box, options, to_params(out.box, starts)};
+    auto report = [&](const Fit& f) {
+        if (progress) {
+            progress(describe(method.name, f));
+        }
+    };
+    for (std::size_t s = 0; scenes.size() > 1 && s < scenes.size(); ++s) {
+        std::vector<int> train;
+        std::vector<std::string> names;
+        for (const std::string& other : scenes) {
+            if (other != scenes[s]) {
+                train.insert(train.end(), views_of[other].begin(), views_of[other].end());
+                names.push_back(other);
+            }
+        }
+        out.folds.push_back(run_fit(c, new_fit(scenes[s], names), train, views_of[scenes[s]]));
+        report(out.folds.back());
+    }
+    std::vector<int> all(views.size());
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        all[i] = static_cast<int>(i);
+    }
+    out.folds.push_back(run_fit(c, new_fit("*", scenes), all, {}));
+    report(out.folds.back());
+    for (std::size_t s = 0; options.self_fits && s < scenes.size(); ++s) {
+        const std::vector<int>& own = views_of[scenes[s]];
+        out.self.push_back(run_fit(c, new_fit(scenes[s], {scenes[s]}), own, own));
+        report(out.self.back());
+    }
+    out.renders = objective.renders();
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return out;
+}
+
+namespace {
+
+nlohmann::json number_or_null(double x) {
+    return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+
+nlohmann::json fits_json(const std::vector<Fit>& fits) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const Fit& f : fits) {
+        out[f.held_out] = {{"trained_on", f.trained_on},
+                           {"params", f.params},
+                           {"evaluations", f.evaluations},
+                           {"renders", f.renders},
+                           {"stop", f.stop},
+                           {"rmse_train", number_or_null(f.rmse_train)},
+                           {"rmse_held_out", number_or_null(f.rmse_held_out)},
+                           {"rmse_default", number_or_null(f.rmse_default)},
+                           {"rmse_default_calibrated", number_or_null(f.rmse_default_calibrated)}};
+    }
+    return out;
+}
+
+} // namespace
+
+nlohmann::json to_json(const MethodTuning& t) {
+    nlohmann::json box = nlohmann::json::array();
+    for (const Dimension& d : t.box) {
+        box.push_back({{"name", d.name},
+                       {"lowest", d.lowest},
+                       {"highest", d.highest},
+                       {"log_scale", d.log_scale},
+                       {"start", d.start}});
+    }
+    return {{"searched", box},
+            {"folds", fits_json(t.folds)},
+            {"self", fits_json(t.self)},
+            {"renders", t.renders},
+            {"seconds", t.seconds}};
+}
+
+} // namespace ssao::tune

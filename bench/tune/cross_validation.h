@@ -1,0 +1,77 @@
+// Leave-one-scene-out tuning of one method (`ssaobench tune`): with S scenes,
+// S folds, each searched on the other S - 1 scenes and scored on the one left
+// out; one fit on all S (for scenes outside the study, such as the
+// built-ins); and, as the optimistic bound, one fit on each scene alone.
+// Each fit is a BOBYQA search (search.h) of the objective (objective.h) over
+// the method's tunable parameters, with the calibration fitted in closed
+// form at every point.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/tune/objective.h"
+#include "bench/tune/search.h"
+
+namespace ssao::tune {
+
+// --params METHOD.KEY=LO:HI, by method and key.
+using BoundOverrides = std::map<std::string, std::map<std::string, std::pair<double, double>>>;
+
+// Parses one --params item (InputError naming it when it is not
+// METHOD.KEY=LO:HI with LO < HI).
+void parse_bound_override(const std::string& item, BoundOverrides& into);
+
+struct TuneOptions {
+    ObjectiveSettings objective;
+    SearchOptions search;
+    BoundOverrides bounds;
+    std::map<std::string, Params> fixed;                         // --param, by method
+    std::map<std::string, std::map<std::string, double>> starts; // by method and key (tests)
+    bool self_fits = true;
+};
+
+// The method's search box: tunable_params with the overrides and starts
+// (its --param value, else its default); InputError naming a parameter the
+// method does not have, one that is not a number, or bounds out of its range.
+std::vector<Dimension> search_box(const SsaoMethod& method, const TuneOptions& options);
+
+// One search and how it scores.
+struct Fit {
+    std::string held_out; // the scene it is to be scored on; "*" for the fit on all
+    std::vector<std::string> trained_on;
+    Params params; // the searched parameters and the calibration (ao_scale, ao_offset)
+    int evaluations = 0;
+    int renders = 0; // evaluations x training views: the search's cost on its own
+    std::string stop;
+    double rmse_train = 0;
+    // On the held-out scene (NaN for the fit on all): tuned, at the defaults,
+    // and at the defaults with the calibration fitted on the training scenes.
+    double rmse_held_out = 0;
+    double rmse_default = 0;
+    double rmse_default_calibrated = 0;
+};
+
+struct MethodTuning {
+    std::string method;
+    std::vector<Dimension> box;
+    std::vector<Fit> folds; // one per held-out scene, then "*"
+    std::vector<Fit> self;  // trained and scored on one scene
+    int renders = 0;        // renders made (the cache shares them between fits)
+    double seconds = 0;
+};
+
+// Tunes one method on `views` (grouped into scenes by TuneView::scene);
+// `progress` gets one line per fit.
+MethodTuning tune_method(const SsaoMethod& method, const std::vector<TuneView>& views,
+                         const TuneOptions& options,
+                         const std::function<void(const std::string&)>& progress = {});
+
+nlohmann::json to_json(const MethodTuning& tuning);
+
+} // namespace ssao::tune
