@@ -32,6 +32,7 @@ struct ReproduceOptions {
     std::optional<int> size;         // default: the cards' (quick: 256)
     std::string gl = "auto";
     std::string keep_maps = "report";
+    std::string tuned; // tuned.json of ssaobench tune
     std::string cache_dir = default_cache_dir().string();
     std::string cards_dir = default_cards_dir().string();
     std::string out;
@@ -54,9 +55,9 @@ std::string analysis_fingerprint(const std::filesystem::path& dir,
                                  const std::filesystem::path& scripts) {
     std::string text = code_version();
     for (const std::filesystem::path& file :
-         {dir / "sweep.csv", dir / "references.csv", scripts / "report.py",
-          scripts / "report_verdicts.py", scripts / "report_viewer.py", scripts / "plot_sweep.py",
-          scripts / "viewer.html", scripts / "paper_numbers.json"}) {
+         {dir / "sweep.csv", dir / "references.csv", dir / "tuned.json", scripts / "report.py",
+          scripts / "report_verdicts.py", scripts / "report_viewer.py", scripts / "report_tuned.py",
+          scripts / "plot_sweep.py", scripts / "viewer.html", scripts / "paper_numbers.json"}) {
         text += "|" + read_text(file);
     }
     return std::to_string(std::hash<std::string>{}(text));
@@ -94,8 +95,10 @@ void run_reproduce(const ReproduceOptions& o) {
     }
     s.frames = o.quick ? 3 : 5;
     s.views = o.quick ? 1 : 8; // the full run: every view the cards have (at most 8)
+    s.tuned = o.tuned;
     run_sweep(s);
     // Table 2 and Fig. 9 compare mis at 16 samples with mittring at 128.
+    s.tuned.clear();
     s.methods = {"mittring"};
     s.samples = {128};
     run_sweep(s);
@@ -141,6 +144,9 @@ Subcommand add_reproduce_command(CLI::App& app) {
     sub->add_option("--keep-maps", o->keep_maps,
                     "Pictures kept per row, as for sweep: all, report or none")
         ->capture_default_str();
+    sub->add_option("--tuned", o->tuned,
+                    "tuned.json of ssaobench tune: the tuned methods beside the defaults "
+                    "(sweep --tuned) and the report's section on them");
     sub->add_option("--cache", o->cache_dir, "Reference cache folder")->capture_default_str();
     sub->add_option("--cards", o->cards_dir, "Folder of scene cards")->capture_default_str();
     sub->add_option("--out", o->out, "Output folder")->required();

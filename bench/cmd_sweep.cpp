@@ -148,6 +148,9 @@ Subcommand add_sweep_command(CLI::App& app) {
     sub->add_option("--width", o->width, "Image width (default: each card's)");
     sub->add_option("--height", o->height, "Image height (default: each card's)");
     sub->add_option("--param", o->params, "METHOD.KEY=VALUE (repeatable)");
+    sub->add_option("--tuned", o->tuned,
+                    "tuned.json of ssaobench tune: each tuned method also at its scene's fold's "
+                    "parameters (method METHOD+tuned, row_kind tuned)");
     sub->add_option("--gl", o->gl, "GL platform: auto, egl or osmesa")->capture_default_str();
     sub->add_option("--frames", o->frames, "Timed frames per row")->capture_default_str();
     sub->add_option("--limit-samples", o->limit_samples,

@@ -36,6 +36,7 @@ struct TuneCommandOptions {
     int ref_rays = 256;
     std::string normal = "geometric";
     int max_evaluations = 80;
+    int scan = 0;
     bool no_self = false;
     std::string gl = "auto";
     std::string cache_dir = default_cache_dir().string();
@@ -85,6 +86,10 @@ tune::TuneOptions parse_options(const TuneCommandOptions& o,
     }
     t.search.max_evaluations = o.max_evaluations;
     t.self_fits = !o.no_self;
+    if (o.scan < 0 || o.scan == 1 || o.scan > 1000) {
+        throw InputError("--scan " + std::to_string(o.scan) + ": expected 0 (none) or 2 to 1000");
+    }
+    t.scan_points = o.scan;
     for (const std::string& item : o.bounds) {
         tune::parse_bound_override(item, t.bounds);
     }
@@ -274,6 +279,11 @@ Subcommand add_tune_command(CLI::App& app) {
     sub->add_option("--normal", o->normal, "geometric or shading (as sweep --normal)")
         ->capture_default_str();
     sub->add_option("--max-evaluations", o->max_evaluations, "Objective evaluations per search")
+        ->capture_default_str();
+    sub->add_option("--scan", o->scan,
+                    "Also scan each searched parameter at this many points through the fit on "
+                    "all scenes (tuned.json 'scans': the objective's landscape, a check of the "
+                    "search)")
         ->capture_default_str();
     sub->add_flag("--no-self", o->no_self,
                   "Skip the fits of each scene on itself (the optimistic bound)");

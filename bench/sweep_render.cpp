@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -338,6 +339,7 @@ struct SweepContext {
     const SweepOptions& options;
     const std::vector<const SsaoMethod*>& methods;
     const std::map<std::string, Params>& params;
+    const TunedParams& tuned;
     std::filesystem::path out;
     std::set<std::string> done; // keys in renders.csv
     std::size_t planned = 0;
@@ -350,9 +352,10 @@ std::size_t planned_rows(const SweepContext& c, const std::vector<SceneCard>& ca
         const std::size_t views =
             std::min<std::size_t>(static_cast<std::size_t>(c.options.views), card.views.size());
         for (const SsaoMethod* m : c.methods) {
+            const std::size_t kinds = tuned_params_for(c.tuned, m->name, card.name) ? 2 : 1;
             for (int n : c.options.samples) {
                 planned += n >= m->min_samples
-                               ? views * static_cast<std::size_t>(c.options.seeds) *
+                               ? kinds * views * static_cast<std::size_t>(c.options.seeds) *
                                      c.options.accumulate.size() * c.options.radius_scales.size()
                                : 0;
             }
@@ -362,13 +365,23 @@ std::size_t planned_rows(const SweepContext& c, const std::vector<SceneCard>& ca
     return planned > c.done.size() ? planned - c.done.size() : 0;
 }
 
+// A method as a sweep renders it: at the sweep's parameters (row_kind
+// method), or at its tuned fold's (METHOD+tuned, row_kind tuned).
+struct MethodRows {
+    const SsaoMethod& method;
+    std::string label; // the method column
+    Params given;
+    bool tuned;
+    std::string file_stem() const { return label + params_tag(given); }
+};
+
 // The method at the limit count, AO only, rendered once per (view, method,
 // parameters, radius scale); returns its path relative to DIR.
 std::string ensure_limit(const SweepContext& c, Renderer& renderer, const Scene& scene,
-                         const View& view, const SsaoMethod& m, const Params& given,
-                         const RenderSettings& row) {
-    const std::string file = DirNames{scene, view, row.radius_scale}.limit(
-        m.name + params_tag(given), c.options.limit_samples);
+                         const View& view, const MethodRows& rows, const RenderSettings& row) {
+    const SsaoMethod& m = rows.method;
+    const std::string file =
+        DirNames{scene, view, row.radius_scale}.limit(rows.file_stem(), c.options.limit_samples);
     if (std::filesystem::exists(c.out / file)) {
         return file;
     }
@@ -478,8 +491,11 @@ std::vector<ImageChannels> CachedReferences::oracle(const ReferenceSettings& set
 }
 
 SweepPlan plan_sweep(const SweepOptions& o) {
-    SweepPlan plan{selected_methods(o.methods), method_params(o.params), {}};
+    SweepPlan plan{selected_methods(o.methods), method_params(o.params), {}, {}};
     validate_options(o, plan.methods, plan.params);
+    if (!o.tuned.empty()) {
+        plan.tuned = read_tuned(o.tuned);
+    }
     for (const std::string& scene_name : o.scenes) {
         plan.cards.push_back(resolve_scene_card(scene_name, o.cards_dir));
     }
@@ -535,15 +551,16 @@ struct RowTools {
 };
 
 // Renders one row unless renders.csv has it; false once --max-rows is reached.
-bool render_row(SweepContext& c, const ViewJob& job, const RowTools& tools, const SsaoMethod& m,
+bool render_row(SweepContext& c, const ViewJob& job, const RowTools& tools, const MethodRows& rows,
                 const RowVariant& variant) {
     auto& [renderer, context, references, sink] = tools;
+    const SsaoMethod& m = rows.method;
+    const Params& given = rows.given;
     const int samples = variant.samples;
     const int seed = variant.seed;
-    const Params given = c.params.count(m.name) ? c.params.at(m.name) : Params{};
     const std::vector<std::string> key_fields = {job.scene.name,
                                                  job.view.name,
-                                                 m.name,
+                                                 rows.label,
                                                  params_text(resolve_params(m, samples, given)),
                                                  std::to_string(samples),
                                                  std::to_string(seed),
@@ -571,14 +588,19 @@ bool render_row(SweepContext& c, const ViewJob& job, const RowTools& tools, cons
     const ImageChannels& reference =
         references.get(job.card, job.scene, job.reference, job.view, job.radius_scale);
     const std::string limit = c.options.limit_samples > 0
-                                  ? ensure_limit(c, renderer, job.scene, job.view, m, given, s)
+                                  ? ensure_limit(c, renderer, job.scene, job.view, rows, s)
                                   : std::string();
     const RenderOutput r =
         render_accumulated(renderer, job.view, s, variant.accumulate, &reference.channel("AO"));
     const std::string row_dir = DirNames{job.scene, job.view, job.radius_scale}.method_row(
-        m.name + params_tag(given), samples, seed, variant.accumulate);
-    write_render_outputs(c.out / row_dir, r,
-                         describe_render(s, r, context, m, job.scene, job.view, references.file()),
+        rows.file_stem(), samples, seed, variant.accumulate);
+    nlohmann::json info = describe_render(s, r, context, m, job.scene, job.view, references.file());
+    if (rows.tuned) { // fitted against AO, from tuned.json
+        info["row_kind"] = "tuned";
+        info["reference_channel"] = "AO";
+        info["tuned_from"] = c.tuned.file.string();
+    }
+    write_render_outputs(c.out / row_dir, r, info,
                          parse_pictures(c.options.keep_maps, "--keep-maps"));
     std::vector<std::string> row = key_fields;
     row.insert(row.end(), {row_dir, references.file(), limit});
@@ -667,11 +689,18 @@ bool render_view(SweepContext& c, const ViewJob& job, const RowTools& tools) {
         return false;
     }
     for (const SsaoMethod* m : c.methods) {
-        for (int n : c.options.samples) {
-            for (int seed = 0; n >= m->min_samples && seed < c.options.seeds; ++seed) {
-                for (int k : c.options.accumulate) {
-                    if (!render_row(c, job, tools, *m, {n, seed, k})) {
-                        return false;
+        std::vector<MethodRows> kinds = {
+            {*m, m->name, c.params.count(m->name) ? c.params.at(m->name) : Params{}, false}};
+        if (const Params* tuned = tuned_params_for(c.tuned, m->name, job.scene.name)) {
+            kinds.push_back({*m, m->name + kTunedSuffix, *tuned, true});
+        }
+        for (const MethodRows& rows : kinds) {
+            for (int n : c.options.samples) {
+                for (int seed = 0; n >= m->min_samples && seed < c.options.seeds; ++seed) {
+                    for (int k : c.options.accumulate) {
+                        if (!render_row(c, job, tools, rows, {n, seed, k})) {
+                            return false;
+                        }
                     }
                 }
             }
@@ -680,11 +709,24 @@ bool render_view(SweepContext& c, const ViewJob& job, const RowTools& tools) {
     return true;
 }
 
+// The tuned.json the tuned rows came from, kept as DIR/tuned.json for the
+// report (the rows themselves name their parameters).
+void copy_tuned(const TunedParams& tuned, const std::filesystem::path& out) {
+    const std::filesystem::path kept = out / "tuned.json";
+    if (tuned.file.empty() ||
+        (std::filesystem::exists(kept) && std::filesystem::equivalent(tuned.file, kept))) {
+        return;
+    }
+    std::ifstream in(tuned.file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    write_text_atomically(kept, text);
+}
+
 } // namespace
 
 void render_sweep(const SweepOptions& o, const SweepPlan& plan, ReferenceProvider& provider,
                   const RowCallback& on_rendered) {
-    SweepContext c{o, plan.methods, plan.params, o.out, {}, 0, 0};
+    SweepContext c{o, plan.methods, plan.params, plan.tuned, o.out, {}, 0, 0};
     const std::vector<SceneCard>& cards = plan.cards;
     std::filesystem::create_directories(c.out / "rows");
     const std::filesystem::path renders_csv = c.out / "renders.csv";
@@ -697,6 +739,7 @@ void render_sweep(const SweepOptions& o, const SweepPlan& plan, ReferenceProvide
     stage.stop();
     c.planned = planned_rows(c, cards);
     DirReferences references(c.out, provider);
+    copy_tuned(plan.tuned, c.out);
     const auto programs = context ? std::make_shared<SsaoPrograms>() : nullptr;
     ProgressBar bar(o.references_only ? "references" : "sweep");
     const RowSink sink{renders_csv, bar, on_rendered};

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "bench/sweep_csv.h"
+#include "bench/sweep_tuned.h"
 #include "common/image.h"
 #include "reference/oracle_catalogue.h"
 #include "reference/reference_settings.h"
@@ -57,6 +58,9 @@ struct SweepOptions {
     int max_rows = -1; // stop after this many new rows (tests of resuming)
     bool render_only = false;
     bool references_only = false;
+    // tuned.json of `ssaobench tune`: each tuned method also with its fold's
+    // parameters (rows METHOD+tuned, row_kind tuned; sweep_tuned.h).
+    std::string tuned;
     std::string out;
 };
 
@@ -116,6 +120,7 @@ struct SweepPlan {
     std::vector<const SsaoMethod*> methods;
     std::map<std::string, std::map<std::string, std::string>> params;
     std::vector<SceneCard> cards;
+    TunedParams tuned;
 };
 
 // Validates the options and resolves every card; throws InputError naming

@@ -23,8 +23,9 @@ namespace ssao {
 
 namespace {
 
-// row_kind: "method" (an SSAO method's render) or "oracle" (an oracle's
-// image: a reference point with samples 0, not a contestant).
+// row_kind: "method" (an SSAO method's render), "tuned" (one at its tuned
+// parameters, sweep --tuned) or "oracle" (an oracle's image: a reference
+// point with samples 0, not a contestant).
 const std::vector<std::string> kLayout = {"scene",
                                           "view",
                                           "method",
@@ -439,7 +440,7 @@ void SweepScorer::score(const std::vector<std::string>& renders_row, const Image
     for (const std::string& c : sweep_key_columns()) {
         v[c] = field(c);
     }
-    v["row_kind"] = oracle ? "oracle" : "method";
+    v["row_kind"] = info.value("row_kind", "method"); // method, oracle or tuned
     try {
         if (oracle) {
             oracle_fields(v, info, image);

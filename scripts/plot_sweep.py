@@ -48,13 +48,15 @@ def is_oracle(row):
 def label_rows(rows):
     """Gives every row a "label": its method, plus the parameters that set it
     apart where a sweep holds several parameter sets of one method (vbao
-    weight=cos), plus "xK" for K accumulated frames. Returns the rows."""
+    weight=cos), plus "xK" for K accumulated frames. A tuned row (row_kind
+    tuned, "METHOD+tuned") is its method's name alone: its parameters differ
+    by scene by design (each scene's fold). Returns the rows."""
     sets = {}
     for r in rows:
         sets.setdefault(r["method"], set()).add(r.get("params", ""))
     for r in rows:
         label = r["method"]
-        if len(sets[r["method"]]) > 1:
+        if len(sets[r["method"]]) > 1 and r.get("row_kind") != "tuned":
             mine = dict(kv.split("=", 1) for kv in r.get("params", "").split(";") if "=" in kv)
             others = [dict(kv.split("=", 1) for kv in p.split(";") if "=" in kv) for p in sets[r["method"]]]
             differing = [k for k in sorted(mine) if any(o.get(k) != mine[k] for o in others)]

@@ -34,7 +34,7 @@ void expect_bad_input(const TempDir& dir, const std::string& args, const std::st
 
 TEST(Cli, HelpOnEveryCommand) {
     for (const char* cmd : {"--help", "scenes --help", "reference --help", "oracle --help",
-                            "render --help", "methods --help", "compare --help"}) {
+                            "render --help", "methods --help", "compare --help", "tune --help"}) {
         const CommandResult r = ssaobench(cmd);
         EXPECT_EQ(r.exit_code, 0) << cmd;
         EXPECT_NE(r.output.find("Usage"), std::string::npos) << cmd;

@@ -184,6 +184,28 @@ std::string describe(const std::string& method, const Fit& f) {
            ";" + params;
 }
 
+// The scans of the fit on all scenes (`options.scan_points` points each).
+std::vector<Scan> scan_fit(FitContext& c, const Fit& fit, const std::vector<int>& all) {
+    std::vector<Scan> scans;
+    const int n = c.options.scan_points;
+    for (std::size_t d = 0; n > 1 && d < c.box.size(); ++d) {
+        Scan scan{c.box[d].name, {}, {}};
+        Params p = fit.params;
+        p.erase(kAoScaleParam);
+        p.erase(kAoOffsetParam);
+        for (int i = 0; i < n; ++i) {
+            std::vector<double> unit(c.box.size(), 0.0);
+            unit[d] = i / static_cast<double>(n - 1);
+            const double x = to_values(c.box, unit)[d];
+            p[c.box[d].name] = value_text(x);
+            scan.values.push_back(x);
+            scan.rmse.push_back(c.objective.fit(p, all).rmse);
+        }
+        scans.push_back(std::move(scan));
+    }
+    return scans;
+}
+
 } // namespace
 
 MethodTuning tune_method(const SsaoMethod& method, const std::vector<TuneView>& views,
@@ -200,7 +222,7 @@ MethodTuning tune_method(const SsaoMethod& method, const std::vector<TuneView>& 
     }
     const auto* fixed = lookup(options.fixed, method.name);
     MethodObjective objective(method, fixed ? *fixed : Params{}, views, options.objective);
-    MethodTuning out{method.name, search_box(method, options), {}, {}, 0, 0};
+    MethodTuning out{method.name, search_box(method, options), {}, {}, {}, 0, 0};
     std::vector<double> starts;
     for (const Dimension& d : out.box) {
         starts.push_back(round_significant(d.start));
@@ -235,7 +257,9 @@ MethodTuning tune_method(const SsaoMethod& method, const std::vector<TuneView>& 
         report(out.self.back());
     }
     out.renders = objective.renders();
-    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.scans = scan_fit(c, out.folds.back(), all); // not in the renders or seconds
     return out;
 }
 
@@ -272,8 +296,13 @@ nlohmann::json to_json(const MethodTuning& t) {
                        {"log_scale", d.log_scale},
                        {"start", d.start}});
     }
+    nlohmann::json scans = nlohmann::json::object();
+    for (const Scan& scan : t.scans) {
+        scans[scan.name] = {{"values", scan.values}, {"rmse", scan.rmse}};
+    }
     return {{"searched", box},
             {"folds", fits_json(t.folds)},
+            {"scans", scans},
             {"self", fits_json(t.self)},
             {"renders", t.renders},
             {"seconds", t.seconds}};

@@ -34,6 +34,10 @@ struct TuneOptions {
     std::map<std::string, Params> fixed;                         // --param, by method
     std::map<std::string, std::map<std::string, double>> starts; // by method and key (tests)
     bool self_fits = true;
+    // Points of a scan of each searched parameter through the fit on all
+    // scenes (the others at its values): the objective's landscape, and a
+    // check that the search found its minimum. 0: none.
+    int scan_points = 0;
 };
 
 // The method's search box: tunable_params with the overrides and starts
@@ -57,11 +61,19 @@ struct Fit {
     double rmse_default_calibrated = 0;
 };
 
+// One parameter's scan: the objective on all scenes at evenly spaced values
+// of its range (on its scale), the other parameters at the fit's values.
+struct Scan {
+    std::string name;
+    std::vector<double> values, rmse;
+};
+
 struct MethodTuning {
     std::string method;
     std::vector<Dimension> box;
     std::vector<Fit> folds; // one per held-out scene, then "*"
     std::vector<Fit> self;  // trained and scored on one scene
+    std::vector<Scan> scans;
     int renders = 0;        // renders made (the cache shares them between fits)
     double seconds = 0;
 };

@@ -1,0 +1,110 @@
+// `sweep --tuned`: the rows of a tune's methods at each scene's fold, and
+// their agreement with the tune's own scores at the same settings.
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/run_ssaobench.h"
+#include "tests/test_util.h"
+
+namespace ssao {
+namespace {
+
+using test::ssaobench;
+using test::TempDir;
+
+// sweep.csv as one map per row, by column.
+std::vector<std::map<std::string, std::string>> csv_rows(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    std::vector<std::vector<std::string>> table;
+    for (std::string line; std::getline(in, line);) {
+        std::vector<std::string> fields(1);
+        bool quoted = false;
+        for (char c : line) {
+            if (c == '"') {
+                quoted = !quoted;
+            } else if (c == ',' && !quoted) {
+                fields.emplace_back();
+            } else {
+                fields.back() += c;
+            }
+        }
+        table.push_back(fields);
+    }
+    std::vector<std::map<std::string, std::string>> rows;
+    for (std::size_t r = 1; r < table.size(); ++r) {
+        std::map<std::string, std::string> row;
+        for (std::size_t c = 0; c < table[0].size() && c < table[r].size(); ++c) {
+            row[table[0][c]] = table[r][c];
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+const std::map<std::string, std::string>*
+find_row(const std::vector<std::map<std::string, std::string>>& rows, const std::string& scene,
+         const std::string& method) {
+    for (const auto& r : rows) {
+        if (r.at("scene") == scene && r.at("method") == method) {
+            return &r;
+        }
+    }
+    return nullptr;
+}
+
+TEST(TunedSweep, RowsCarryTheirFoldAndAgreeWithTheTunesScores) {
+    TempDir dir;
+    const std::string common =
+        " --samples 8 --width 32 --height 32 --ref-rays 16 --cache " + (dir / "cache").string();
+    const auto tune = ssaobench("tune --methods hbao,crytek --scenes corner,sphere-on-plane "
+                                "--max-evaluations 5 --no-self" +
+                                common + " --out " + (dir / "t").string());
+    ASSERT_EQ(tune.exit_code, 0) << tune.output;
+    std::ifstream in(dir / "t" / "tuned.json");
+    const nlohmann::json tuned = nlohmann::json::parse(in);
+    const nlohmann::json& hbao = tuned.at("methods").at("hbao").at("folds");
+    ASSERT_TRUE(hbao.contains("corner") && hbao.contains("*"));
+
+    const auto sweep =
+        ssaobench("sweep --scenes corner,cornell-like --methods hbao --frames 1 "
+                  "--limit-samples 0 --oracles none --tuned " +
+                  (dir / "t" / "tuned.json").string() + common + " --out " + (dir / "s").string());
+    ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
+    const auto rows = csv_rows(dir / "s" / "sweep.csv");
+    EXPECT_EQ(rows.size(), 4u); // hbao and hbao+tuned on each scene; crytek was not asked for
+    EXPECT_TRUE(std::filesystem::exists(dir / "s" / "tuned.json"));
+    for (const auto& [scene, fold] : {std::pair{"corner", "corner"}, {"cornell-like", "*"}}) {
+        const auto* row = find_row(rows, scene, "hbao+tuned");
+        ASSERT_TRUE(row) << scene;
+        EXPECT_EQ(row->at("row_kind"), "tuned");
+        for (const auto& [key, value] : hbao.at(fold).at("params").items()) {
+            EXPECT_NE(row->at("params").find(key + "=" + value.get<std::string>()),
+                      std::string::npos)
+                << scene << ": " << row->at("params");
+        }
+        ASSERT_TRUE(find_row(rows, scene, "hbao")) << scene;
+    }
+    // The same size, samples, seed and reference: the sweep's RMSE of the raw
+    // AO is the tune's, at the defaults exactly and tuned within float
+    // rounding (the tune applies the calibration on the CPU, the sweep in
+    // the shader).
+    const double at_defaults = std::stod(find_row(rows, "corner", "hbao")->at("rmse_ao"));
+    const double tuned_rmse = std::stod(find_row(rows, "corner", "hbao+tuned")->at("rmse_ao"));
+    EXPECT_NEAR(at_defaults, hbao.at("corner").at("rmse_default").get<double>(), 1e-6);
+    EXPECT_NEAR(tuned_rmse, hbao.at("corner").at("rmse_held_out").get<double>(), 1e-4);
+    EXPECT_GT(std::fabs(tuned_rmse - at_defaults), 1e-3); // the tuned row is another render
+
+    std::ofstream(dir / "bad.json") << "{\"format\": \"something else\"}";
+    const auto bad =
+        ssaobench("sweep --scenes corner --methods hbao --tuned " + (dir / "bad.json").string() +
+                  common + " --out " + (dir / "b").string());
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_NE(bad.output.find("bad.json"), std::string::npos) << bad.output;
+}
+
+} // namespace
+} // namespace ssao
