@@ -12,7 +12,8 @@ else()
   add_executable(ssaobench ${SSAOBENCH_DRIVER_SOURCES}
                            cmd_reference.cpp cmd_oracle.cpp reference_source.cpp reference_options.cpp
                            cmd_compare.cpp sweep_score.cpp cmd_score.cpp cmd_check.cpp analyze.cpp
-                           error_budget.cpp cmd_analyze.cpp cmd_reproduce.cpp cmd_tune.cpp)
+                           error_budget.cpp cmd_analyze.cpp cmd_reproduce.cpp cmd_tune.cpp
+                           sweep_merge.cpp cmd_merge.cpp)
   target_link_libraries(ssaobench PRIVATE ssao_reference ssao_renderer ssao_metrics ssao_tune
                                           ssao_scene CLI11::CLI11 ssaobench_warnings)
   target_compile_definitions(ssaobench PRIVATE SSAOBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,6 +9,8 @@
 #include <iostream>
 #include <memory>
 
+#include <nlohmann/json.hpp>
+
 #include "bench/commands.h"
 #include "bench/render_outputs.h"
 #include "bench/sweep.h"
@@ -84,6 +86,19 @@ class TracedReferences : public ReferenceProvider {
 
 void run_sweep(SweepOptions o) {
     const SweepPlan plan = plan_sweep(o); // before anything is written
+    if (o.list_shards) {
+        for (const SweepShard& s : list_shards(o, plan)) {
+            std::cout << nlohmann::json{{"shard", s.key()},
+                                        {"folder", s.folder()},
+                                        {"scene", s.scene},
+                                        {"view", s.view},
+                                        {"radius_scale", s.radius_scale},
+                                        {"part", s.part}}
+                             .dump()
+                      << "\n";
+        }
+        return;
+    }
     const FolderLock lock(o.out);
     check_manifest(o);
     // Before anything is scored or rendered: a row whose files are gone is done again.
@@ -151,6 +166,12 @@ Subcommand add_sweep_command(CLI::App& app) {
     sub->add_option("--tuned", o->tuned,
                     "tuned.json of ssaobench tune: each tuned method also at its scene's fold's "
                     "parameters (method METHOD+tuned, row_kind tuned)");
+    sub->add_option("--shard", o->shard,
+                    "Only this shard, SCENE:VIEW:RADIUS:PART (a method, oracles, or references "
+                    "with --references-only), in a folder of its own; see --list-shards");
+    sub->add_flag("--list-shards", o->list_shards,
+                  "Print the sweep's shards in order, one JSON object per line (the workflow's "
+                  "jobs; workflow/Snakefile), and stop");
     sub->add_option("--gl", o->gl, "GL platform: auto, egl or osmesa")->capture_default_str();
     sub->add_option("--frames", o->frames, "Timed frames per row")->capture_default_str();
     sub->add_option("--limit-samples", o->limit_samples,

@@ -26,5 +26,6 @@ Subcommand add_reproduce_command(CLI::App& app);
 Subcommand add_render_command(CLI::App& app);
 Subcommand add_methods_command(CLI::App& app);
 Subcommand add_tune_command(CLI::App& app);
+Subcommand add_merge_command(CLI::App& app);
 
 } // namespace ssao

@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     commands.push_back(ssao::add_analyze_command(app));
     commands.push_back(ssao::add_reproduce_command(app));
     commands.push_back(ssao::add_tune_command(app));
+    commands.push_back(ssao::add_merge_command(app));
 #endif
     try {
         app.parse(argc, argv);

@@ -1,6 +1,7 @@
 #include "bench/sweep_render.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -123,6 +124,17 @@ std::vector<std::string> oracle_labels(const SweepOptions& o) {
         }
     }
     return labels;
+}
+
+// Whether a view and a part belong to the sweep's --shard (all do without one).
+bool in_shard(const SweepPlan& plan, const std::string& scene, const std::string& view,
+              double radius_scale) {
+    return !plan.shard || (plan.shard->scene == scene && plan.shard->view == view &&
+                           csv_number(plan.shard->radius_scale) == csv_number(radius_scale));
+}
+
+bool shard_has_part(const SweepPlan& plan, const std::string& part) {
+    return !plan.shard || plan.shard->part == part;
 }
 
 void validate_options(const SweepOptions& o, const std::vector<const SsaoMethod*>& methods,
@@ -337,6 +349,7 @@ class DirReferences {
 
 struct SweepContext {
     const SweepOptions& options;
+    const SweepPlan& plan;
     const std::vector<const SsaoMethod*>& methods;
     const std::map<std::string, Params>& params;
     const TunedParams& tuned;
@@ -348,19 +361,29 @@ struct SweepContext {
 
 std::size_t planned_rows(const SweepContext& c, const std::vector<SceneCard>& cards) {
     std::size_t planned = 0;
+    const std::size_t per_count = static_cast<std::size_t>(c.options.seeds) *
+                                  c.options.accumulate.size() *
+                                  (c.plan.shard ? 1 : c.options.radius_scales.size());
     for (const SceneCard& card : cards) {
+        if (c.plan.shard && c.plan.shard->scene != card.name) {
+            continue;
+        }
         const std::size_t views =
-            std::min<std::size_t>(static_cast<std::size_t>(c.options.views), card.views.size());
+            c.plan.shard ? 1
+                         : std::min<std::size_t>(static_cast<std::size_t>(c.options.views),
+                                                 card.views.size());
         for (const SsaoMethod* m : c.methods) {
             const std::size_t kinds = tuned_params_for(c.tuned, m->name, card.name) ? 2 : 1;
             for (int n : c.options.samples) {
-                planned += n >= m->min_samples
-                               ? kinds * views * static_cast<std::size_t>(c.options.seeds) *
-                                     c.options.accumulate.size() * c.options.radius_scales.size()
+                planned += n >= m->min_samples && shard_has_part(c.plan, m->name)
+                               ? kinds * views * per_count
                                : 0;
             }
         }
-        planned += views * c.options.radius_scales.size() * oracle_labels(c.options).size();
+        planned += shard_has_part(c.plan, "oracles")
+                       ? views * (c.plan.shard ? 1 : c.options.radius_scales.size()) *
+                             oracle_labels(c.options).size()
+                       : 0;
     }
     return planned > c.done.size() ? planned - c.done.size() : 0;
 }
@@ -490,14 +513,85 @@ std::vector<ImageChannels> CachedReferences::oracle(const ReferenceSettings& set
     return out;
 }
 
+std::string SweepShard::key() const {
+    return scene + ":" + view + ":" + csv_number(radius_scale) + ":" + part;
+}
+
+std::string SweepShard::folder() const {
+    return scene + "/" + view + "/r" + csv_number(radius_scale) + "/" + part;
+}
+
+SweepShard parse_shard(const std::string& key) {
+    std::vector<std::string> fields(1);
+    for (char ch : key) {
+        if (ch == ':') {
+            fields.emplace_back();
+        } else {
+            fields.back() += ch;
+        }
+    }
+    double radius = 0;
+    const auto [stop, error] =
+        std::from_chars(fields.size() == 4 ? fields[2].data() : nullptr,
+                        fields.size() == 4 ? fields[2].data() + fields[2].size() : nullptr, radius);
+    if (fields.size() != 4 || error != std::errc() || stop != fields[2].data() + fields[2].size() ||
+        fields[0].empty() || fields[1].empty() || fields[3].empty()) {
+        throw InputError("--shard " + key +
+                         ": expected SCENE:VIEW:RADIUS:PART (as --list-shards prints them)");
+    }
+    return {fields[0], fields[1], radius, fields[3]};
+}
+
+std::vector<SweepShard> list_shards(const SweepOptions& o, const SweepPlan& plan) {
+    std::vector<SweepShard> out;
+    for (const SceneCard& card : plan.cards) {
+        for (double radius : o.radius_scales) {
+            const std::size_t views = std::min<std::size_t>(o.views, card.views.size());
+            for (std::size_t v = 0; v < views; ++v) {
+                const std::string& view = card.views[v].name;
+                out.push_back({card.name, view, radius, "references"});
+                if (!oracle_labels(o).empty()) {
+                    out.push_back({card.name, view, radius, "oracles"});
+                }
+                for (const SsaoMethod* m : plan.methods) {
+                    out.push_back({card.name, view, radius, m->name});
+                }
+            }
+        }
+    }
+    return out;
+}
+
+namespace {
+
+// The shard that --shard names, checked against the plan's.
+SweepShard planned_shard(const SweepOptions& o, const SweepPlan& plan) {
+    const SweepShard wanted = parse_shard(o.shard);
+    if (wanted.part == "references" && !o.references_only) {
+        throw InputError("--shard " + o.shard + ": a references part needs --references-only");
+    }
+    for (const SweepShard& s : list_shards(o, plan)) {
+        if (s.key() == wanted.key()) {
+            return s;
+        }
+    }
+    throw InputError("--shard " + o.shard +
+                     ": not a shard of this sweep (see --list-shards with the same options)");
+}
+
+} // namespace
+
 SweepPlan plan_sweep(const SweepOptions& o) {
-    SweepPlan plan{selected_methods(o.methods), method_params(o.params), {}, {}};
+    SweepPlan plan{selected_methods(o.methods), method_params(o.params), {}, {}, {}};
     validate_options(o, plan.methods, plan.params);
     if (!o.tuned.empty()) {
         plan.tuned = read_tuned(o.tuned);
     }
     for (const std::string& scene_name : o.scenes) {
         plan.cards.push_back(resolve_scene_card(scene_name, o.cards_dir));
+    }
+    if (!o.shard.empty()) {
+        plan.shard = planned_shard(o, plan);
     }
     return plan;
 }
@@ -685,10 +779,14 @@ bool render_oracle_rows(SweepContext& c, const ViewJob& job, DirReferences& refe
 }
 
 bool render_view(SweepContext& c, const ViewJob& job, const RowTools& tools) {
-    if (!render_oracle_rows(c, job, tools.references, tools.sink)) {
+    if (shard_has_part(c.plan, "oracles") &&
+        !render_oracle_rows(c, job, tools.references, tools.sink)) {
         return false;
     }
     for (const SsaoMethod* m : c.methods) {
+        if (!shard_has_part(c.plan, m->name)) {
+            continue;
+        }
         std::vector<MethodRows> kinds = {
             {*m, m->name, c.params.count(m->name) ? c.params.at(m->name) : Params{}, false}};
         if (const Params* tuned = tuned_params_for(c.tuned, m->name, job.scene.name)) {
@@ -726,7 +824,7 @@ void copy_tuned(const TunedParams& tuned, const std::filesystem::path& out) {
 
 void render_sweep(const SweepOptions& o, const SweepPlan& plan, ReferenceProvider& provider,
                   const RowCallback& on_rendered) {
-    SweepContext c{o, plan.methods, plan.params, plan.tuned, o.out, {}, 0, 0};
+    SweepContext c{o, plan, plan.methods, plan.params, plan.tuned, o.out, {}, 0, 0};
     const std::vector<SceneCard>& cards = plan.cards;
     std::filesystem::create_directories(c.out / "rows");
     const std::filesystem::path renders_csv = c.out / "renders.csv";
@@ -744,6 +842,9 @@ void render_sweep(const SweepOptions& o, const SweepPlan& plan, ReferenceProvide
     ProgressBar bar(o.references_only ? "references" : "sweep");
     const RowSink sink{renders_csv, bar, on_rendered};
     for (const SceneCard& card : cards) {
+        if (plan.shard && plan.shard->scene != card.name) {
+            continue;
+        }
         stage.next("scene: load");
         const Scene scene = load_scene(card);
         provider.begin_scene(card, scene);
@@ -757,9 +858,15 @@ void render_sweep(const SweepOptions& o, const SweepPlan& plan, ReferenceProvide
             for (int vi = 0; vi < views; ++vi) {
                 const ViewJob job{card, scene, scene.views[static_cast<std::size_t>(vi)], rs,
                                   radius_scale};
+                if (!in_shard(plan, scene.name, job.view.name, radius_scale)) {
+                    continue;
+                }
                 if (o.references_only) {
                     references.get(card, scene, rs, job.view, radius_scale);
-                    for (const std::string& name : active_oracles(o)) {
+                    const auto oracles = shard_has_part(plan, "oracles")
+                                             ? active_oracles(o)
+                                             : std::vector<std::string>{};
+                    for (const std::string& name : oracles) {
                         references.oracles(card, scene, rs, job.view, radius_scale, name,
                                            o.thicknesses);
                     }

@@ -61,8 +61,26 @@ struct SweepOptions {
     // tuned.json of `ssaobench tune`: each tuned method also with its fold's
     // parameters (rows METHOD+tuned, row_kind tuned; sweep_tuned.h).
     std::string tuned;
+    // One shard only (SweepShard::key; `--list-shards` prints them).
+    std::string shard;
+    bool list_shards = false;
     std::string out;
 };
+
+// One shard of a sweep, a unit of work of the workflow (workflow/Snakefile):
+// the rows of one (scene, view, radius scale) and one part of them: a
+// method (with its tuned rows), "oracles" (the view's oracle rows) or
+// "references" (its reference, with --references-only). A shard's folder is
+// a sweep folder of its own; `ssaobench merge` puts them together.
+struct SweepShard {
+    std::string scene, view;
+    double radius_scale = 1;
+    std::string part;
+    std::string key() const;    // SCENE:VIEW:RADIUS:PART
+    std::string folder() const; // SCENE/VIEW/rRADIUS/PART
+};
+// InputError naming the text when it is not SCENE:VIEW:RADIUS:PART.
+SweepShard parse_shard(const std::string& key);
 
 // The columns that name a row, in sweep.csv and renders.csv. A table made
 // before the accumulate column existed reads as accumulate 1.
@@ -121,7 +139,13 @@ struct SweepPlan {
     std::map<std::string, std::map<std::string, std::string>> params;
     std::vector<SceneCard> cards;
     TunedParams tuned;
+    std::optional<SweepShard> shard;
 };
+
+// The plan's shards in the order one process renders their rows: per scene,
+// radius scale and view, its references, its oracles (when the sweep has
+// any), then each method.
+std::vector<SweepShard> list_shards(const SweepOptions& options, const SweepPlan& plan);
 
 // Validates the options and resolves every card; throws InputError naming
 // the option, value or scene card that is wrong; writes nothing.

@@ -257,8 +257,7 @@ MethodTuning tune_method(const SsaoMethod& method, const std::vector<TuneView>& 
         report(out.self.back());
     }
     out.renders = objective.renders();
-    out.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.scans = scan_fit(c, out.folds.back(), all); // not in the renders or seconds
     return out;
 }
@@ -300,12 +299,8 @@ nlohmann::json to_json(const MethodTuning& t) {
     for (const Scan& scan : t.scans) {
         scans[scan.name] = {{"values", scan.values}, {"rmse", scan.rmse}};
     }
-    return {{"searched", box},
-            {"folds", fits_json(t.folds)},
-            {"scans", scans},
-            {"self", fits_json(t.self)},
-            {"renders", t.renders},
-            {"seconds", t.seconds}};
+    return {{"searched", box},           {"folds", fits_json(t.folds)}, {"scans", scans},
+            {"self", fits_json(t.self)}, {"renders", t.renders},        {"seconds", t.seconds}};
 }
 
 } // namespace ssao::tune

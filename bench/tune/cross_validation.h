@@ -74,7 +74,7 @@ struct MethodTuning {
     std::vector<Fit> folds; // one per held-out scene, then "*"
     std::vector<Fit> self;  // trained and scored on one scene
     std::vector<Scan> scans;
-    int renders = 0;        // renders made (the cache shares them between fits)
+    int renders = 0; // renders made (the cache shares them between fits)
     double seconds = 0;
 };
 
