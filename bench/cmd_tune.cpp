@@ -36,6 +36,7 @@ struct TuneCommandOptions {
     int ref_rays = 256;
     std::string normal = "geometric";
     int max_evaluations = 80;
+    double f_tolerance = tune::SearchOptions{}.f_tolerance;
     int scan = 0;
     bool no_self = false;
     std::string gl = "auto";
@@ -85,6 +86,10 @@ tune::TuneOptions parse_options(const TuneCommandOptions& o,
         throw InputError("--normal " + o.normal + ": expected geometric or shading");
     }
     t.search.max_evaluations = o.max_evaluations;
+    if (!(o.f_tolerance >= 0)) {
+        throw InputError("--f-tolerance: expected a number >= 0");
+    }
+    t.search.f_tolerance = o.f_tolerance;
     t.self_fits = !o.no_self;
     if (o.scan < 0 || o.scan == 1 || o.scan > 1000) {
         throw InputError("--scan " + std::to_string(o.scan) + ": expected 0 (none) or 2 to 1000");
@@ -279,6 +284,10 @@ Subcommand add_tune_command(CLI::App& app) {
     sub->add_option("--normal", o->normal, "geometric or shading (as sweep --normal)")
         ->capture_default_str();
     sub->add_option("--max-evaluations", o->max_evaluations, "Objective evaluations per search")
+        ->capture_default_str();
+    sub->add_option("--f-tolerance", o->f_tolerance,
+                    "Stop a search when a step changes the RMSE by less than this (0: only when "
+                    "the parameters settle)")
         ->capture_default_str();
     sub->add_option("--scan", o->scan,
                     "Also scan each searched parameter at this many points through the fit on "

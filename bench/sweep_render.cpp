@@ -480,6 +480,13 @@ ImageChannels CachedReferences::get(const ReferenceSettings& settings, const Vie
         cache_dir_, *scene_, view, reference_cache_key(*scene_, view, settings));
     std::string mismatch;
     auto hit = read_cache_entry(path, reference_cache_key(*scene_, view, settings), mismatch);
+    if (!hit && !settings.obscurance) { // a reference with obscurance serves one without it
+        ReferenceSettings with_obscurance = settings;
+        with_obscurance.obscurance = true;
+        const std::string key = reference_cache_key(*scene_, view, with_obscurance);
+        std::string ignored;
+        hit = read_cache_entry(reference_cache_path(cache_dir_, *scene_, view, key), key, ignored);
+    }
     if (!hit) {
         throw InputError("the reference of " + scene_->name + " view " + view.name +
                          " is in neither DIR/references nor the cache (" +

@@ -19,3 +19,9 @@ add_test(NAME Layering.IncludesAreRootedAndFollowTheLayers
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py ${PROJECT_SOURCE_DIR})
 add_test(NAME Layering.TheCheckerFindsPlantedViolations
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py --selftest)
+
+# The Snakemake workflow (workflow/): a tiny study equals one sweep, reruns do
+# only what is missing, and the full study's dry run on the Slurm profile
+# plans one job per shard. Debian's python3 (python3-yaml, with snakemake).
+add_test(NAME Workflow.TinyStudyEqualsOneSweepAndTheFullStudyPlansOneJobPerShard
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/workflow/test_workflow.py $<TARGET_FILE:ssaobench>)

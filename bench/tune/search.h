@@ -21,7 +21,7 @@ struct Dimension {
 struct SearchOptions {
     double initial_step = 0.15; // of the unit box
     double x_tolerance = 0.01;  // of the unit box: about a 1% change in a parameter
-    double f_tolerance = 1e-5;  // an RMSE change below any reference's noise floor
+    double f_tolerance = 0;     // > 0: also stop when a step changes the RMSE by less
     int max_evaluations = 80;
 };
 
