@@ -2,7 +2,9 @@
 // scenes and scored on held-out ones (bench/tune/cross_validation.h). Writes
 // DIR/tuned.json after each method (a rerun with the same settings keeps the
 // methods done); `sweep --tuned DIR/tuned.json` renders the tuned variants.
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -102,10 +104,11 @@ tune::TuneOptions parse_options(const TuneCommandOptions& o,
         const MethodParamFlag f = parse_method_param_flag(item);
         t.fixed[f.method][f.key] = f.value;
     }
-    for (const auto* table : {&t.bounds}) {
-        for (const auto& [name, keys] : *table) {
-            find_ssao_method(name);
-        }
+    for (const auto& [name, keys] : t.bounds) {
+        find_ssao_method(name); // InputError naming an unknown method
+    }
+    for (const auto& [name, keys] : t.fixed) {
+        find_ssao_method(name);
     }
     for (const SsaoMethod* m : methods) {
         tune::search_box(*m, t); // bad bounds: before any work

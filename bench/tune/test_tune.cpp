@@ -13,20 +13,14 @@
 #include "reference/embree_scene.h"
 #include "renderers/gl/gl_context.h"
 #include "scenes/scene_library.h"
+#include "tests/gl_test_context.h"
 #include "tests/run_ssaobench.h"
 
 namespace ssao::tune {
 namespace {
 
 GLContext* context() {
-    static const std::unique_ptr<GLContext> ctx = []() -> std::unique_ptr<GLContext> {
-        try {
-            return GLContext::create(GLBackend::Auto);
-        } catch (const std::exception&) {
-            return nullptr;
-        }
-    }();
-    return ctx.get();
+    return test::gl_context();
 }
 
 constexpr int kSize = 64;
