@@ -31,9 +31,9 @@ sweeps:
 report_samples: 24
 
 resources:
-  reference: {cpus_per_task: 32, mem_mb: 32000, runtime: 240}
-  oracle: {cpus_per_task: 32, mem_mb: 32000, runtime: 480}
-  render: {cpus_per_task: 4, mem_mb: 16000, runtime: 120}
-  score: {cpus_per_task: 4, mem_mb: 16000, runtime: 60}
-  merge: {cpus_per_task: 1, mem_mb: 8000, runtime: 60}
-  analyze: {cpus_per_task: 16, mem_mb: 32000, runtime: 120}
+  reference: {slurm_partition: cpu, cpus_per_task: 32, mem_mb: 32000, runtime: 240}
+  oracle: {slurm_partition: cpu, cpus_per_task: 32, mem_mb: 32000, runtime: 480}
+  render: {slurm_partition: gpu, slurm_extra: "--gres=gpu:1", gpu: 1, cpus_per_task: 4, mem_mb: 16000, runtime: 120}
+  score: {slurm_partition: cpu, cpus_per_task: 4, mem_mb: 16000, runtime: 60}
+  merge: {slurm_partition: cpu, cpus_per_task: 1, mem_mb: 8000, runtime: 60}
+  analyze: {slurm_partition: cpu, cpus_per_task: 16, mem_mb: 32000, runtime: 120}

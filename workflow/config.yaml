@@ -45,12 +45,13 @@ sweeps:
 # The report's figures' sample count (the paper's 24).
 report_samples: 24
 
-# Per rule: Slurm's resources (the profile in workflow/profiles/slurm adds
-# partitions and GPUs) and the cores each job takes.
+# Per rule: the cores each job takes and, on Slurm (workflow/profiles/slurm),
+# its partition, memory (MB), minutes and extra sbatch flags (the GPU of the
+# render jobs). A local run uses the cores only.
 resources:
-  reference: {cpus_per_task: 16, mem_mb: 16000, runtime: 120}
-  oracle: {cpus_per_task: 16, mem_mb: 16000, runtime: 240}
-  render: {cpus_per_task: 4, mem_mb: 8000, runtime: 60}
-  score: {cpus_per_task: 4, mem_mb: 8000, runtime: 30}
-  merge: {cpus_per_task: 1, mem_mb: 4000, runtime: 30}
-  analyze: {cpus_per_task: 16, mem_mb: 16000, runtime: 60}
+  reference: {slurm_partition: cpu, cpus_per_task: 16, mem_mb: 16000, runtime: 120}
+  oracle: {slurm_partition: cpu, cpus_per_task: 16, mem_mb: 16000, runtime: 240}
+  render: {slurm_partition: gpu, slurm_extra: "--gres=gpu:1", gpu: 1, cpus_per_task: 4, mem_mb: 8000, runtime: 60}
+  score: {slurm_partition: cpu, cpus_per_task: 4, mem_mb: 8000, runtime: 30}
+  merge: {slurm_partition: cpu, cpus_per_task: 1, mem_mb: 4000, runtime: 30}
+  analyze: {slurm_partition: cpu, cpus_per_task: 16, mem_mb: 16000, runtime: 60}
