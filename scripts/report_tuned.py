@@ -71,12 +71,19 @@ def in_sweep_rows(rows, samples):
         if r["seed"] == "0" and r["radius_scale"] == "1" and r.get("accumulate", "1") == "1" \
                 and r["samples"] == str(samples):
             by.setdefault((r["method"], r["scene"]), []).append(float(r["rmse_ao"]))
-    out = []
+    out, pooled = [], {}
     for (method, scene), values in sorted(by.items()):
         if method.endswith("+tuned"):
-            base = by.get((method[:-len("+tuned")], scene))
-            out.append([method[:-len("+tuned")], scene, f4(rms(base)) if base else "", f4(rms(values))])
-    return out
+            name = method[:-len("+tuned")]
+            base = by.get((name, scene))
+            out.append([name, scene, f4(rms(base)) if base else "", f4(rms(values))])
+            if base:
+                pooled.setdefault(name, ([], []))
+                pooled[name][0].append(rms(base))
+                pooled[name][1].append(rms(values))
+    summary = sorted(([name, str(len(d)), f4(rms(d)), f4(rms(t))] for name, (d, t) in pooled.items()),
+                     key=lambda r: float(r[3]))
+    return out, summary
 
 
 def plot_scans(methods, path):
@@ -133,8 +140,22 @@ def section(rep, root, rows, samples):
                "parameters (held out)", "evaluations", "renders"],
               per_scene_rows(methods), csv_name="tuned_per_scene")
     rep.unfold()
-    sweep = in_sweep_rows(rows, samples)
+    sweep, summary = in_sweep_rows(rows, samples)
     if sweep:
         rep.text(f"In this sweep, at {samples} samples and its own size (rows METHOD+tuned, each scene at its "
-                 "fold's parameters, the fit on all scenes for a scene outside the tune): RMSE of the raw AO.")
+                 "fold's parameters, the fit on all scenes for a scene outside the tune): RMSE of the raw AO, "
+                 "pooled over the scenes (root mean square of each scene's RMSE over its views), best tuned "
+                 "first.")
+        rep.table(["method", "scenes", "defaults", "tuned"], summary, csv_name="tuned_in_sweep_pooled")
+        settings = tuned["settings"]
+        sizes = {(r["width"], r["height"]) for r in rows if r["method"].endswith("+tuned")}
+        if samples != settings["samples"] or sizes != {(str(settings["width"]), str(settings["height"]))}:
+            rep.text(f"Caution: the tune fitted at {settings['samples']} samples and {settings['width']} x "
+                     f"{settings['height']}; this table is at {samples} samples and "
+                     f"{', '.join(f'{w} x {h}' for w, h in sorted(sizes))}. Parameters and, above all, the "
+                     "calibration need not carry over: a gain above 1 amplifies the noise of fewer samples, "
+                     "and an estimator whose mean depends on N (mis-paper) moves. Tune at the budget and "
+                     "size you ship (ssaobench tune --samples --width --height).")
+        rep.fold("Per scene")
         rep.table(["method", "scene", "defaults", "tuned"], sweep, csv_name="tuned_in_sweep")
+        rep.unfold()
