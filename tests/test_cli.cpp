@@ -168,6 +168,31 @@ TEST(Cli, BadInputIsAClearErrorWithExitCodeTwo) {
     expect_bad_input(dir, "--scene plane --threads -2", "--threads");
 }
 
+// The workflow's shards: listed in order, one per line; a shard that is not
+// the sweep's, or a malformed key, exits 2 naming it, before any work.
+TEST(Cli, SweepListsItsShardsAndRefusesOneItDoesNotHave) {
+    TempDir dir;
+    const std::string sweep =
+        "sweep --scenes corner,plane --methods hbao,mis --samples 8 --out " + (dir / "s").string();
+    const CommandResult list = ssaobench(sweep + " --list-shards");
+    ASSERT_EQ(list.exit_code, 0) << list.output;
+    const std::vector<std::string> expected = {"corner:0:1:references", "corner:0:1:oracles",
+                                               "corner:0:1:hbao", "corner:0:1:mis"};
+    std::size_t at = 0;
+    for (const std::string& key : expected) {
+        at = list.output.find("\"shard\":\"" + key + "\"", at);
+        EXPECT_NE(at, std::string::npos) << key << " in order in:\n" << list.output;
+    }
+    EXPECT_EQ(std::count(list.output.begin(), list.output.end(), '\n'), 8); // 2 scenes x 4
+    for (const char* bad : {"corner:0:1:gtao", "corner:9:1:hbao", "corner:0", "corner:0:x:hbao",
+                            "corner:0:1:references"}) { // the last needs --references-only
+        const CommandResult r = ssaobench(sweep + " --shard " + bad);
+        EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
+        EXPECT_NE(r.output.find(std::string("--shard ") + bad), std::string::npos) << r.output;
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "s" / "renders.csv"));
+}
+
 // check: tolerances must be numbers >= 0, and a baseline figure that is not
 // a number is an error naming the file, row and column (it was read as 0).
 TEST(Cli, CheckRefusesBadTolerancesAndBaselineFigures) {
