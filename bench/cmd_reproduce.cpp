@@ -5,7 +5,6 @@
 // DIR/report.md and DIR/report.html. `ssaobench analyze DIR` runs the
 // analysis alone.
 #include <cstdlib>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -42,11 +41,6 @@ struct ReproduceOptions {
 #define SSAOBENCH_SOURCE_DIR "."
 #endif
 
-std::string read_text(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 // What the analysis and the report were made from: sweep.csv, references.csv,
 // the report's scripts and the code version. A rerun with nothing new to
 // render finds the same fingerprint and skips them (they take most of its
@@ -58,7 +52,7 @@ std::string analysis_fingerprint(const std::filesystem::path& dir,
          {dir / "sweep.csv", dir / "references.csv", dir / "tuned.json", scripts / "report.py",
           scripts / "report_verdicts.py", scripts / "report_viewer.py", scripts / "report_tuned.py",
           scripts / "plot_sweep.py", scripts / "viewer.html", scripts / "paper_numbers.json"}) {
-        text += "|" + read_text(file);
+        text += "|" + read_file_text(file);
     }
     return std::to_string(std::hash<std::string>{}(text));
 }
@@ -106,7 +100,8 @@ void run_reproduce(const ReproduceOptions& o) {
     const std::filesystem::path stamp = out / "analysis" / "made_from.txt";
     const std::filesystem::path scripts = std::filesystem::path(SSAOBENCH_SOURCE_DIR) / "scripts";
     const std::string fingerprint = analysis_fingerprint(out, scripts);
-    if (std::filesystem::exists(out / "report.html") && read_text(stamp) == fingerprint + "\n") {
+    if (std::filesystem::exists(out / "report.html") &&
+        read_file_text(stamp) == fingerprint + "\n") {
         std::cout << "reproduce: nothing new since the last report: "
                   << (out / "report.html").string() << "\n";
         return;

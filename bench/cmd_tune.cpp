@@ -12,6 +12,7 @@
 
 #include "bench/commands.h"
 #include "bench/reference_source.h"
+#include "bench/sweep_render.h"
 #include "bench/tune/cross_validation.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -150,9 +151,7 @@ std::vector<std::unique_ptr<StudyScene>> load_study(const TuneCommandOptions& o,
         rs.rays = o.ref_rays;
         rs.ao_radius_world = s->scene.ao_radius_world;
         rs.shading_normal = o.normal == "shading";
-        rs.obscurance = std::any_of(methods.begin(), methods.end(), [](const SsaoMethod* m) {
-            return m->reference_channel.rfind("obscurance", 0) == 0; // the sweep's cache key
-        });
+        rs.obscurance = references_need_obscurance(methods); // as the sweep's, to share its cache
         validate(rs);
         ReferenceSource source(s->card, s->scene, rs, o.cache_dir, 0);
         const std::size_t views = o.views == 0

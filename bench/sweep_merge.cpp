@@ -1,8 +1,6 @@
 #include "bench/sweep_merge.h"
 
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <map>
 #include <set>
 
@@ -19,11 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string file_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 // A file every shard that has it must hold with the same bytes (manifest.json,
 // tuned.json); written to `out` when any has it.
 void merge_same_file(const std::vector<fs::path>& shards, const fs::path& out,
@@ -34,7 +27,7 @@ void merge_same_file(const std::vector<fs::path>& shards, const fs::path& out,
         if (!fs::exists(shard / name)) {
             continue;
         }
-        const std::string mine = file_text(shard / name);
+        const std::string mine = read_file_text(shard / name);
         if (first.empty()) {
             text = mine;
             first = shard;
@@ -62,7 +55,7 @@ void place_files(const fs::path& shard, const fs::path& out) {
             }
             const fs::path target = out / fs::relative(entry.path(), shard);
             if (fs::exists(target)) {
-                if (file_text(target) != file_text(entry.path())) {
+                if (read_file_text(target) != read_file_text(entry.path())) {
                     throw InputError("merge: " + entry.path().string() +
                                      " differs from the file of another shard at " +
                                      target.string());

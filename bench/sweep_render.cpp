@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <map>
 #include <set>
 
@@ -211,6 +210,19 @@ void record_reference(const std::filesystem::path& out, const SceneCard& card, c
                     ref.attribute("embree.version"), ref.attribute("cpu.model"), file, kind});
 }
 
+// The cache keys of the references that serve `settings`: its own, and for a
+// sweep without obscurance the one with it (the same AO, one channel more).
+std::vector<std::string> serving_reference_keys(const Scene& scene, const View& view,
+                                                const ReferenceSettings& settings) {
+    std::vector<std::string> keys = {reference_cache_key(scene, view, settings)};
+    if (!settings.obscurance) {
+        ReferenceSettings with_obscurance = settings;
+        with_obscurance.obscurance = true;
+        keys.push_back(reference_cache_key(scene, view, with_obscurance));
+    }
+    return keys;
+}
+
 // The reference of a view inside DIR (references/<scene>-<view>-r<k>.exr and
 // its picture): taken from there when its cache key matches these settings,
 // else from the provider and copied in.
@@ -226,16 +238,13 @@ class DirReferences {
         if (file_ == loaded_file_) {
             return image_;
         }
-        const std::string key = reference_cache_key(scene, view, settings);
         const std::filesystem::path path = out_ / file_;
         const profile::Scope stage("references: get (trace, cache or DIR)");
         if (std::filesystem::exists(path)) {
             image_ = read_exr(path);
-            // A reference with obscurance also serves a sweep without it.
-            ReferenceSettings with_obscurance = settings;
-            with_obscurance.obscurance = true;
-            const std::string found = image_.attribute("ssaobench.cache_key");
-            if (found != key && found != reference_cache_key(scene, view, with_obscurance)) {
+            const std::vector<std::string> keys = serving_reference_keys(scene, view, settings);
+            if (std::find(keys.begin(), keys.end(), image_.attribute("ssaobench.cache_key")) ==
+                keys.end()) {
                 throw InputError(path.string() +
                                  " was made with other reference settings (rays, "
                                  "size, radius or definitions); sweep into a new folder");
@@ -476,16 +485,14 @@ std::string sweep_row_key(const CsvTable& t, const std::vector<std::string>& row
 }
 
 ImageChannels CachedReferences::get(const ReferenceSettings& settings, const View& view) {
-    const std::filesystem::path path = reference_cache_path(
-        cache_dir_, *scene_, view, reference_cache_key(*scene_, view, settings));
+    const std::vector<std::string> keys = serving_reference_keys(*scene_, view, settings);
+    const std::filesystem::path path = reference_cache_path(cache_dir_, *scene_, view, keys[0]);
     std::string mismatch;
-    auto hit = read_cache_entry(path, reference_cache_key(*scene_, view, settings), mismatch);
-    if (!hit && !settings.obscurance) { // a reference with obscurance serves one without it
-        ReferenceSettings with_obscurance = settings;
-        with_obscurance.obscurance = true;
-        const std::string key = reference_cache_key(*scene_, view, with_obscurance);
+    std::optional<ImageChannels> hit;
+    for (std::size_t k = 0; k < keys.size() && !hit; ++k) {
         std::string ignored;
-        hit = read_cache_entry(reference_cache_path(cache_dir_, *scene_, view, key), key, ignored);
+        hit = read_cache_entry(reference_cache_path(cache_dir_, *scene_, view, keys[k]), keys[k],
+                               k == 0 ? mismatch : ignored);
     }
     if (!hit) {
         throw InputError("the reference of " + scene_->name + " view " + view.name +
@@ -588,6 +595,12 @@ SweepShard planned_shard(const SweepOptions& o, const SweepPlan& plan) {
 
 } // namespace
 
+bool references_need_obscurance(const std::vector<const SsaoMethod*>& methods) {
+    return std::any_of(methods.begin(), methods.end(), [](const SsaoMethod* m) {
+        return m->reference_channel.rfind("obscurance", 0) == 0;
+    });
+}
+
 SweepPlan plan_sweep(const SweepOptions& o) {
     SweepPlan plan{selected_methods(o.methods), method_params(o.params), {}, {}, {}};
     validate_options(o, plan.methods, plan.params);
@@ -627,9 +640,7 @@ ReferenceSettings reference_settings(const SweepContext& c, const SceneCard& car
     rs.height = c.options.height.value_or(card.resolution.y);
     rs.rays = c.options.ref_rays;
     rs.ao_radius_world = scene.ao_radius_world * radius_scale;
-    rs.obscurance = std::any_of(c.methods.begin(), c.methods.end(), [](const SsaoMethod* m) {
-        return m->reference_channel.rfind("obscurance", 0) == 0;
-    });
+    rs.obscurance = references_need_obscurance(c.methods);
     rs.shading_normal = c.options.normal == "shading";
     validate(rs);
     return rs;
@@ -822,9 +833,9 @@ void copy_tuned(const TunedParams& tuned, const std::filesystem::path& out) {
         (std::filesystem::exists(kept) && std::filesystem::equivalent(tuned.file, kept))) {
         return;
     }
-    std::ifstream in(tuned.file, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    write_text_atomically(kept, text);
+    write_atomically(kept, [&](const std::filesystem::path& tmp) {
+        std::filesystem::copy_file(tuned.file, tmp);
+    });
 }
 
 } // namespace

@@ -147,6 +147,10 @@ struct SweepPlan {
 // any), then each method.
 std::vector<SweepShard> list_shards(const SweepOptions& options, const SweepPlan& plan);
 
+// Whether the references of a sweep of these methods trace obscurance too (a
+// method estimates it); part of the references' cache keys.
+bool references_need_obscurance(const std::vector<const SsaoMethod*>& methods);
+
 // Validates the options and resolves every card; throws InputError naming
 // the option, value or scene card that is wrong; writes nothing.
 SweepPlan plan_sweep(const SweepOptions& options);

@@ -17,4 +17,8 @@ void write_atomically(const std::filesystem::path& path,
 // the old file in place.
 void write_text_atomically(const std::filesystem::path& path, const std::string& text);
 
+// A whole file's bytes; empty when it is absent or cannot be read (callers
+// that compare files or fingerprint them treat both alike).
+std::string read_file_text(const std::filesystem::path& path);
+
 } // namespace ssao

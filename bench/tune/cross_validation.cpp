@@ -22,16 +22,6 @@ double parse_bound(const std::string& text, const std::string& item) {
     return x;
 }
 
-std::string param_names(const SsaoMethod& method) {
-    std::string names;
-    for (const auto* list : {&method.params, &common_params()}) {
-        for (const MethodParam& p : *list) {
-            names += (names.empty() ? "" : ", ") + p.name;
-        }
-    }
-    return names;
-}
-
 // The parameter an override names, checked (InputError naming it).
 const MethodParam& overridden_param(const SsaoMethod& method, const std::string& key,
                                     std::pair<double, double> range) {
@@ -39,7 +29,7 @@ const MethodParam& overridden_param(const SsaoMethod& method, const std::string&
     const MethodParam* p = find_param(method, key);
     if (!p) {
         throw InputError(item + ": method '" + method.name + "' has no parameter '" + key +
-                         "' (it has: " + param_names(method) + ")");
+                         "' (it has: " + parameter_names(method) + ")");
     }
     if (!p->choices.empty()) {
         throw InputError(item + ": a choice, not a number; tune searches numbers only");

@@ -124,11 +124,12 @@ double MethodObjective::view_mse(const Params& searched, int view, const Calibra
     const ViewTruth& truth = truth_[static_cast<std::size_t>(view)];
     if (settings_.objective == "rmse_ao") { // the shader's calibration, on the CPU
         const Pixels& p = pixels(searched, view, {});
-        std::vector<float> calibrated(p.ao.size());
+        double sum = 0;
         for (std::size_t i = 0; i < p.ao.size(); ++i) {
-            calibrated[i] = calibration.apply(p.ao[i]);
+            const double d = static_cast<double>(calibration.apply(p.ao[i])) - truth.ao[i];
+            sum += d * d;
         }
-        return mean_squared(calibrated, truth.ao);
+        return p.ao.empty() ? 0.0 : sum / static_cast<double>(p.ao.size());
     }
     const Pixels& p = pixels(searched, view, calibration);
     return settings_.objective == "rmse_shaded" ? mean_squared(p.shaded, truth.shaded)

@@ -411,6 +411,16 @@ const std::vector<MethodParam>& common_params() {
     return params;
 }
 
+std::string parameter_names(const SsaoMethod& method) {
+    std::string names;
+    for (const auto* list : {&method.params, &common_params()}) {
+        for (const MethodParam& p : *list) {
+            names += (names.empty() ? "" : ", ") + p.name;
+        }
+    }
+    return names;
+}
+
 const MethodParam* find_param(const SsaoMethod& method, const std::string& name) {
     for (const auto* list : {&method.params, &common_params()}) {
         for (const MethodParam& p : *list) {
@@ -460,14 +470,9 @@ std::map<std::string, std::string> resolve_params(const SsaoMethod& method, int 
     for (const auto& [key, value] : given) {
         const MethodParam* param = find_param(method, key);
         if (!param) {
-            std::string valid;
-            for (const auto* list : {&method.params, &common_params()}) {
-                for (const MethodParam& p : *list) {
-                    valid += (valid.empty() ? "" : ", ") + p.name;
-                }
-            }
             throw InputError("--param " + key + "=" + value + ": method '" + method.name +
-                             "' has no parameter '" + key + "' (it has: " + valid + ")");
+                             "' has no parameter '" + key +
+                             "' (it has: " + parameter_names(method) + ")");
         }
         check_value(*param, value);
         out[key] = value;

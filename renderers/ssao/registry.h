@@ -74,6 +74,9 @@ const SsaoMethod& find_ssao_method(const std::string& name);
 // What `ssaobench tune` searches for a method: the common radius, then the
 // method's own tunable numbers (its choices and loop counts are kept).
 std::vector<const MethodParam*> tunable_params(const SsaoMethod& method);
+// The names of the method's parameters and the common ones, comma-separated
+// (for messages).
+std::string parameter_names(const SsaoMethod& method);
 // The method's parameter or common parameter called `name`, or null.
 const MethodParam* find_param(const SsaoMethod& method, const std::string& name);
 // A common parameter's value in resolved parameters (its default when unset).
