@@ -1,6 +1,6 @@
 # The ssaobench command (the driver) and its performance programs.
 # The renderer-only build (scenes, render, methods and `sweep --render-only`:
-# no Embree, TBB or OpenImageIO) has these; the full build adds the rest.
+# no Embree or TBB) has these; the full build adds the rest.
 set(SSAOBENCH_DRIVER_SOURCES main.cpp progress.cpp cmd_scenes.cpp cmd_render.cpp cmd_methods.cpp
     render_outputs.cpp sweep_csv.cpp sweep_tuned.cpp sweep_render.cpp sweep_folder.cpp cmd_sweep.cpp)
 if(SSAOBENCH_RENDERER_ONLY)

@@ -77,6 +77,11 @@ std::int64_t check_exr_header(const std::filesystem::path& path);
 void write_png_grey(const std::filesystem::path& path, const std::vector<float>& linear, int width,
                     int height, const std::vector<float>* coverage = nullptr);
 
+// Writes 8-bit pixels (1 to 4 channels, rows from the top) as PNG, through a
+// temporary name; a non-empty description goes into a tEXt chunk.
+void write_png_bytes(const std::filesystem::path& path, int width, int height, int channels,
+                     const std::vector<std::uint8_t>& pixels, const std::string& description);
+
 // Writes channels NAME.R/G/B of an HDR image as an 8-bit sRGB PNG after
 // Reinhard tone mapping, c / (1 + c), through a temporary name.
 void write_png_rgb_reinhard(const std::filesystem::path& path, const ImageChannels& image,

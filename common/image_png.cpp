@@ -38,12 +38,14 @@ std::string png_chunk(const std::string& type, const std::string& data) {
     return chunk;
 }
 
-// Encodes with stb, adds a tEXt "Description" chunk after IHDR (the 8-byte
+} // namespace
+
+// Encodes with stb, adds the tEXt "Description" chunk after IHDR (the 8-byte
 // signature and the 25-byte IHDR chunk come first), and writes through a
 // checked atomic write: a failed encode or a short write (a full disk)
 // throws and leaves no file behind.
-void write_png(const std::filesystem::path& path, int width, int height, int channels,
-               const std::vector<std::uint8_t>& pixels, const std::string& description) {
+void write_png_bytes(const std::filesystem::path& path, int width, int height, int channels,
+                     const std::vector<std::uint8_t>& pixels, const std::string& description) {
     std::string bytes;
     const auto append = [](void* context, void* data, int size) {
         static_cast<std::string*>(context)->append(static_cast<const char*>(data),
@@ -54,11 +56,11 @@ void write_png(const std::filesystem::path& path, int width, int height, int cha
         bytes.size() < 33) {
         throw std::runtime_error(path.string() + ": cannot encode PNG");
     }
-    bytes.insert(33, png_chunk("tEXt", std::string("Description") + '\0' + description));
+    if (!description.empty()) {
+        bytes.insert(33, png_chunk("tEXt", std::string("Description") + '\0' + description));
+    }
     write_text_atomically(path, bytes);
 }
-
-} // namespace
 
 void write_png_grey(const std::filesystem::path& path, const std::vector<float>& linear, int width,
                     int height, const std::vector<float>* coverage) {
@@ -70,12 +72,13 @@ void write_png_grey(const std::filesystem::path& path, const std::vector<float>&
             bytes[i * channels + 1] = (*coverage)[i] > 0 ? 255 : 0;
         }
     }
-    write_png(path, width, height, channels, bytes,
-              std::string("ssaobench preview: linear values in [0, 1] stored with the sRGB "
-                          "transfer curve, so they look lighter than the data (0.5 is stored as "
-                          "188 of 255 and shows as 74% grey)") +
-                  (coverage ? "; transparent where no surface is hit" : "") +
-                  ". The EXR beside it holds the linear data.");
+    write_png_bytes(
+        path, width, height, channels, bytes,
+        std::string("ssaobench preview: linear values in [0, 1] stored with the sRGB "
+                    "transfer curve, so they look lighter than the data (0.5 is stored as "
+                    "188 of 255 and shows as 74% grey)") +
+            (coverage ? "; transparent where no surface is hit" : "") +
+            ". The EXR beside it holds the linear data.");
 }
 
 void write_png_rgb_reinhard(const std::filesystem::path& path, const ImageChannels& image,
@@ -89,10 +92,11 @@ void write_png_rgb_reinhard(const std::filesystem::path& path, const ImageChanne
             bytes[3 * i + static_cast<std::size_t>(c)] = srgb_byte(v > 0 ? v / (1.0f + v) : 0.0f);
         }
     }
-    write_png(path, image.width, image.height, 3, bytes,
-              "ssaobench preview of the HDR image " + name +
-                  ": Reinhard tone mapping c / (1 + c), stored with the sRGB transfer curve. The "
-                  "EXR beside it holds the linear data.");
+    write_png_bytes(
+        path, image.width, image.height, 3, bytes,
+        "ssaobench preview of the HDR image " + name +
+            ": Reinhard tone mapping c / (1 + c), stored with the sRGB transfer curve. The "
+            "EXR beside it holds the linear data.");
 }
 
 } // namespace ssao

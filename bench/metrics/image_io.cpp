@@ -1,85 +1,98 @@
-// Image files for the metrics through OpenImageIO (PNG and other formats) and
-// the project's EXR reader.
+// Image files for the metrics: PNG, BMP, TGA (and the other formats stb_image
+// decodes) as the FLIP tool loads them, the project's EXR reader, and PNG
+// pictures through the project's PNG writer.
 #include "bench/metrics/image_io.h"
 
 #include <cctype>
+#include <memory>
 
-#include <OpenImageIO/imageio.h>
+#include <stb_image.h>
 
-#include "common/atomic_file.h"
 #include "common/error.h"
 
 namespace ssao::metrics {
 
 namespace {
 
-ImageChannels read_with_oiio(const std::filesystem::path& path) {
+// Interleaved values in [0, 1] (8 and 16 bits; "srgb") or as stored (Radiance
+// HDR; "linear"), decoded by stb_image with the file's own channel count.
+struct Decoded {
+    int width = 0;
+    int height = 0;
+    int channels = 0;
+    std::vector<float> values;
+    bool integer = true;
+};
+
+template <typename T> using StbPixels = std::unique_ptr<T, void (*)(void*)>;
+
+template <typename T>
+void widen(const T* raw, std::size_t count, int shift, std::vector<float>& values) {
+    values.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        values[i] = static_cast<float>(raw[i] >> shift) / 255.0f;
+    }
+}
+
+Decoded decode(const std::filesystem::path& path) {
+    const std::string file = path.string();
+    Decoded d;
+    int& w = d.width;
+    int& h = d.height;
+    int& nc = d.channels;
+    auto unreadable = [&] {
+        return InputError(file + ": not a readable image (" + stbi_failure_reason() + ")");
+    };
+    if (!stbi_info(file.c_str(), &w, &h, &nc)) {
+        throw unreadable();
+    }
+    const std::size_t count = static_cast<std::size_t>(w) * h * nc;
+    if (stbi_is_hdr(file.c_str())) {
+        d.integer = false;
+        StbPixels<float> raw(stbi_loadf(file.c_str(), &w, &h, &nc, 0), stbi_image_free);
+        if (!raw) {
+            throw unreadable();
+        }
+        d.values.assign(raw.get(), raw.get() + count);
+    } else if (stbi_is_16_bit(file.c_str())) { // the high byte, then / 255 (flip.md 1)
+        StbPixels<stbi_us> raw(stbi_load_16(file.c_str(), &w, &h, &nc, 0), stbi_image_free);
+        if (!raw) {
+            throw unreadable();
+        }
+        widen(raw.get(), count, 8, d.values);
+    } else {
+        StbPixels<stbi_uc> raw(stbi_load(file.c_str(), &w, &h, &nc, 0), stbi_image_free);
+        if (!raw) {
+            throw unreadable();
+        }
+        widen(raw.get(), count, 0, d.values);
+    }
+    return d;
+}
+
+ImageChannels read_with_stb(const std::filesystem::path& path) {
     std::error_code ec; // a path the system cannot look up (too long) is not found either
     if (!std::filesystem::exists(path, ec)) {
         throw InputError(path.string() + ": no such file" + (ec ? " (" + ec.message() + ")" : ""));
     }
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1); // no alpha compositing: values as stored
-    auto in = OIIO::ImageInput::open(path.string(), &config);
-    if (!in) {
-        throw InputError(path.string() + ": not a readable image (" + OIIO::geterror() + ")");
-    }
-    const OIIO::ImageSpec& spec = in->spec();
-    const int w = spec.width, h = spec.height, nc = spec.nchannels;
-    if (w <= 0 || h <= 0 || nc <= 0) {
+    const Decoded d = decode(path);
+    if (d.width <= 0 || d.height <= 0 || d.channels <= 0) {
         throw InputError(path.string() + ": the image has no pixels");
     }
-    const std::size_t n = static_cast<std::size_t>(w) * h;
-    std::vector<float> values(n * nc);
-    ImageChannels image(w, h);
-    const bool integer =
-        spec.format == OIIO::TypeDesc::UINT8 || spec.format == OIIO::TypeDesc::UINT16;
-    if (spec.format == OIIO::TypeDesc::UINT16) {
-        std::vector<std::uint16_t> raw(n * nc);
-        if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT16, raw.data())) {
-            throw InputError(path.string() + ": cannot read its pixels (" + in->geterror() + ")");
-        }
-        for (std::size_t i = 0; i < raw.size(); ++i) {
-            values[i] = static_cast<float>(raw[i] >> 8) / 255.0f;
-        }
-    } else if (spec.format == OIIO::TypeDesc::UINT8) {
-        std::vector<std::uint8_t> raw(n * nc);
-        if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, raw.data())) {
-            throw InputError(path.string() + ": cannot read its pixels (" + in->geterror() + ")");
-        }
-        for (std::size_t i = 0; i < raw.size(); ++i) {
-            values[i] = static_cast<float>(raw[i]) / 255.0f;
-        }
-    } else if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, values.data())) {
-        throw InputError(path.string() + ": cannot read its pixels (" + in->geterror() + ")");
-    }
-    const bool grey = nc < 3;
+    const std::size_t n = static_cast<std::size_t>(d.width) * d.height;
+    const std::size_t nc = static_cast<std::size_t>(d.channels);
+    ImageChannels image(d.width, d.height);
+    const bool grey = nc < 3; // grey, or grey and alpha: grey into all three
     const char* names[3] = {"R", "G", "B"};
-    for (int c = 0; c < 3; ++c) {
+    for (std::size_t c = 0; c < 3; ++c) {
         std::vector<float>& plane = image.add_channel(names[c]);
-        const int source = grey ? 0 : c;
+        const std::size_t source = grey ? 0 : c;
         for (std::size_t i = 0; i < n; ++i) {
-            plane[i] = values[i * nc + source];
+            plane[i] = d.values[i * nc + source];
         }
     }
-    image.attributes["ssaobench.file_encoding"] = integer ? "srgb" : "linear";
+    image.attributes["ssaobench.file_encoding"] = d.integer ? "srgb" : "linear";
     return image;
-}
-
-void write_png(const std::filesystem::path& path, const std::uint8_t* data, int width, int height,
-               int channels) {
-    write_atomically(path, [&](const std::filesystem::path& tmp) {
-        auto out = OIIO::ImageOutput::create("png"); // the temporary name has no .png
-        if (!out) {
-            throw std::runtime_error("OpenImageIO has no PNG writer (" + OIIO::geterror() + ")");
-        }
-        const OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-        if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, data) ||
-            !out->close()) {
-            throw std::runtime_error(path.string() + ": cannot write PNG (" + out->geterror() +
-                                     ")");
-        }
-    });
 }
 
 } // namespace
@@ -92,7 +105,7 @@ ImageChannels read_image(const std::filesystem::path& path) {
     if (ext == ".exr") {
         return read_exr(path);
     }
-    return read_with_oiio(path);
+    return read_with_stb(path);
 }
 
 Planes rgb_planes(const ImageChannels& image, const std::filesystem::path& path) {
@@ -111,12 +124,12 @@ Planes rgb_planes(const ImageChannels& image, const std::filesystem::path& path)
 
 void write_png_rgb8(const std::filesystem::path& path, const std::vector<std::uint8_t>& rgb,
                     int width, int height) {
-    write_png(path, rgb.data(), width, height, 3);
+    write_png_bytes(path, width, height, 3, rgb, "");
 }
 
 void write_png_grey8(const std::filesystem::path& path, const std::vector<std::uint8_t>& grey,
                      int width, int height) {
-    write_png(path, grey.data(), width, height, 1);
+    write_png_bytes(path, width, height, 1, grey, "");
 }
 
 } // namespace ssao::metrics

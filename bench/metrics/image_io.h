@@ -1,7 +1,7 @@
 // Image files for the metrics: EXR through the project's read_exr (named
-// channels, attributes), other formats (PNG, ...) through OpenImageIO as the
-// FLIP tool loads them (flip.md section 1); PNG pictures through OpenImageIO,
-// written to a temporary name and renamed.
+// channels, attributes), other formats (PNG, BMP, TGA, ...) through stb_image
+// as the FLIP tool loads them (flip.md section 1); PNG pictures through the
+// project's PNG writer, written to a temporary name and renamed.
 #pragma once
 
 #include <cstdint>
@@ -13,7 +13,7 @@
 
 namespace ssao::metrics {
 
-// EXR: read_exr. Any other format OpenImageIO reads: channels R, G, B (grey
+// EXR: read_exr. Any other format stb_image reads: channels R, G, B (grey
 // copied into all three, alpha dropped). 8-bit values are divided by 255;
 // 16-bit ones keep their high byte, then / 255 (flip.md section 1); the
 // attribute "ssaobench.file_encoding" is then "srgb". Float files are read
