@@ -11,7 +11,7 @@ endif()
 option(SSAOBENCH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SSAOBENCH_BUILD_PERF "Build the performance programs under bench/perf" ON)
 # A renderer-only build: the scene code, the GL renderer, `ssaobench scenes |
-# render | methods` and ssao_speed, without Embree, TBB or OpenImageIO, to be
+# render | methods` and ssao_speed, without Embree or TBB, to be
 # carried with its few shared libraries to a GPU machine.
 option(SSAOBENCH_RENDERER_ONLY "Build only the scene code and the GL renderer" OFF)
 if(SSAOBENCH_RENDERER_ONLY)
@@ -30,6 +30,10 @@ if(SSAOBENCH_FUZZ)
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# No fused multiply-adds: the same bits whichever instruction set a function's
+# clone is compiled for (reference/vector_clones.h).
+add_compile_options(-ffp-contract=off)
 
 # Warnings on for our own targets only; third-party headers come in as SYSTEM.
 add_library(ssaobench_warnings INTERFACE)

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -16,6 +17,7 @@
 
 #include "common/error.h"
 #include "reference/sampler.h"
+#include "reference/vector_clones.h"
 #include "scenes/camera.h"
 
 namespace ssao {
@@ -87,6 +89,42 @@ void scramble_seeds(std::uint64_t seed, std::uint64_t pixel, int batch, int set,
     out[1] = static_cast<std::uint32_t>(h >> 32);
 }
 
+// The tangent frame of a hemisphere: +z along n.
+struct Frame {
+    glm::vec3 t, b, n;
+};
+
+// One batch's scrambled Sobol points as directions in the scene's frame, in
+// loops of their own over separate arrays, so that they vectorize; cloned
+// for AVX-512 and AVX2, picked at load time. Every clone makes the same bits
+// (the build turns off contraction into FMA): w = (x t + y b) + z n, as glm.
+SSAO_VECTOR_CLONES
+void batch_directions(bool cosine, int count, const std::uint32_t* __restrict sobol1,
+                      const std::uint32_t seed[2], const Frame& f, float* __restrict wx,
+                      float* __restrict wy, float* __restrict wz) {
+    const std::uint32_t seed0 = seed[0];
+    const std::uint32_t seed1 = seed[1];
+    const auto directions = [&](auto cosine_tag) {
+        for (int k = 0; k < count; ++k) {
+            const std::uint32_t a =
+                sampling::nested_scramble_reversed(static_cast<std::uint32_t>(k), seed0);
+            const std::uint32_t turn = sampling::nested_scramble_reversed(sobol1[k], seed1);
+            float x;
+            float y;
+            float z;
+            sampling::hemisphere_direction<decltype(cosine_tag)::value>(a, turn, x, y, z);
+            wx[k] = x * f.t.x + y * f.b.x + z * f.n.x;
+            wy[k] = x * f.t.y + y * f.b.y + z * f.n.y;
+            wz[k] = x * f.t.z + y * f.b.z + z * f.n.z;
+        }
+    };
+    if (cosine) {
+        directions(std::true_type{});
+    } else {
+        directions(std::false_type{});
+    }
+}
+
 class HemisphereTracer {
   public:
     HemisphereTracer(const EmbreeScene& es, const ReferenceSettings& s, RayBlocker& blocker)
@@ -104,6 +142,8 @@ class HemisphereTracer {
             sobol1_reversed_[i] =
                 sampling::reverse_bits(sampling::sobol_dim1(static_cast<std::uint32_t>(i)));
         }
+        init_fixed_fields(rays_);
+        init_fixed_fields(hits_);
     }
 
     // Traces one pixel's rays; accumulate(v) then gives variant v's AO.
@@ -134,8 +174,6 @@ class HemisphereTracer {
         return 32.0f * std::numeric_limits<float>::epsilon() * extent;
     }
 
-    RTCRay& ray(std::size_t i) { return settings_.obscurance ? hits_[i].ray : rays_[i]; }
-
     void generate(const SurfacePoint& sp, std::uint64_t pixel) {
         const glm::vec3 ng = sp.geometric_normal;
         // The hemisphere: the geometric normal's (default) or the shading
@@ -152,25 +190,24 @@ class HemisphereTracer {
         // the point.
         const float offset = ray_offset(local);
         const glm::vec3 origin = local + offset * (ng + sp.to_eye);
+        const Frame frame{t, b, n};
         std::size_t i = 0;
         for (int set = 0; set < sets_; ++set) { // 0: cosine-distributed, 1: uniform
             for (int batch = 0; batch < settings_.batches; ++batch) {
                 std::uint32_t seed[2];
                 scramble_seeds(settings_.seed, pixel, batch, set, seed);
                 const int count = batch_size(batch);
-                if (set == 0) {
-                    local_directions<true>(count, seed);
+                batch_directions(set == 0, count, sobol1_reversed_.data(), seed, frame,
+                                 dir_x_.data(), dir_y_.data(), dir_z_.data());
+                if (settings_.obscurance) {
+                    place_rays(hits_.data() + i, count, origin);
                 } else {
-                    local_directions<false>(count, seed);
+                    place_rays(rays_.data() + i, count, origin);
                 }
-                for (int k = 0; k < count; ++k, ++i) {
-                    const glm::vec3 w = dir_x_[k] * t + dir_y_[k] * b + dir_z_[k] * n;
-                    init_ray(ray(i), origin, w);
-                    // A ray of the shading normal's hemisphere that goes below
-                    // the geometric surface enters the surface it leaves: it
-                    // counts as blocked at t = 0 (after the blocker, below).
-                    below_[i] = settings_.shading_normal && glm::dot(w, ng) < 0.0f;
+                if (settings_.shading_normal) {
+                    mark_below(i, count, ng);
                 }
+                i += static_cast<std::size_t>(count);
             }
         }
         if (settings_.obscurance) {
@@ -180,36 +217,48 @@ class HemisphereTracer {
         }
     }
 
-    // One batch's scrambled Sobol points as directions in the local frame,
-    // in a loop of its own over separate arrays, so that it vectorizes.
-    template <bool Cosine> void local_directions(int count, const std::uint32_t seed[2]) {
-        float* __restrict dx = dir_x_.data();
-        float* __restrict dy = dir_y_.data();
-        float* __restrict dz = dir_z_.data();
-        const std::uint32_t* __restrict sobol1 = sobol1_reversed_.data();
-        const std::uint32_t seed0 = seed[0];
-        const std::uint32_t seed1 = seed[1];
-        for (int k = 0; k < count; ++k) {
-            const std::uint32_t a =
-                sampling::nested_scramble_reversed(static_cast<std::uint32_t>(k), seed0);
-            const std::uint32_t turn = sampling::nested_scramble_reversed(sobol1[k], seed1);
-            sampling::hemisphere_direction<Cosine>(a, turn, dx[k], dy[k], dz[k]);
+    static RTCRay& ray_of(RTCRay& r) { return r; }
+    static RTCRay& ray_of(RTCRayHit& h) { return h.ray; }
+
+    // The fields of a ray that Embree and the blockers leave as they are,
+    // set once: each pixel then writes only the origin, direction and bound.
+    template <typename Stream> static void init_fixed_fields(std::vector<Stream>& stream) {
+        for (Stream& element : stream) {
+            RTCRay& r = ray_of(element);
+            r.tnear = 0.0f;
+            r.time = 0.0f;
+            r.mask = ~0u;
+            r.id = 0;
+            r.flags = 0;
         }
     }
 
-    void init_ray(RTCRay& r, const glm::vec3& origin, const glm::vec3& w) const {
-        r.org_x = origin.x;
-        r.org_y = origin.y;
-        r.org_z = origin.z;
-        r.dir_x = w.x;
-        r.dir_y = w.y;
-        r.dir_z = w.z;
-        r.tnear = 0.0f;
-        r.tfar = ao_radius_;
-        r.time = 0.0f;
-        r.mask = ~0u;
-        r.id = 0;
-        r.flags = 0;
+    // One batch's directions (dir_x_, ...) into rays [0, count) of `stream`.
+    template <typename Stream>
+    void place_rays(Stream* __restrict stream, int count, const glm::vec3& origin) const {
+        const float* __restrict dx = dir_x_.data();
+        const float* __restrict dy = dir_y_.data();
+        const float* __restrict dz = dir_z_.data();
+        for (int k = 0; k < count; ++k) {
+            RTCRay& r = ray_of(stream[k]);
+            r.org_x = origin.x;
+            r.org_y = origin.y;
+            r.org_z = origin.z;
+            r.dir_x = dx[k];
+            r.dir_y = dy[k];
+            r.dir_z = dz[k];
+            r.tfar = ao_radius_;
+        }
+    }
+
+    // A ray of the shading normal's hemisphere that goes below the geometric
+    // surface enters the surface it leaves: it counts as blocked at t = 0
+    // (after the blocker, in trace()).
+    void mark_below(std::size_t first, int count, const glm::vec3& ng) {
+        for (int k = 0; k < count; ++k) {
+            const glm::vec3 w(dir_x_[k], dir_y_[k], dir_z_[k]);
+            below_[first + static_cast<std::size_t>(k)] = glm::dot(w, ng) < 0.0f;
+        }
     }
 
     int batch_size(int batch) const {
@@ -303,7 +352,7 @@ class HemisphereTracer {
     std::vector<RTCRay> rays_;
     std::vector<RTCRayHit> hits_;
     std::vector<std::uint32_t> sobol1_reversed_; // Sobol dimension 1, bit-reversed
-    std::vector<float> dir_x_, dir_y_, dir_z_;   // one batch, local frame
+    std::vector<float> dir_x_, dir_y_, dir_z_;   // one batch, the scene's frame
     std::vector<float> first_hit_;               // ray * variants + variant
     std::vector<std::uint8_t> below_;            // per ray: below the geometric surface
     std::vector<double> batch_means_;            // batch * kDefinitions + definition
