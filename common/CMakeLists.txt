@@ -6,6 +6,5 @@ add_library(ssao_common STATIC
 # Rooted includes: "common/image.h", "scenes/camera.h", as pbrt-v4 writes
 # <pbrt/util/image.h>; every library exports the repository root.
 target_include_directories(ssao_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(ssao_common SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(ssao_common
-  PRIVATE ssaobench_warnings OpenEXR::OpenEXR ZLIB::ZLIB ${STB_LIBRARY})
+  PRIVATE ssaobench_warnings OpenEXR::OpenEXR PNG::PNG)

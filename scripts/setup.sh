@@ -9,7 +9,7 @@ packages=(
   g++ cmake ninja-build pkg-config
   libembree-dev libtbb-dev libopenexr-dev libtinygltf-dev libtinyobjloader-dev libstb-dev
   libglm-dev libcli11-dev nlohmann-json3-dev libxxhash-dev libgtest-dev libbenchmark-dev
-  zlib1g-dev libnlopt-dev
+  libpng-dev libnlopt-dev
   libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri python3-glad
   python3-matplotlib snakemake
   clang-14 libclang-rt-14-dev chromium
