@@ -123,10 +123,21 @@ void run_sweep(SweepOptions o) {
     if (std::filesystem::exists(std::filesystem::path(o.out) / "renders.csv")) {
         scorer.score_pending(); // rows rendered before an interruption
     }
-    render_sweep(o, plan, traced,
-                 [&](const std::vector<std::string>& row, const ImageChannels* image) {
-                     scorer.score(row, image);
-                 });
+    try {
+        render_sweep(o, plan, traced,
+                     [&](const std::vector<std::string>& row, const ImageChannels* image) {
+                         scorer.score(row, image);
+                     });
+    } catch (...) {
+        // The rows rendered before the error are scored; the error is the
+        // one reported (a row that then fails to score is left to a rerun).
+        try {
+            scorer.flush();
+        } catch (...) {
+        }
+        throw;
+    }
+    scorer.flush();
     std::cout << "sweep: " << scorer.new_rows() << " new rows, " << scorer.rows() << " in "
               << (std::filesystem::path(o.out) / "sweep.csv").string() << "\n";
 #endif

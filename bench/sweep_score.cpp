@@ -6,8 +6,10 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <set>
 
 #include <nlohmann/json.hpp>
+#include <tbb/parallel_for.h>
 
 #include "bench/metrics/bias_variance.h"
 #include "bench/metrics/bootstrap.h"
@@ -347,18 +349,28 @@ const std::vector<std::string>& sweep_columns() {
     return columns();
 }
 
-// The last reference and limit read (rows come grouped by view and method).
+// The references and limits of the rows being scored, each read once and
+// kept while the next rows need them (rows come grouped by view).
 struct SweepScorer::Cache {
-    std::string reference_file, limit_file;
-    ImageChannels reference, limit;
-    const ImageChannels& get(const std::filesystem::path& out, const std::string& file,
-                             std::string& loaded, ImageChannels& image) {
-        if (loaded != file) {
-            image = read_exr(out / file);
-            loaded = file;
+    std::map<std::string, std::shared_ptr<const ImageChannels>> files;
+    void keep(const std::filesystem::path& out, const std::set<std::string>& wanted) {
+        for (auto it = files.begin(); it != files.end();) {
+            it = wanted.count(it->first) ? std::next(it) : files.erase(it);
         }
-        return image;
+        for (const std::string& file : wanted) {
+            if (!files.count(file)) {
+                files[file] = std::make_shared<const ImageChannels>(read_exr(out / file));
+            }
+        }
     }
+    const ImageChannels& at(const std::string& file) const { return *files.at(file); }
+};
+
+// One row's outcome: its sweep.csv row and progress line, or its error.
+struct SweepScorer::Scored {
+    std::vector<std::string> row;
+    std::string line;
+    std::exception_ptr error;
 };
 
 SweepScorer::SweepScorer(std::filesystem::path out, std::string metrics, bool maps)
@@ -393,44 +405,40 @@ int limit_sample_count(const ImageChannels& limit, const std::filesystem::path& 
 }
 
 // The progress line of a scored row.
-void print_row(std::map<std::string, std::string>& v, double rmse, bool oracle) {
+std::string row_line(std::map<std::string, std::string>& v, double rmse, bool oracle) {
+    char line[512];
     if (oracle) {
-        std::printf("%-16s %-6s %-22s RMSE %.5f\n", v["scene"].c_str(), v["view"].c_str(),
-                    v["method"].c_str(), rmse);
+        std::snprintf(line, sizeof line, "%-16s %-6s %-22s RMSE %.5f\n", v["scene"].c_str(),
+                      v["view"].c_str(), v["method"].c_str(), rmse);
     } else {
-        std::printf("%-16s %-6s %-16s N=%-4s seed %s: RMSE %.5f (blurred %s), frame %s ms\n",
-                    v["scene"].c_str(), v["view"].c_str(), v["method"].c_str(),
-                    v["samples"].c_str(), v["seed"].c_str(), rmse, v["rmse_ao_blurred"].c_str(),
-                    v["frame_ms"].c_str());
+        std::snprintf(line, sizeof line,
+                      "%-16s %-6s %-16s N=%-4s seed %s: RMSE %.5f (blurred %s), frame %s ms\n",
+                      v["scene"].c_str(), v["view"].c_str(), v["method"].c_str(),
+                      v["samples"].c_str(), v["seed"].c_str(), rmse, v["rmse_ao_blurred"].c_str(),
+                      v["frame_ms"].c_str());
     }
-    std::fflush(stdout);
+    return line;
 }
 
 } // namespace
 
-void SweepScorer::score(const std::vector<std::string>& renders_row, const ImageChannels* given) {
-    CsvTable renders{renders_columns(), {}};
-    const std::string key = sweep_row_key(renders, renders_row);
-    if (done_.count(key)) {
-        return;
-    }
+SweepScorer::Scored SweepScorer::score_one(const Pending& p) const {
+    const CsvTable renders{renders_columns(), {}};
+    const auto field = [&](const std::string& c) { return renders.at(p.renders_row, c); };
     const profile::Scope whole("score: a row, in all");
-    const auto field = [&](const std::string& c) { return renders.at(renders_row, c); };
     const std::filesystem::path row_dir = out_ / field("row_dir");
     const nlohmann::json info = read_json(row_dir / "render.json");
     const bool oracle = info.value("row_kind", "method") == "oracle";
     profile::Sequence stage("score: read images");
     const ImageChannels read =
-        given ? ImageChannels() : read_exr(row_image_path(out_, field("row_dir")));
-    const ImageChannels& image = given ? *given : read;
-    const ImageChannels& ref =
-        cache_->get(out_, field("reference"), cache_->reference_file, cache_->reference);
+        p.image ? ImageChannels() : read_exr(row_image_path(out_, field("row_dir")));
+    const ImageChannels& image = p.image ? *p.image : read;
+    const ImageChannels& ref = cache_->at(field("reference"));
     stage.stop();
     RowScores s = score_images(ref, image, metrics_, info.value("reference_channel", "AO"),
                                maps_ ? row_dir / "maps" : std::filesystem::path());
     if (!field("limit").empty()) {
-        const ImageChannels& limit =
-            cache_->get(out_, field("limit"), cache_->limit_file, cache_->limit);
+        const ImageChannels& limit = cache_->at(field("limit"));
         s.limit_samples = limit_sample_count(limit, out_ / field("limit"));
         const profile::Scope split("score: bias/variance split");
         s.split =
@@ -455,17 +463,67 @@ void SweepScorer::score(const std::vector<std::string>& renders_row, const Image
     v["embree_version"] = ref.attribute("embree.version");
     v["row_dir"] = field("row_dir");
     v["reference"] = field("reference");
-    std::vector<std::string> row;
+    Scored out;
     for (const std::string& c : columns()) {
-        row.push_back(v[c]);
+        out.row.push_back(v[c]);
     }
+    out.line = row_line(v, s.ao.rmse->rmse, oracle);
+    return out;
+}
+
+void SweepScorer::score(const std::vector<std::string>& renders_row, const ImageChannels* image) {
+    pending_.push_back(
+        {renders_row, image ? std::make_shared<const ImageChannels>(*image) : nullptr});
+    if (pending_.size() >= kBatch) {
+        flush();
+    }
+}
+
+void SweepScorer::flush() {
+    const CsvTable renders{renders_columns(), {}};
+    std::vector<Pending> rows;
+    std::set<std::string> keys;
+    std::set<std::string> files;
+    for (Pending& p : pending_) {
+        const std::string key = sweep_row_key(renders, p.renders_row);
+        if (!done_.count(key) && keys.insert(key).second) {
+            for (const char* c : {"reference", "limit"}) {
+                if (const std::string f = renders.at(p.renders_row, c); !f.empty()) {
+                    files.insert(f);
+                }
+            }
+            rows.push_back(std::move(p));
+        }
+    }
+    pending_.clear();
     {
-        const profile::Scope append("sweep.csv append");
-        append_csv_row(out_ / "sweep.csv", row);
+        const profile::Scope read("score: read references and limits");
+        cache_->keep(out_, files);
     }
-    done_.insert(key);
-    ++new_rows_;
-    print_row(v, s.ao.rmse->rmse, oracle);
+    std::vector<Scored> scored(rows.size());
+    {
+        const profile::Scope batch("score: rows in parallel (wall clock)");
+        tbb::parallel_for(std::size_t(0), rows.size(), [&](std::size_t i) {
+            try {
+                scored[i] = score_one(rows[i]);
+            } catch (...) {
+                scored[i].error = std::current_exception();
+            }
+        });
+    }
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (scored[i].error) {
+            std::rethrow_exception(scored[i].error);
+        }
+        {
+            const profile::Scope append("sweep.csv append");
+            append_csv_row(out_ / "sweep.csv", scored[i].row);
+        }
+        done_.insert(sweep_row_key(renders, rows[i].renders_row));
+        ++new_rows_;
+        std::fputs(scored[i].line.c_str(), stdout);
+        std::fflush(stdout);
+    }
 }
 
 void SweepScorer::score_pending() {
@@ -473,8 +531,11 @@ void SweepScorer::score_pending() {
     const CsvTable renders = open_csv(csv, renders_columns()); // repairs a cut-off line
     ProgressBar bar("score");
     for (std::size_t i = 0; i < renders.rows.size(); ++i) {
-        score(renders.rows[i]);
-        bar.update(static_cast<double>(i + 1) / static_cast<double>(renders.rows.size()));
+        pending_.push_back({renders.rows[i], nullptr});
+        if (pending_.size() >= kBatch || i + 1 == renders.rows.size()) {
+            flush();
+            bar.update(static_cast<double>(i + 1) / static_cast<double>(renders.rows.size()));
+        }
     }
 }
 

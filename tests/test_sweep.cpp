@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "common/atomic_file.h"
 #include "common/image.h"
 #include "reference/reference_cache.h"
 #include "scenes/scene_library.h"
@@ -232,6 +233,51 @@ TEST(Sweep, RenderThenScoreGivesTheSameCsv) {
               without_timings(dir / "late" / "sweep.csv"));
     // Scoring a folder that was never rendered into is bad input.
     EXPECT_EQ(ssaobench("score " + (dir / "nothing").string()).exit_code, 2);
+}
+
+// Rows are scored several at a time in parallel and appended in their
+// order; a row that cannot be scored stops the run with its file named,
+// after the rows before it, and a rerun scores the rest.
+TEST(Sweep, ScoringInParallelKeepsTheOrderAndStopsAtABadRow) {
+    TempDir dir;
+    const std::string sweep = "sweep --scenes corner,sphere-on-plane --methods mis,mittring "
+                              "--samples 8,16 --width 24 --height 24 --ref-rays 16 --frames 1 "
+                              "--limit-samples 64 --oracles none --cache " +
+                              (dir / "cache").string() + " --out " + (dir / "out").string();
+    const Result references = ssaobench(sweep + " --references-only");
+    ASSERT_EQ(references.exit_code, 0) << references.output;
+    const Result rendered = ssaobench(sweep + " --render-only");
+    ASSERT_EQ(rendered.exit_code, 0) << rendered.output;
+    const std::vector<std::string> renders = lines(dir / "out" / "renders.csv");
+    ASSERT_EQ(renders.size(), 9u); // the header and 8 rows: one batch
+    const std::filesystem::path bad =
+        dir / "out" / csv_fields(renders[5]).at(8) / "render.json"; // the fifth row's
+    const std::string kept = read_file_text(bad);
+    write_text_atomically(bad, "{");
+    const Result stopped = ssaobench("score " + (dir / "out").string());
+    EXPECT_EQ(stopped.exit_code, 2) << stopped.output;
+    EXPECT_NE(stopped.output.find(bad.string()), std::string::npos) << stopped.output;
+    std::vector<std::string> scored = lines(dir / "out" / "sweep.csv");
+    ASSERT_EQ(scored.size(), 5u) << stopped.output;
+    const std::vector<std::string> sweep_header = csv_fields(scored[0]);
+    const auto column = [&](const std::string& name) {
+        return static_cast<std::size_t>(std::find(sweep_header.begin(), sweep_header.end(), name) -
+                                        sweep_header.begin());
+    };
+    for (std::size_t i = 1; i < scored.size(); ++i) {
+        const std::vector<std::string> f = csv_fields(scored[i]);
+        EXPECT_EQ(csv_fields(renders[i]).at(0), f.at(column("scene")));
+        EXPECT_EQ(csv_fields(renders[i]).at(2), f.at(column("method")));
+        EXPECT_EQ(csv_fields(renders[i]).at(4), f.at(column("samples")));
+    }
+    write_text_atomically(bad, kept);
+    const Result rest = ssaobench("score " + (dir / "out").string());
+    ASSERT_EQ(rest.exit_code, 0) << rest.output;
+    scored = lines(dir / "out" / "sweep.csv");
+    ASSERT_EQ(scored.size(), 9u);
+    for (std::size_t i = 1; i < scored.size(); ++i) {
+        EXPECT_EQ(csv_fields(renders[i]).at(8), csv_fields(scored[i]).at(column("row_dir")));
+    }
 }
 
 // --keep-maps decides which pictures a row keeps, not what it scores; and
