@@ -17,6 +17,7 @@ import argparse
 import csv
 import html
 import json
+import multiprocessing
 import os
 import sys
 
@@ -187,12 +188,38 @@ def table1(rep, root, paper):
     return {r["scene"]: r["paper_scene"] for r in refs.values()}
 
 
+def draw(job):
+    name, args = job
+    return getattr(plot_sweep, name)(*args)
+
+
+def draw_all(jobs):
+    """Draws the plots of `jobs` (a plot_sweep function's name and its
+    arguments) on every core, in forked processes (matplotlib draws on one
+    thread; the figures are independent). Returns each job's result, in
+    order."""
+    workers = min(len(jobs), os.cpu_count() or 1)
+    if workers < 2:
+        return [draw(j) for j in jobs]
+    with multiprocessing.get_context("fork").Pool(workers) as pool:
+        return pool.map(draw, jobs, chunksize=1)
+
+
 def scene_sections(rep, rows, oracles, plots, wanted, paper):
     summary = []
+    views = []
     for scene, view in sorted({(r["scene"], r["view"]) for r in rows if is_base(r)}):
         every_radius = [r for r in rows if r["scene"] == scene and r["view"] == view]
         mine = [r for r in every_radius if is_base(r)]
         n = nearest(sorted({int(r["samples"]) for r in mine}), wanted)
+        here = [o for o in oracles if o["scene"] == scene and o["view"] == view and o["radius_scale"] == "1"]
+        views.append((scene, view, every_radius, mine, n, here))
+    drawn = draw_all([job for scene, view, every_radius, mine, n, here in views for job in (
+        ("speed_error", (mine, scene, view, plots, here)), ("bars", (mine, scene, view, n, plots, here)),
+        ("bias_variance", (mine, scene, view, n, plots)),
+        ("radius_sensitivity", (every_radius, scene, view, n, plots)))])
+    for k, (scene, view, every_radius, mine, n, here) in enumerate(views):
+        speed, rmse, bv, radius = drawn[4 * k:4 * k + 4]
         at_n = {r["label"]: r for r in mine if int(r["samples"]) == n}
         rep.fold(f"{scene}, view {view}: Fig. 5, 6, 7 and 8 columns, speed against error")
         rep.heading(f"{scene}, view {view}", 3)
@@ -206,13 +233,8 @@ def scene_sections(rep, rows, oracles, plots, wanted, paper):
                       for m in methods]
             rep.image_row(cells)
         fig6(rep, at_n, n, paper)
-        here = [o for o in oracles if o["scene"] == scene and o["view"] == view and o["radius_scale"] == "1"]
-        speed = plot_sweep.speed_error(mine, scene, view, plots, here)
-        rmse = plot_sweep.bars(mine, scene, view, n, plots, here)
-        bv = plot_sweep.bias_variance(mine, scene, view, n, plots)
         rep.heading(f"Fig. 8: every method's RMSE at {n} samples; speed against error; bias and variance", 4)
         cells = [("RMSE", f"plots/{rmse}"), ("speed against error (Pareto front dashed)", f"plots/{speed}")]
-        radius = plot_sweep.radius_sensitivity(every_radius, scene, view, n, plots)
         rep.image_row(cells + ([("bias and variance", f"plots/{bv}")] if bv else []) +
                       ([("sensitivity to the AO radius", f"plots/{radius}")] if radius else []))
         rep.unfold()
@@ -386,15 +408,17 @@ def error_budget(rep, root, plots, wanted):
              "at many samples: its visibility model without noise), the method at N (raw) and blurred. The step is "
              "the RMSE between a stage and the one before it (for the limit, the nearer of the two depth-buffer "
              "models). They are reference points, not parts that add up: a biased method can land below an oracle.")
+    views = []
     for scene, view in sorted({(b["scene"], b["view"]) for b in budget}):
         mine = [b for b in budget if b["scene"] == scene and b["view"] == view and is_base(b)]
         n = nearest(sorted({int(b["samples"]) for b in mine}), wanted)
         at_n = [b for b in mine if int(b["samples"]) == n]
-        if not at_n:
-            continue
+        if at_n:
+            views.append((scene, view, mine, n, at_n))
+    charts = draw_all([("error_budget", (mine, scene, view, n, plots)) for scene, view, mine, n, _ in views])
+    for (scene, view, mine, n, at_n), chart in zip(views, charts):
         rep.fold(f"{scene}, view {view}: the error budget at {n} samples")
         rep.heading(f"{scene}, view {view} at {n} samples", 3)
-        chart = plot_sweep.error_budget(budget, scene, view, n, plots)
         if chart:
             rep.image_row([("stages per method", f"plots/{chart}")])
         plot_sweep.label_rows(at_n)
