@@ -423,6 +423,8 @@ std::string ensure_limit(const SweepContext& c, Renderer& renderer, const Scene&
     s.seed = kLimitSeed;
     s.warmup_frames = 0;
     s.timed_frames = 1;
+    s.ao_only = true; // the limit keeps AO and the mask: no shading, blur or G-buffer read-back
+    s.blur = false;
     const RenderOutput r = renderer.render(view, s);
     ImageChannels limit(r.image.width, r.image.height);
     limit.channels["AO"] = r.image.channel("AO");
