@@ -496,6 +496,9 @@ void SweepScorer::flush() {
         }
     }
     pending_.clear();
+    if (rows.empty()) {
+        return;
+    }
     {
         const profile::Scope read("score: read references and limits");
         cache_->keep(out_, files);

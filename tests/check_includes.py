@@ -9,7 +9,8 @@ may include any):
   common/        common/ only
   scenes/        common/, scenes/
   reference/     common/, scenes/, reference/
-  renderers/     common/, scenes/, renderers/ (not reference/, not OpenImageIO)
+  renderers/     common/, scenes/, renderers/ (not reference/, not Embree or TBB:
+                 the renderer-only build has neither)
   bench/metrics/ common/, scenes/, bench/metrics/ (not renderers/ or reference/)
 
 Tests beside the code they test (test_*.cpp, test_*.h) may include any.
@@ -30,7 +31,7 @@ ALLOWED = {
     "renderers": ("common/", "scenes/", "renderers/"),
     "bench/metrics": ("common/", "scenes/", "bench/metrics/"),
 }
-FORBIDDEN_SYSTEM = {"renderers": ("OpenImageIO/",)}
+FORBIDDEN_SYSTEM = {"renderers": ("embree3/", "tbb/")}
 GENERATED = ("version.h",)  # written into the build folder
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 
@@ -81,7 +82,7 @@ def selftest():
         write("common/error.h", "#pragma once\n")
         write("scenes/camera.h", '#include "common/error.h"\n')
         write("reference/ray.h", '#include "scenes/camera.h"\n')
-        write("renderers/bad.cpp", '#include "reference/ray.h"\n#include <OpenImageIO/imageio.h>\n')
+        write("renderers/bad.cpp", '#include "reference/ray.h"\n#include <tbb/parallel_for.h>\n')
         write("bench/metrics/bad.cpp", '#include "renderers/bad.cpp"\n')
         write("scenes/unrooted.cpp", '#include "camera.h"\n')
         write("bench/ok.cpp", '#include "renderers/bad.cpp"\n#include "version.h"\n')
