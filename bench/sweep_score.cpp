@@ -350,20 +350,36 @@ const std::vector<std::string>& sweep_columns() {
 }
 
 // The references and limits of the rows being scored, each read once and
-// kept while the next rows need them (rows come grouped by view).
+// kept while the next rows need them (rows come grouped by view). A file
+// that cannot be read fails only the rows that need it, when they ask.
 struct SweepScorer::Cache {
-    std::map<std::string, std::shared_ptr<const ImageChannels>> files;
+    struct File {
+        std::shared_ptr<const ImageChannels> image;
+        std::exception_ptr error;
+    };
+    std::map<std::string, File> files;
     void keep(const std::filesystem::path& out, const std::set<std::string>& wanted) {
         for (auto it = files.begin(); it != files.end();) {
             it = wanted.count(it->first) ? std::next(it) : files.erase(it);
         }
         for (const std::string& file : wanted) {
             if (!files.count(file)) {
-                files[file] = std::make_shared<const ImageChannels>(read_exr(out / file));
+                File& f = files[file];
+                try {
+                    f.image = std::make_shared<const ImageChannels>(read_exr(out / file));
+                } catch (...) {
+                    f.error = std::current_exception();
+                }
             }
         }
     }
-    const ImageChannels& at(const std::string& file) const { return *files.at(file); }
+    const ImageChannels& at(const std::string& file) const {
+        const File& f = files.at(file);
+        if (f.error) {
+            std::rethrow_exception(f.error);
+        }
+        return *f.image;
+    }
 };
 
 // One row's outcome: its sweep.csv row and progress line, or its error.

@@ -236,8 +236,9 @@ TEST(Sweep, RenderThenScoreGivesTheSameCsv) {
 }
 
 // Rows are scored several at a time in parallel and appended in their
-// order; a row that cannot be scored stops the run with its file named,
-// after the rows before it, and a rerun scores the rest.
+// order; a row that cannot be scored (its render.json, or its limit) stops
+// the run with the file named, after the rows before it, and a rerun scores
+// the rest.
 TEST(Sweep, ScoringInParallelKeepsTheOrderAndStopsAtABadRow) {
     TempDir dir;
     const std::string sweep = "sweep --scenes corner,sphere-on-plane --methods mis,mittring "
@@ -271,6 +272,17 @@ TEST(Sweep, ScoringInParallelKeepsTheOrderAndStopsAtABadRow) {
         EXPECT_EQ(csv_fields(renders[i]).at(4), f.at(column("samples")));
     }
     write_text_atomically(bad, kept);
+    // A limit that cannot be read fails the rows that need it, not those
+    // before it in the same batch (sweep.csv scored again from the start).
+    const std::filesystem::path limit = dir / "out" / csv_fields(renders[5]).at(10);
+    ASSERT_NE(csv_fields(renders[4]).at(10), csv_fields(renders[5]).at(10));
+    std::filesystem::remove(dir / "out" / "sweep.csv");
+    std::filesystem::rename(limit, dir / "limit.exr");
+    const Result no_limit = ssaobench("score " + (dir / "out").string());
+    EXPECT_EQ(no_limit.exit_code, 2) << no_limit.output;
+    EXPECT_NE(no_limit.output.find(limit.string()), std::string::npos) << no_limit.output;
+    EXPECT_EQ(lines(dir / "out" / "sweep.csv").size(), 5u);
+    std::filesystem::rename(dir / "limit.exr", limit);
     const Result rest = ssaobench("score " + (dir / "out").string());
     ASSERT_EQ(rest.exit_code, 0) << rest.output;
     scored = lines(dir / "out" / "sweep.csv");
