@@ -1,6 +1,5 @@
 #include "bench/sweep_score.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -499,12 +498,11 @@ void SweepScorer::score(const std::vector<std::string>& renders_row, const Image
 void SweepScorer::flush() {
     const CsvTable renders{renders_columns(), {}};
     std::vector<Pending> rows;
-    std::vector<std::string> keys; // rows[i]'s
+    std::set<std::string> keys;
     std::set<std::string> files;
     for (Pending& p : pending_) {
-        std::string key = sweep_row_key(renders, p.renders_row);
-        if (!done_.count(key) && std::find(keys.begin(), keys.end(), key) == keys.end()) {
-            keys.push_back(std::move(key));
+        const std::string key = sweep_row_key(renders, p.renders_row);
+        if (!done_.count(key) && keys.insert(key).second) {
             for (const char* c : {"reference", "limit"}) {
                 if (const std::string f = renders.at(p.renders_row, c); !f.empty()) {
                     files.insert(f);
@@ -540,7 +538,7 @@ void SweepScorer::flush() {
             const profile::Scope append("sweep.csv append");
             append_csv_row(out_ / "sweep.csv", scored[i].row);
         }
-        done_.insert(keys[i]);
+        done_.insert(sweep_row_key(renders, rows[i].renders_row));
         ++new_rows_;
         std::fputs(scored[i].line.c_str(), stdout);
         std::fflush(stdout);
