@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <set>
 #include <string>
 
 #include "common/error.h"
@@ -36,11 +38,55 @@ std::int64_t value_budget(std::int64_t file_bytes) {
                                   std::max<std::int64_t>(std::int64_t(1) << 20, file_bytes * 1024));
 }
 
+// OpenEXR's readers of most attribute types take their own length whatever
+// the attribute's size says, and a channel list ends at its empty name, so an
+// attribute whose size disagrees makes OpenEXR read the next one from
+// elsewhere than this walk (a 3.9 KB file whose channel list overran its size
+// by one byte hid a 1.78 GB string attribute so). The lengths of OpenEXR 3.1's
+// fixed-size types; a floatvector takes whole floats; 3.1 reads 4 bytes past
+// an idmanifest's size, so one is refused. What OpenEXR writes always agrees.
+std::string size_disagreement(const std::string& type, std::int32_t size) {
+    static const std::map<std::string, int> fixed = {{"box2f", 16},
+                                                     {"box2i", 16},
+                                                     {"chromaticities", 32},
+                                                     {"compression", 1},
+                                                     {"deepImageState", 1},
+                                                     {"double", 8},
+                                                     {"envmap", 1},
+                                                     {"float", 4},
+                                                     {"int", 4},
+                                                     {"keycode", 28},
+                                                     {"lineOrder", 1},
+                                                     {"m33d", 72},
+                                                     {"m33f", 36},
+                                                     {"m44d", 128},
+                                                     {"m44f", 64},
+                                                     {"rational", 8},
+                                                     {"tiledesc", 9},
+                                                     {"timecode", 8},
+                                                     {"v2d", 16},
+                                                     {"v2f", 8},
+                                                     {"v2i", 8},
+                                                     {"v3d", 24},
+                                                     {"v3f", 12},
+                                                     {"v3i", 12}};
+    if (const auto it = fixed.find(type); it != fixed.end() && it->second != size) {
+        return "OpenEXR reads " + std::to_string(it->second);
+    }
+    if (type == "floatvector" && size % 4 != 0) {
+        return "OpenEXR reads whole 4-byte floats";
+    }
+    if (type == "idmanifest") {
+        return "OpenEXR 3.1 reads 4 bytes more than an idmanifest declares";
+    }
+    return "";
+}
+
 struct HeaderWalk {
     const std::filesystem::path& path;
     std::ifstream in;
     std::int64_t file_bytes;
-    std::int64_t channels = -1; // -1: no channel list seen yet
+    std::set<std::string> channel_names;
     std::int64_t width = 0, height = 0;
 
     [[noreturn]] void fail(const std::string& what) const {
@@ -55,35 +101,45 @@ struct HeaderWalk {
             }
             out += c;
         }
-        fail("an attribute name or type runs past 255 characters or the end of the file");
+        fail("a name in its header runs past 255 characters or the end of the file");
     }
 
-    // Channel entries: name, int32 pixel type, 4 bytes, int32 x and y sampling.
-    void read_channel_list(const std::string& v) {
-        channels = 0;
-        for (std::size_t at = 0; at < v.size() && v[at] != '\0'; ++channels) {
-            const std::size_t end = v.find('\0', at);
-            if (end == std::string::npos || end + 17 > v.size()) {
-                fail("its channel list is cut short");
+    // Channel entries: name, int32 pixel type, 4 bytes, int32 x and y
+    // sampling; an empty name ends the list, which must then end where its
+    // size says. The file's own list, "channels", is counted across repeats,
+    // as OpenEXR merges them.
+    void read_channel_list(const std::string& attribute, std::int32_t size) {
+        const std::int64_t start = in.tellg();
+        for (std::string name = read_name(); !name.empty(); name = read_name()) {
+            std::string entry(16, '\0');
+            if (!in.read(entry.data(), 16)) {
+                fail("the channel list '" + attribute + "' is cut short");
             }
-            const std::string name = v.substr(at, end - at);
-            const std::int32_t type = int32_at(v, end + 1);
-            if (type < 0 || type > 2) {
-                fail("channel '" + name + "' has pixel type " + std::to_string(type));
+            if (attribute == "channels") {
+                check_channel(name, entry);
             }
-            if (int32_at(v, end + 9) != 1 || int32_at(v, end + 13) != 1) {
-                fail("channel '" + name +
-                     "' is subsampled; ssaobench reads full-resolution "
-                     "channels only");
-            }
-            at = end + 17;
         }
+        const std::int64_t taken = static_cast<std::int64_t>(in.tellg()) - start;
+        if (taken != size) {
+            fail("the channel list '" + attribute + "' takes " + std::to_string(taken) +
+                 " bytes; its size says " + std::to_string(size));
+        }
+    }
+
+    void check_channel(const std::string& name, const std::string& entry) {
+        const std::int32_t type = int32_at(entry, 0);
+        if (type < 0 || type > 2) {
+            fail("channel '" + name + "' has pixel type " + std::to_string(type));
+        }
+        if (int32_at(entry, 8) != 1 || int32_at(entry, 12) != 1) {
+            fail("channel '" + name +
+                 "' is subsampled; ssaobench reads full-resolution "
+                 "channels only");
+        }
+        channel_names.insert(name);
     }
 
     void read_data_window(const std::string& v) {
-        if (v.size() != 16) {
-            fail("its dataWindow is not a box2i");
-        }
         width = std::int64_t(int32_at(v, 8)) - int32_at(v, 0) + 1;
         height = std::int64_t(int32_at(v, 12)) - int32_at(v, 4) + 1;
     }
@@ -95,6 +151,7 @@ struct HeaderWalk {
                  std::to_string(height) + " pixels)");
         }
         const std::int64_t budget = value_budget(file_bytes);
+        const std::int64_t channels = static_cast<std::int64_t>(channel_names.size());
         const std::int64_t c = std::max<std::int64_t>(channels, 1);
         if (width > budget || height > budget || width * height * c > budget) {
             throw InputError(path.string() + ": " + std::to_string(width) + " x " +
@@ -124,10 +181,16 @@ struct HeaderWalk {
             fail("attribute '" + name + "' declares " + std::to_string(size) +
                  " bytes; the file has " + std::to_string(left) + " left");
         }
-        if ((name == "channels" && type == "chlist") || (name == "dataWindow" && type == "box2i")) {
-            std::string value(static_cast<std::size_t>(size), '\0');
-            in.read(value.data(), size);
-            name == "channels" ? read_channel_list(value) : read_data_window(value);
+        if (const std::string why = size_disagreement(type, size); !why.empty()) {
+            fail("attribute '" + name + "' of type " + type + " declares " + std::to_string(size) +
+                 " bytes; " + why);
+        }
+        if (type == "chlist") {
+            read_channel_list(name, size);
+        } else if (name == "dataWindow" && type == "box2i") {
+            std::string value(16, '\0');
+            in.read(value.data(), 16);
+            read_data_window(value);
         } else {
             in.seekg(size, std::ios::cur);
         }
@@ -147,7 +210,7 @@ std::int64_t check_exr_header(const std::filesystem::path& path) {
     const bool multipart = (static_cast<unsigned char>(head[5]) & 0x10) != 0; // flag bit 12
     std::int64_t values = 0;
     do {
-        walk.channels = -1;
+        walk.channel_names.clear();
         walk.width = walk.height = 0;
         while (walk.read_attribute()) {
         }

@@ -298,6 +298,39 @@ TEST(ExrReader, AnAttributeLongerThanTheFileIsRefusedBeforeOpenExrAllocatesIt) {
     expect_exr_error(dir / "lie.exr", "attribute 'note' declares 2147483647 bytes");
 }
 
+// OpenEXR reads a channel list to its empty name and a fixed-size value to
+// its own length whatever their sizes say: a list one byte longer than its
+// size (found by fuzz/fuzz_exr_compare) hid a 1.78 GB string attribute from
+// the header walk, which OpenEXR then allocated.
+TEST(ExrReader, AnAttributeWhoseSizeDisagreesWithWhatOpenExrReadsIsRefused) {
+    TempDir dir;
+    ImageChannels image(4, 3);
+    image.add_channel("AO", 0.5f);
+    write_exr(image, dir / "a.exr");
+    const std::string bytes = read_bytes(dir / "a.exr");
+    const auto with_size = [&](const std::string& tag, std::int32_t size) {
+        std::string out = bytes;
+        const std::size_t at = out.find(tag);
+        EXPECT_NE(at, std::string::npos) << tag;
+        std::memcpy(out.data() + at + tag.size(), &size, 4);
+        return out;
+    };
+    const std::string chlist = std::string("channels") + '\0' + "chlist" + '\0';
+    std::int32_t list_size = 0; // "AO", NUL, 16 bytes, the ending NUL
+    std::memcpy(&list_size, bytes.data() + bytes.find(chlist) + chlist.size(), 4);
+    ASSERT_EQ(list_size, 20);
+    write_text(dir / "short.exr", with_size(chlist, 19));
+    expect_exr_error(dir / "short.exr",
+                     "the channel list 'channels' takes 20 bytes; its size says 19");
+    write_text(dir / "long.exr", with_size(chlist, 21));
+    expect_exr_error(dir / "long.exr", "takes 20 bytes; its size says 21");
+    const std::string compression = std::string("compression") + '\0' + "compression" + '\0';
+    write_text(dir / "fixed.exr", with_size(compression, 2));
+    expect_exr_error(
+        dir / "fixed.exr",
+        "attribute 'compression' of type compression declares 2 bytes; OpenEXR reads 1");
+}
+
 // A header may declare any data window, and OpenEXR allocated its line
 // buffers and offset table (and read_exr the pixels) before finding the
 // pixels missing; an inverted window gave a negative size.
