@@ -1,5 +1,6 @@
 #include "bench/sweep_score.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -498,11 +499,12 @@ void SweepScorer::score(const std::vector<std::string>& renders_row, const Image
 void SweepScorer::flush() {
     const CsvTable renders{renders_columns(), {}};
     std::vector<Pending> rows;
-    std::set<std::string> keys;
+    std::vector<std::string> keys; // rows[i]'s
     std::set<std::string> files;
     for (Pending& p : pending_) {
-        const std::string key = sweep_row_key(renders, p.renders_row);
-        if (!done_.count(key) && keys.insert(key).second) {
+        std::string key = sweep_row_key(renders, p.renders_row);
+        if (!done_.count(key) && std::find(keys.begin(), keys.end(), key) == keys.end()) {
+            keys.push_back(std::move(key));
             for (const char* c : {"reference", "limit"}) {
                 if (const std::string f = renders.at(p.renders_row, c); !f.empty()) {
                     files.insert(f);
@@ -538,7 +540,7 @@ void SweepScorer::flush() {
             const profile::Scope append("sweep.csv append");
             append_csv_row(out_ / "sweep.csv", scored[i].row);
         }
-        done_.insert(sweep_row_key(renders, rows[i].renders_row));
+        done_.insert(keys[i]);
         ++new_rows_;
         std::fputs(scored[i].line.c_str(), stdout);
         std::fflush(stdout);

@@ -3,11 +3,14 @@
 // pictures through the project's PNG writer.
 #include "bench/metrics/image_io.h"
 
+#include <algorithm>
 #include <cctype>
+#include <climits>
 #include <memory>
 
 #include <stb_image.h>
 
+#include "common/atomic_file.h"
 #include "common/error.h"
 
 namespace ssao::metrics {
@@ -34,38 +37,39 @@ void widen(const T* raw, std::size_t count, int shift, std::vector<float>& value
     }
 }
 
+// The file is read once; stb_image decodes it from memory.
 Decoded decode(const std::filesystem::path& path) {
-    const std::string file = path.string();
+    const std::string file = read_file_text(path);
+    const auto* bytes = reinterpret_cast<const stbi_uc*>(file.data());
+    const int size = static_cast<int>(std::min<std::size_t>(file.size(), INT_MAX));
+    const auto unreadable = [&] {
+        return InputError(path.string() + ": not a readable image (" + stbi_failure_reason() + ")");
+    };
     Decoded d;
     int& w = d.width;
     int& h = d.height;
     int& nc = d.channels;
-    auto unreadable = [&] {
-        return InputError(file + ": not a readable image (" + stbi_failure_reason() + ")");
-    };
-    if (!stbi_info(file.c_str(), &w, &h, &nc)) {
-        throw unreadable();
-    }
-    const std::size_t count = static_cast<std::size_t>(w) * h * nc;
-    if (stbi_is_hdr(file.c_str())) {
+    const auto count = [&] { return static_cast<std::size_t>(w) * h * nc; };
+    if (stbi_is_hdr_from_memory(bytes, size)) {
         d.integer = false;
-        StbPixels<float> raw(stbi_loadf(file.c_str(), &w, &h, &nc, 0), stbi_image_free);
+        StbPixels<float> raw(stbi_loadf_from_memory(bytes, size, &w, &h, &nc, 0), stbi_image_free);
         if (!raw) {
             throw unreadable();
         }
-        d.values.assign(raw.get(), raw.get() + count);
-    } else if (stbi_is_16_bit(file.c_str())) { // the high byte, then / 255 (flip.md 1)
-        StbPixels<stbi_us> raw(stbi_load_16(file.c_str(), &w, &h, &nc, 0), stbi_image_free);
+        d.values.assign(raw.get(), raw.get() + count());
+    } else if (stbi_is_16_bit_from_memory(bytes, size)) { // the high byte, then / 255 (flip.md 1)
+        StbPixels<stbi_us> raw(stbi_load_16_from_memory(bytes, size, &w, &h, &nc, 0),
+                               stbi_image_free);
         if (!raw) {
             throw unreadable();
         }
-        widen(raw.get(), count, 8, d.values);
+        widen(raw.get(), count(), 8, d.values);
     } else {
-        StbPixels<stbi_uc> raw(stbi_load(file.c_str(), &w, &h, &nc, 0), stbi_image_free);
+        StbPixels<stbi_uc> raw(stbi_load_from_memory(bytes, size, &w, &h, &nc, 0), stbi_image_free);
         if (!raw) {
             throw unreadable();
         }
-        widen(raw.get(), count, 0, d.values);
+        widen(raw.get(), count(), 0, d.values);
     }
     return d;
 }
