@@ -124,10 +124,11 @@ Pair make_pair(Encoding encoding, Planes reference, Planes test, const std::vect
         pair.reference_variance.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
             const float se = (*reference_se)[i];
-            if (pair.is_covered(i) && !(se >= 0.0f && std::isfinite(se))) {
+            if (pair.is_covered(i) && !(se >= 0.0f && std::isfinite(se * se))) {
                 throw InputError(reference_name + ": standard error " + std::to_string(se) +
                                  " at pixel " + pixel_text(i, reference.width) +
-                                 " (expected a finite value >= 0)");
+                                 " (expected a finite value >= 0 whose square, the variance, is "
+                                 "a finite float: at most about 1.8e19)");
             }
             pair.reference_variance[i] = pair.is_covered(i) ? se * se : 0.0f;
         }

@@ -135,6 +135,15 @@ TEST(Rmse, BadInputIsAnInputError) {
     EXPECT_THROW(grey_pair(grey(2, 1, {nan, 0}), grey(2, 1, {0, 0})), InputError);
     const std::vector<float> bad_se = {-1.0f, 0.0f};
     EXPECT_THROW(grey_pair(grey(2, 1, {0, 0}), grey(2, 1, {0, 0}), nullptr, &bad_se), InputError);
+    // Found by fuzz_exr_compare: a finite standard error whose square, the
+    // variance, overflows a float made the noise floor infinite.
+    const std::vector<float> huge_se = {3e19f, 0.0f};
+    try {
+        grey_pair(grey(2, 1, {0, 0}), grey(2, 1, {0, 0}), nullptr, &huge_se);
+        ADD_FAILURE() << "a standard error of 3e19 was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("whose square, the variance, is a finite float"), std::string::npos) << e.what();
+    }
     const std::vector<float> empty_mask = {0.0f, 0.0f};
     EXPECT_THROW(grey_pair(grey(2, 1, {0, 0}), grey(2, 1, {0, 0}), &empty_mask), InputError);
     try {
