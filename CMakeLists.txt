@@ -32,7 +32,7 @@ if(SSAOBENCH_FUZZ)
 endif()
 
 # No fused multiply-adds: the same bits whichever instruction set a function's
-# clone is compiled for (reference/vector_clones.h).
+# clone is compiled for (common/vector_clones.h).
 add_compile_options(-ffp-contract=off)
 
 # Warnings on for our own targets only; third-party headers come in as SYSTEM.

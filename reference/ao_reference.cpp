@@ -17,7 +17,7 @@
 
 #include "common/error.h"
 #include "reference/sampler.h"
-#include "reference/vector_clones.h"
+#include "common/vector_clones.h"
 #include "scenes/camera.h"
 
 namespace ssao {

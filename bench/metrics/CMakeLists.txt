@@ -5,7 +5,7 @@
 # tool decodes them; OpenImageIO's 250 libraries cost every process 0.4 s.
 
 add_library(ssao_metrics STATIC
-  metric_image.cpp image_io.cpp colour_map.cpp picture.cpp
+  metric_image.cpp image_io.cpp colour_map.cpp picture.cpp line_ops.cpp
   rmse.cpp bootstrap.cpp bias_variance.cpp ssim.cpp flip.cpp vdp_style.cpp compare.cpp)
 target_include_directories(ssao_metrics PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(ssao_metrics SYSTEM PRIVATE ${STB_INCLUDE_DIR})

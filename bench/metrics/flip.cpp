@@ -7,6 +7,7 @@
 // difference, its remapping, and FLIP = dEc ^ (1 - dEf).
 #include "bench/metrics/flip.h"
 #include "bench/metrics/image_io.h"
+#include "bench/metrics/line_ops.h"
 #include "bench/metrics/metric_unit.h"
 #include "bench/metrics/picture.h"
 
@@ -191,11 +192,7 @@ void filter_rows(const float* in, float* const* outs, const Kernel* const* kerne
             const Kernel& kernel = *kernels[k];
             std::fill(out, out + width, 0.0f);
             for (int i = 0; i <= 2 * r; ++i) {
-                const float w = kernel[i];
-                const float* p = pad.data() + i;
-                for (int x = 0; x < width; ++x) {
-                    out[x] += w * p[x];
-                }
+                add_scaled(out, pad.data() + i, kernel[i], width);
             }
         }
     });
@@ -208,12 +205,8 @@ void filter_columns(const float* in, float* out, const Kernel& kernel, int width
         float* o = out + static_cast<std::size_t>(y) * width;
         std::fill(o, o + width, 0.0f);
         for (int j = -r; j <= r; ++j) {
-            const float w = kernel[j + r];
-            const float* p =
-                in + static_cast<std::size_t>(std::clamp(y + j, 0, height - 1)) * width;
-            for (int x = 0; x < width; ++x) {
-                o[x] += w * p[x];
-            }
+            add_scaled(o, in + static_cast<std::size_t>(std::clamp(y + j, 0, height - 1)) * width,
+                       kernel[j + r], width);
         }
     });
 }

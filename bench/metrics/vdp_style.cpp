@@ -27,6 +27,7 @@
 //   [1e-5, 1e12] cd/m^2 (counted).
 #include "bench/metrics/vdp_style.h"
 #include "bench/metrics/image_io.h"
+#include "bench/metrics/line_ops.h"
 #include "bench/metrics/metric_unit.h"
 #include "common/image.h"
 
@@ -63,62 +64,88 @@ inline int reflect(int i, int n) {
 
 constexpr float kBinomial[5] = {1.0f / 16, 4.0f / 16, 6.0f / 16, 4.0f / 16, 1.0f / 16};
 
-// REDUCE: blur with the binomial kernel (reflecting), keep the even pixels.
-Level reduce(const Level& in) {
-    const int w2 = (in.w + 1) / 2;
-    const int h2 = (in.h + 1) / 2;
-    std::vector<float> rows(static_cast<std::size_t>(w2) * in.h);
+// The taps of one output sample along a line: source indices and weights,
+// in kernel order (the sums below add them in that order, so the fast form
+// gives the bits of the tap-by-tap one).
+struct Taps {
+    int count = 0;
+    int index[5] = {};
+    float weight[5] = {};
+};
+
+// REDUCE's taps of output sample x on a line of n input samples.
+Taps reduce_taps(int x, int n) {
+    Taps t;
+    for (int i = -2; i <= 2; ++i) {
+        t.index[t.count] = reflect(2 * x + i, n);
+        t.weight[t.count++] = kBinomial[i + 2];
+    }
+    return t;
+}
+
+// EXPAND's taps of output sample x on a line of n output samples: zeros are
+// inserted, so only the even positions of the reflected window contribute.
+Taps expand_taps(int x, int n) {
+    Taps t;
+    for (int i = -2; i <= 2; ++i) {
+        const int j = reflect(x + i, n);
+        if ((j & 1) == 0) {
+            t.index[t.count] = j / 2;
+            t.weight[t.count++] = kBinomial[i + 2];
+        }
+    }
+    return t;
+}
+
+std::vector<Taps> line_taps(int n_out, int n, Taps (*taps)(int, int)) {
+    std::vector<Taps> out(static_cast<std::size_t>(n_out));
+    for (int x = 0; x < n_out; ++x) {
+        out[x] = taps(x, n);
+    }
+    return out;
+}
+
+// One separable pass of `taps` (n_x along x, n_y along y) times `gain`: rows
+// first, then columns, each column tap a whole row of the row pass.
+Level filter(const Level& in, int w_out, int h_out, Taps (*taps)(int, int), int n_x, int n_y,
+             float gain) {
+    const std::vector<Taps> tx = line_taps(w_out, n_x, taps);
+    const std::vector<Taps> ty = line_taps(h_out, n_y, taps);
+    std::vector<float> rows(static_cast<std::size_t>(w_out) * in.h);
     parallel_rows(in.h, [&](int y) {
         const float* r = in.v.data() + static_cast<std::size_t>(y) * in.w;
-        for (int x = 0; x < w2; ++x) {
+        float* o = rows.data() + static_cast<std::size_t>(y) * w_out;
+        for (int x = 0; x < w_out; ++x) {
             float s = 0;
-            for (int i = -2; i <= 2; ++i) {
-                s += kBinomial[i + 2] * r[reflect(2 * x + i, in.w)];
+            for (int k = 0; k < tx[x].count; ++k) {
+                s += tx[x].weight[k] * r[tx[x].index[k]];
             }
-            rows[static_cast<std::size_t>(y) * w2 + x] = s;
+            o[x] = gain * s;
         }
     });
-    Level out{w2, h2, std::vector<float>(static_cast<std::size_t>(w2) * h2)};
-    parallel_rows(h2, [&](int y) {
-        for (int x = 0; x < w2; ++x) {
-            float s = 0;
-            for (int j = -2; j <= 2; ++j) {
-                s += kBinomial[j + 2] *
-                     rows[static_cast<std::size_t>(reflect(2 * y + j, in.h)) * w2 + x];
-            }
-            out.v[static_cast<std::size_t>(y) * w2 + x] = s;
+    Level out{w_out, h_out, std::vector<float>(static_cast<std::size_t>(w_out) * h_out)};
+    parallel_rows(h_out, [&](int y) {
+        float* o = out.v.data() + static_cast<std::size_t>(y) * w_out;
+        for (int k = 0; k < ty[y].count; ++k) {
+            add_scaled(o, rows.data() + static_cast<std::size_t>(ty[y].index[k]) * w_out,
+                       ty[y].weight[k], w_out);
+        }
+        for (int x = 0; x < w_out; ++x) {
+            o[x] = gain * o[x];
         }
     });
     return out;
 }
 
+// REDUCE: blur with the binomial kernel (reflecting), keep the even pixels.
+Level reduce(const Level& in) {
+    return filter(in, (in.w + 1) / 2, (in.h + 1) / 2, reduce_taps, in.w, in.h, 1.0f);
+}
+
 // EXPAND to w x h: zeros inserted between the samples, the binomial kernel
 // (reflecting about the edge of the w x h grid), times 2 per axis.
 Level expand(const Level& in, int w, int h) {
-    auto tap = [](const float* src, int stride, int n_out, int x) {
-        float s = 0;
-        for (int i = -2; i <= 2; ++i) {
-            const int j = reflect(x + i, n_out);
-            if ((j & 1) == 0) {
-                s += kBinomial[i + 2] * src[static_cast<std::size_t>(j / 2) * stride];
-            }
-        }
-        return 2.0f * s;
-    };
-    std::vector<float> rows(static_cast<std::size_t>(w) * in.h);
-    parallel_rows(in.h, [&](int y) {
-        const float* r = in.v.data() + static_cast<std::size_t>(y) * in.w;
-        for (int x = 0; x < w; ++x) {
-            rows[static_cast<std::size_t>(y) * w + x] = tap(r, 1, w, x);
-        }
-    });
-    Level out{w, h, std::vector<float>(static_cast<std::size_t>(w) * h)};
-    parallel_rows(h, [&](int y) {
-        for (int x = 0; x < w; ++x) {
-            out.v[static_cast<std::size_t>(y) * w + x] = tap(rows.data() + x, w, h, y);
-        }
-    });
-    return out;
+    return filter(in, w, h, expand_taps, w, h, 2.0f);
 }
 
 // F_j = EXPAND^j(G_j) for j = 0..K, each at full resolution.
@@ -295,6 +322,9 @@ std::vector<double> band_sum(const std::array<std::vector<float>, 2>& lum, int w
                 const double adapt_t = std::max(ft1[i], kMinLuminance);
                 const double c_r = (fr0[i] - fr1[i]) / adapt_r;
                 const double c_t = (ft0[i] - ft1[i]) / adapt_t;
+                if (c_r == c_t) {
+                    continue; // D_k = 0 whatever the CSF and the masking (the exact sum)
+                }
                 const double s = csf(adapt_r);
                 const double n_r = c_r * s;
                 const double n_t = c_t * s;
