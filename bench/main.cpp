@@ -10,6 +10,7 @@
 #include "bench/commands.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/memory_reuse.h"
 #include "common/stage_profile.h"
 
 namespace {
@@ -32,6 +33,7 @@ void write_profile(const std::string& file, std::chrono::steady_clock::time_poin
 } // namespace
 
 int main(int argc, char** argv) {
+    ssao::keep_freed_memory();
     CLI::App app{"ssaobench: screen-space ambient occlusion against path-traced references.\n"
                  "Exit codes: 0 success, 2 bad input, 1 any other failure."};
     app.require_subcommand(1);

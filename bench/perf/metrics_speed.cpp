@@ -20,6 +20,7 @@
 #include "bench/metrics/rmse.h"
 #include "bench/metrics/ssim.h"
 #include "bench/metrics/vdp_style.h"
+#include "common/memory_reuse.h"
 
 namespace ssao::metrics {
 namespace {
@@ -128,9 +129,16 @@ void run(int size, int repeats) {
 int main(int argc, char** argv) {
     CLI::App app{"Times each image metric on a 512x512 pair"};
     int size = 512, repeats = 5;
+    bool default_malloc = false;
     app.add_option("--size", size, "Image width and height")->capture_default_str();
     app.add_option("--repeats", repeats, "Runs of each metric")->capture_default_str();
+    app.add_flag("--default-malloc", default_malloc,
+                 "Leave glibc's allocator as it is, instead of keeping freed memory for reuse as "
+                 "ssaobench does (common/memory_reuse.h)");
     CLI11_PARSE(app, argc, argv);
+    if (!default_malloc) {
+        ssao::keep_freed_memory();
+    }
     ssao::metrics::run(size, std::max(1, repeats));
     return 0;
 }
