@@ -699,6 +699,7 @@ bool render_row(SweepContext& c, const ViewJob& job, const RowTools& tools, cons
     s.timed_frames = c.options.frames;
     s.radius_scale = job.radius_scale;
     s.ssao_shading_normal = job.reference.shading_normal;
+    s.gbuffer_channels = false; // the view's, not the row's
     const ImageChannels& reference =
         references.get(job.card, job.scene, job.reference, job.view, job.radius_scale);
     const std::string limit = c.options.limit_samples > 0

@@ -377,10 +377,14 @@ void Renderer::Impl::read_back(const Targets& t, const RenderSettings& s,
                                const std::vector<float>* reference_ao, ImageChannels& img) const {
     const glm::ivec2 size(s.width, s.height);
     read_depth_and_mask(t, s.width, s.height, img);
-    store_normals(img, "Ng", gl::read_texture(t.geometric_normal.id(), s.width, s.height, 4),
-                  view_rotation);
-    store_normals(img, "Ns", gl::read_texture(t.shading_normal.id(), s.width, s.height, 4),
-                  view_rotation);
+    if (s.gbuffer_channels) {
+        store_normals(img, "Ng", gl::read_texture(t.geometric_normal.id(), s.width, s.height, 4),
+                      view_rotation);
+        store_normals(img, "Ns", gl::read_texture(t.shading_normal.id(), s.width, s.height, 4),
+                      view_rotation);
+    } else {
+        img.channels.erase("depth");
+    }
     img.channels["AO"] = gl::read_texture(t.ao_raw.id(), s.width, s.height, 1);
     auto shade_into = [&](const std::string& name, GLuint ao, bool uniform_ambient) {
         shade_pass(t, ao, uniform_ambient, size);

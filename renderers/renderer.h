@@ -40,6 +40,10 @@ struct RenderSettings {
     // with the blur, mask and depth, one untimed frame, and the G-buffer
     // drawn again only when the view or size differs from the last render's.
     bool ao_only = false;
+    // false: the image leaves out depth, Ng.* and Ns.*, the view's G-buffer,
+    // the same in every row of a sweep's view (a third of a row's EXR; the
+    // reference holds the path tracer's, `render` writes the raster's).
+    bool gbuffer_channels = true;
     // When set, used instead of looking `method` up in the registry (the
     // benchmarks' bare fetch loop, which is not an SSAO method).
     const SsaoMethod* method_definition = nullptr;
@@ -53,7 +57,8 @@ struct PassTime {
 
 struct RenderOutput {
     // AO, AO_blurred, shaded.R/G/B (raw AO), shaded_blurred.*, shaded_uniform.*,
-    // shaded_reference.* (with a reference AO), depth, mask, Ng.*, Ns.* (world).
+    // shaded_reference.* (with a reference AO), mask, and with
+    // gbuffer_channels depth, Ng.*, Ns.* (world).
     ImageChannels image;
     std::map<std::string, PassTime> passes; // gbuffer, ssao, blur, shading
     PassTime frame;

@@ -317,6 +317,16 @@ TEST(Sweep, KeptPicturesFollowKeepMapsAndTheProfileNamesEachStage) {
         EXPECT_TRUE(std::filesystem::exists(row("report") / f)) << f;
         EXPECT_FALSE(std::filesystem::exists(row("none") / f)) << f;
     }
+    // A row's EXR holds what varies between the rows of a view; the view's
+    // G-buffer (depth, normals) is left to its reference and to `render`.
+    const ImageChannels image = read_exr(row("all") / "render.exr");
+    for (const char* c : {"AO", "AO_blurred", "mask", "shaded.R", "shaded_blurred.G",
+                          "shaded_uniform.B", "shaded_reference.R"}) {
+        EXPECT_EQ(image.channels.count(c), 1u) << c;
+    }
+    for (const char* c : {"depth", "Ng.X", "Ns.Z"}) {
+        EXPECT_EQ(image.channels.count(c), 0u) << c;
+    }
     for (const char* keep : {"report", "none"}) {
         EXPECT_FALSE(std::filesystem::exists(row(keep) / "shaded.png"));
         EXPECT_FALSE(std::filesystem::exists(row(keep) / "maps"));
