@@ -47,7 +47,7 @@ double ImageChannels::covered_mean(const std::string& name) const {
 
 void write_exr(const ImageChannels& image, const std::filesystem::path& path) {
     // OpenEXR compresses a file's chunks on a pool of this many threads (a
-    // 22-channel row in about half the time on two cores); set once. Reads
+    // sweep row in about half the time on two cores); set once. Reads
     // stay serial (read_exr): analyses read several files at once.
     static const bool threads = [] {
         Imf::setGlobalThreadCount(
@@ -58,7 +58,7 @@ void write_exr(const ImageChannels& image, const std::filesystem::path& path) {
     write_atomically(path, [&](const std::filesystem::path& tmp) {
         Imf::Header header(image.width, image.height);
         header.compression() = Imf::ZIP_COMPRESSION;
-        // Level 1 writes a sweep row's 22 channels in about 0.7 of the time of
+        // Level 1 writes a sweep row's channels in about 0.7 of the time of
         // OpenEXR's default (4) for files about 7% larger.
         header.zipCompressionLevel() = 1;
         for (const auto& [key, value] : image.attributes) {
