@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/error.h"
+#include "common/memory_reuse.h"
 #include "renderers/gl/gl_context.h"
 #include "renderers/renderer.h"
 #include "renderers/ssao/registry.h"
@@ -68,7 +69,14 @@ int main(int argc, char** argv) {
     app.add_option("--methods", only, "Methods to time (default: all)")->delimiter(',');
     app.add_option("--param", params, "METHOD.KEY=VALUE: also time that variant (repeatable)");
     app.add_option("--gl", gl, "GL platform: auto, egl or osmesa")->capture_default_str();
+    bool default_malloc = false;
+    app.add_flag("--default-malloc", default_malloc,
+                 "Leave glibc's allocator as it is, instead of keeping freed memory for reuse as "
+                 "ssaobench does (common/memory_reuse.h)");
     CLI11_PARSE(app, argc, argv);
+    if (!default_malloc) {
+        keep_freed_memory();
+    }
     try {
         const Scene scene = load_scene(resolve_scene_card(scene_name, default_cards_dir()));
         const auto context = GLContext::create(parse_gl_backend(gl));
@@ -86,11 +94,12 @@ int main(int argc, char** argv) {
             s.samples = 16;
             return renderer.render(scene.views.front(), s);
         }();
-        std::printf("# ssao_speed: %s, %dx%d, median of %d frames\n# GL_RENDERER %s, GL_VERSION %s "
-                    "(%s); timing: %s\n",
-                    scene.name.c_str(), size, size, frames, context->renderer().c_str(),
-                    context->version().c_str(), context->platform().c_str(),
-                    probe.timing_mode.c_str());
+        std::printf("# ssao_speed: %s, %dx%d, median of %d frames, %s\n# GL_RENDERER %s, "
+                    "GL_VERSION %s (%s); timing: %s\n",
+                    scene.name.c_str(), size, size, frames,
+                    default_malloc ? "glibc's default allocator" : "freed memory kept for reuse",
+                    context->renderer().c_str(), context->version().c_str(),
+                    context->platform().c_str(), probe.timing_mode.c_str());
         std::printf("%-22s %7s %8s %10s %10s %7s %12s\n", "method", "samples", "fetches", "ssao_ms",
                     "bare_ms", "ratio", "M_fetch/s");
         for (const Variant& v : variants(only, params)) {
