@@ -280,6 +280,14 @@ std::string with_data_window_max(std::string bytes, std::int32_t x, std::int32_t
     return bytes;
 }
 
+// The bytes of a 4 x 3 EXR with one channel, AO, written to dir/a.exr.
+std::string small_exr_bytes(const TempDir& dir) {
+    ImageChannels image(4, 3);
+    image.add_channel("AO", 0.5f);
+    write_exr(image, dir / "a.exr");
+    return read_bytes(dir / "a.exr");
+}
+
 // Found by fuzz/fuzz_exr_compare: a 4 KB file declaring a 2 GB string
 // attribute made OpenEXR allocate 2 GB before it failed.
 TEST(ExrReader, AnAttributeLongerThanTheFileIsRefusedBeforeOpenExrAllocatesIt) {
@@ -304,10 +312,7 @@ TEST(ExrReader, AnAttributeLongerThanTheFileIsRefusedBeforeOpenExrAllocatesIt) {
 // the header walk, which OpenEXR then allocated.
 TEST(ExrReader, AnAttributeWhoseSizeDisagreesWithWhatOpenExrReadsIsRefused) {
     TempDir dir;
-    ImageChannels image(4, 3);
-    image.add_channel("AO", 0.5f);
-    write_exr(image, dir / "a.exr");
-    const std::string bytes = read_bytes(dir / "a.exr");
+    const std::string bytes = small_exr_bytes(dir);
     const auto with_size = [&](const std::string& tag, std::int32_t size) {
         std::string out = bytes;
         const std::size_t at = out.find(tag);
@@ -336,10 +341,7 @@ TEST(ExrReader, AnAttributeWhoseSizeDisagreesWithWhatOpenExrReadsIsRefused) {
 // pixels missing; an inverted window gave a negative size.
 TEST(ExrReader, AnEmptyOrHugeDataWindowOrASubsampledChannelIsAClearError) {
     TempDir dir;
-    ImageChannels image(4, 3);
-    image.add_channel("AO", 0.5f);
-    write_exr(image, dir / "a.exr");
-    const std::string bytes = read_bytes(dir / "a.exr");
+    const std::string bytes = small_exr_bytes(dir);
     write_text(dir / "empty.exr", with_data_window_max(bytes, -5, 2));
     expect_exr_error(dir / "empty.exr", "its data window is empty (-4 x 3 pixels)");
     // 3 million floats from a few hundred bytes: above the 2^20 floor
