@@ -86,7 +86,7 @@ struct HeaderWalk {
     const std::filesystem::path& path;
     std::ifstream in;
     std::int64_t file_bytes;
-    std::set<std::string> channel_names;
+    std::set<std::string> channel_names{};
     std::int64_t width = 0, height = 0;
 
     [[noreturn]] void fail(const std::string& what) const {
