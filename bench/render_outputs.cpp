@@ -1,6 +1,9 @@
 #include "bench/render_outputs.h"
 
 #include <fstream>
+#include <functional>
+#include <future>
+#include <vector>
 
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -13,6 +16,22 @@ namespace {
 
 nlohmann::json pass_json(const PassTime& t) {
     return {{"median_ms", t.median_ms}, {"min_ms", t.min_ms}, {"max_ms", t.max_ms}};
+}
+
+// Runs the writes on threads of their own (each PNG is independent and
+// written through its own temporary name), outside any timed pass; the
+// first error is rethrown once all have finished.
+void write_all(const std::vector<std::function<void()>>& writes) {
+    std::vector<std::future<void>> running;
+    for (const auto& write : writes) {
+        running.push_back(std::async(std::launch::async, write));
+    }
+    for (auto& r : running) {
+        r.wait();
+    }
+    for (auto& r : running) {
+        r.get();
+    }
 }
 
 } // namespace
@@ -85,15 +104,20 @@ void write_render_outputs(const std::filesystem::path& dir, const RenderOutput& 
         write_exr(image, dir / "render.exr");
     }
     const profile::Scope stage("row output: PNGs and render.json");
+    std::vector<std::function<void()>> pngs;
     const auto grey = [&](const std::string& channel, const char* file) {
         if (image.channels.count(channel)) {
-            write_png_grey(dir / file, image.channel(channel), image.width, image.height,
-                           &image.channel("mask"));
+            pngs.push_back([&image, &dir, channel, file] {
+                write_png_grey(dir / file, image.channel(channel), image.width, image.height,
+                               &image.channel("mask"));
+            });
         }
     };
     const auto shaded = [&](const std::string& name) {
         if (image.channels.count(name + ".R")) {
-            write_png_rgb_reinhard(dir / (name + ".png"), image, name);
+            pngs.push_back([&image, &dir, name] {
+                write_png_rgb_reinhard(dir / (name + ".png"), image, name);
+            });
         }
     };
     if (pictures != Pictures::None) {
@@ -106,6 +130,7 @@ void write_render_outputs(const std::filesystem::path& dir, const RenderOutput& 
         shaded("shaded");
         shaded("shaded_reference");
     }
+    write_all(pngs);
     write_text_atomically(dir / "render.json", info.dump(2) + "\n");
 }
 
