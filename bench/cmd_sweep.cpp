@@ -124,10 +124,11 @@ void run_sweep(SweepOptions o) {
         scorer.score_pending(); // rows rendered before an interruption
     }
     try {
-        render_sweep(o, plan, traced,
-                     [&](const std::vector<std::string>& row, const ImageChannels* image) {
-                         scorer.score(row, image);
-                     });
+        render_sweep(
+            o, plan, traced,
+            [&](const std::vector<std::string>& row, std::shared_ptr<const ImageChannels> image) {
+                scorer.score(row, std::move(image));
+            });
     } catch (...) {
         // The rows rendered before the error are scored; the error is the
         // one reported (a row that then fails to score is left to a rerun).

@@ -97,11 +97,10 @@ Pictures parse_pictures(const std::string& value, const std::string& option) {
 void write_render_outputs(const std::filesystem::path& dir, const RenderOutput& r,
                           const nlohmann::json& info, Pictures pictures) {
     std::filesystem::create_directories(dir);
-    ImageChannels image = r.image;
-    image.attributes["ssaobench.render"] = info.dump();
+    const ImageChannels& image = r.image;
     {
         const profile::Scope stage("row output: render.exr");
-        write_exr(image, dir / "render.exr");
+        write_exr(image, dir / "render.exr", {{"ssaobench.render", info.dump()}});
     }
     const profile::Scope stage("row output: PNGs and render.json");
     std::vector<std::function<void()>> pngs;

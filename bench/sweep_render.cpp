@@ -705,7 +705,7 @@ bool render_row(SweepContext& c, const ViewJob& job, const RowTools& tools, cons
     const std::string limit = c.options.limit_samples > 0
                                   ? ensure_limit(c, renderer, job.scene, job.view, rows, s)
                                   : std::string();
-    const RenderOutput r =
+    RenderOutput r =
         render_accumulated(renderer, job.view, s, variant.accumulate, &reference.channel("AO"));
     const std::string row_dir = DirNames{job.scene, job.view, job.radius_scale}.method_row(
         rows.file_stem(), samples, seed, variant.accumulate);
@@ -724,7 +724,7 @@ bool render_row(SweepContext& c, const ViewJob& job, const RowTools& tools, cons
     ++c.new_rows;
     sink.bar.update(c.planned ? std::min(1.0, c.new_rows / double(c.planned)) : 1.0);
     if (sink.on_rendered) {
-        sink.on_rendered(row, &r.image);
+        sink.on_rendered(row, std::make_shared<const ImageChannels>(std::move(r.image)));
     } else {
         std::printf("%-16s %-6s %-16s N=%-4d seed %d x%d: frame %.2f ms\n", job.scene.name.c_str(),
                     job.view.name.c_str(), m.name.c_str(), samples, seed, variant.accumulate,

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -156,10 +157,10 @@ bool references_need_obscurance(const std::vector<const SsaoMethod*>& methods);
 SweepPlan plan_sweep(const SweepOptions& options);
 
 // Called with each new renders.csv row and, for a method row, the image its
-// render.exr holds (so that a one-pass sweep scores it without reading the
-// file back); null for an oracle row.
-using RowCallback =
-    std::function<void(const std::vector<std::string>& row, const ImageChannels* image)>;
+// render.exr holds, handed over (so that a one-pass sweep scores it without
+// reading the file back or copying it); null for an oracle row.
+using RowCallback = std::function<void(const std::vector<std::string>& row,
+                                       std::shared_ptr<const ImageChannels> image)>;
 
 // Renders what `plan` (from plan_sweep(options)) holds; `on_rendered` may be
 // empty.

@@ -488,9 +488,9 @@ SweepScorer::Scored SweepScorer::score_one(const Pending& p) const {
     return out;
 }
 
-void SweepScorer::score(const std::vector<std::string>& renders_row, const ImageChannels* image) {
-    pending_.push_back(
-        {renders_row, image ? std::make_shared<const ImageChannels>(*image) : nullptr});
+void SweepScorer::score(const std::vector<std::string>& renders_row,
+                        std::shared_ptr<const ImageChannels> image) {
+    pending_.push_back({renders_row, std::move(image)});
     if (pending_.size() >= kBatch) {
         flush();
     }

@@ -38,7 +38,8 @@ class SweepScorer {
         std::shared_ptr<const ImageChannels> image;
     };
     // Queues a row; rows are scored when kBatch are queued, or at flush().
-    void score(const std::vector<std::string>& renders_row, const ImageChannels* image = nullptr);
+    void score(const std::vector<std::string>& renders_row,
+               std::shared_ptr<const ImageChannels> image = nullptr);
     // Scores every queued row not already scored, in parallel, and appends
     // them to sweep.csv in the order they were queued. If one fails, the rows
     // before it are appended and its error is thrown.

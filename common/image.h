@@ -50,8 +50,10 @@ struct ImageChannels {
 double covered_mean(const std::vector<float>& mask, const std::vector<float>& values);
 
 // Writes all channels as 32-bit float, ZIP-compressed (level 1), with the attributes as
-// string metadata. Writes to a temporary name beside `path`, then renames.
-void write_exr(const ImageChannels& image, const std::filesystem::path& path);
+// string metadata, and `extra` besides (over an attribute of the same name).
+// Writes to a temporary name beside `path`, then renames.
+void write_exr(const ImageChannels& image, const std::filesystem::path& path,
+               const std::map<std::string, std::string>& extra = {});
 
 // Reads every channel as float and every string attribute. Throws InputError
 // naming the file when it is missing or not a readable EXR.

@@ -45,7 +45,8 @@ double ImageChannels::covered_mean(const std::string& name) const {
     return ssao::covered_mean(channel("mask"), channel(name));
 }
 
-void write_exr(const ImageChannels& image, const std::filesystem::path& path) {
+void write_exr(const ImageChannels& image, const std::filesystem::path& path,
+               const std::map<std::string, std::string>& extra) {
     // OpenEXR compresses a file's chunks on a pool of this many threads (a
     // sweep row in about half the time on two cores); set once. Reads
     // stay serial (read_exr): analyses read several files at once.
@@ -61,8 +62,10 @@ void write_exr(const ImageChannels& image, const std::filesystem::path& path) {
         // Level 1 writes a sweep row's channels in about 0.7 of the time of
         // OpenEXR's default (4) for files about 7% larger.
         header.zipCompressionLevel() = 1;
-        for (const auto& [key, value] : image.attributes) {
-            header.insert(key, Imf::StringAttribute(value));
+        for (const auto* attributes : {&image.attributes, &extra}) {
+            for (const auto& [key, value] : *attributes) {
+                header.insert(key, Imf::StringAttribute(value));
+            }
         }
         Imf::FrameBuffer frame;
         for (const auto& [name, data] : image.channels) {
