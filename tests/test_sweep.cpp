@@ -258,18 +258,13 @@ TEST(Sweep, ScoringInParallelKeepsTheOrderAndStopsAtABadRow) {
     const Result stopped = ssaobench("score " + (dir / "out").string());
     EXPECT_EQ(stopped.exit_code, 2) << stopped.output;
     EXPECT_NE(stopped.output.find(bad.string()), std::string::npos) << stopped.output;
-    std::vector<std::string> scored = lines(dir / "out" / "sweep.csv");
-    ASSERT_EQ(scored.size(), 5u) << stopped.output;
-    const std::vector<std::string> sweep_header = csv_fields(scored[0]);
-    const auto column = [&](const std::string& name) {
-        return static_cast<std::size_t>(std::find(sweep_header.begin(), sweep_header.end(), name) -
-                                        sweep_header.begin());
-    };
-    for (std::size_t i = 1; i < scored.size(); ++i) {
-        const std::vector<std::string> f = csv_fields(scored[i]);
-        EXPECT_EQ(csv_fields(renders[i]).at(0), f.at(column("scene")));
-        EXPECT_EQ(csv_fields(renders[i]).at(2), f.at(column("method")));
-        EXPECT_EQ(csv_fields(renders[i]).at(4), f.at(column("samples")));
+    Table scored = table(dir / "out" / "sweep.csv");
+    ASSERT_EQ(scored.rows.size(), 4u) << stopped.output;
+    for (std::size_t i = 0; i < scored.rows.size(); ++i) {
+        const std::vector<std::string>& row = scored.rows[i];
+        EXPECT_EQ(csv_fields(renders[i + 1]).at(0), scored.at(row, "scene"));
+        EXPECT_EQ(csv_fields(renders[i + 1]).at(2), scored.at(row, "method"));
+        EXPECT_EQ(csv_fields(renders[i + 1]).at(4), scored.at(row, "samples"));
     }
     write_text_atomically(bad, kept);
     // A limit that cannot be read fails the rows that need it, not those
@@ -285,10 +280,10 @@ TEST(Sweep, ScoringInParallelKeepsTheOrderAndStopsAtABadRow) {
     std::filesystem::rename(dir / "limit.exr", limit);
     const Result rest = ssaobench("score " + (dir / "out").string());
     ASSERT_EQ(rest.exit_code, 0) << rest.output;
-    scored = lines(dir / "out" / "sweep.csv");
-    ASSERT_EQ(scored.size(), 9u);
-    for (std::size_t i = 1; i < scored.size(); ++i) {
-        EXPECT_EQ(csv_fields(renders[i]).at(8), csv_fields(scored[i]).at(column("row_dir")));
+    scored = table(dir / "out" / "sweep.csv");
+    ASSERT_EQ(scored.rows.size(), 8u);
+    for (std::size_t i = 0; i < scored.rows.size(); ++i) {
+        EXPECT_EQ(csv_fields(renders[i + 1]).at(8), scored.at(scored.rows[i], "row_dir"));
     }
 }
 
