@@ -22,6 +22,7 @@
 #include <tbb/parallel_for.h>
 
 #include "common/error.h"
+#include "common/memory_reuse.h"
 #include "reference/ao_reference.h"
 #include "reference/ao_render.h"
 #include "reference/sampler.h"
@@ -223,6 +224,7 @@ int main(int argc, char** argv) {
                    "Only the floor of a whole process for this card's first view: load, BVH, "
                    "primary hits and the bare loop (reference_whole_process.sh)");
     CLI11_PARSE(app, argc, argv);
+    ssao::keep_freed_memory(); // as ssaobench, whose reference this is the floor of
     if (!bare.empty()) {
         return ssao::bare_process(bare, size, rays);
     }
