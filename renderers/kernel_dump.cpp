@@ -22,15 +22,8 @@ KernelDump::KernelDump(const SsaoMethod& method, int samples,
     const SampleLayout layout = method.layout(samples, resolved);
     const GLuint p = impl_->program.id();
     set_param_uniforms(p, method, resolved);
-    glProgramUniform1i(p, glGetUniformLocation(p, "u_outer"), layout.outer);
-    glProgramUniform1i(p, glGetUniformLocation(p, "u_inner"), layout.inner);
-    glProgramUniform1i(p, glGetUniformLocation(p, "u_samples"), samples);
+    set_layout_uniforms(p, layout, samples);
     glProgramUniform1i(p, glGetUniformLocation(p, "u_count"), count_);
-    int rows = static_cast<int>(std::floor(std::sqrt(static_cast<double>(layout.outer)) + 1e-4));
-    while (rows > 1 && layout.outer % rows != 0) {
-        --rows;
-    }
-    glProgramUniform1i(p, glGetUniformLocation(p, "u_grid_rows"), std::max(rows, 1));
     impl_->output =
         gl::make_buffer(nullptr, 16u * static_cast<std::size_t>(count_) * sizeof(glm::vec4));
 }

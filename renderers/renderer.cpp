@@ -51,17 +51,6 @@ class PassTimer {
     gl::Query query_;
 };
 
-// The largest divisor of count not above sqrt(count) (ssao_common.glsl's
-// grid_rows, computed once per pass).
-int grid_rows(int count) {
-    int rows =
-        std::max(1, static_cast<int>(std::floor(std::sqrt(static_cast<double>(count)) + 1e-4)));
-    while (count % rows != 0) {
-        --rows;
-    }
-    return rows;
-}
-
 PassTime summarize(std::vector<double> ms) {
     std::sort(ms.begin(), ms.end());
     return {ms[ms.size() / 2], ms.front(), ms.back()};
@@ -304,10 +293,7 @@ GLuint Renderer::Impl::prepare_ssao(const SsaoMethod& method, const View& view,
         static_cast<float>(scene.ao_radius_world * s.radius_scale *
                            common_param_value(out.params, kRadiusParam)));
     set(sp, "u_proj_scale", static_cast<float>(s.height / (2.0 * tan_half)));
-    set(sp, "u_samples", s.samples);
-    set(sp, "u_outer", out.layout.outer);
-    set(sp, "u_inner", out.layout.inner);
-    set(sp, "u_grid_rows", grid_rows(out.layout.outer));
+    set_layout_uniforms(sp, out.layout, s.samples);
     set(sp, "u_seed", static_cast<unsigned>(s.seed));
     set(sp, "u_clamp", s.clamp_ao ? 1 : 0);
     set(sp, "u_ao_scale", static_cast<float>(common_param_value(out.params, kAoScaleParam)));

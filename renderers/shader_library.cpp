@@ -1,5 +1,7 @@
 #include "renderers/shader_library.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -76,6 +78,32 @@ void set_param_uniforms(unsigned program, const SsaoMethod& method,
                                std::strtof(params.at(p.name).c_str(), nullptr));
         }
     }
+}
+
+namespace {
+
+int grid_rows(int count) {
+    int rows =
+        std::max(1, static_cast<int>(std::floor(std::sqrt(static_cast<double>(count)) + 1e-4)));
+    while (count % rows != 0) {
+        --rows;
+    }
+    return rows;
+}
+
+void set_int(unsigned program, const char* name, int value) {
+    glProgramUniform1i(program, glGetUniformLocation(program, name), value);
+}
+
+} // namespace
+
+void set_layout_uniforms(unsigned program, const SampleLayout& layout, int samples) {
+    const int rows = grid_rows(std::max(layout.outer, 1));
+    set_int(program, "u_samples", samples);
+    set_int(program, "u_outer", layout.outer);
+    set_int(program, "u_inner", layout.inner);
+    set_int(program, "u_grid_rows", rows);
+    set_int(program, "u_grid_cols", std::max(layout.outer, 1) / rows);
 }
 
 std::string ssao_method_source(const SsaoMethod& method,

@@ -23,6 +23,11 @@ std::string ssao_fragment_source(const SsaoMethod& method,
 void set_param_uniforms(unsigned program, const SsaoMethod& method,
                         const std::map<std::string, std::string>& params);
 
+// Sets a program's u_samples, u_outer, u_inner and the grid of u_outer cells
+// (u_grid_rows x u_grid_cols, rows the largest divisor of u_outer not above
+// its square root), computed here once rather than per sample in the shader.
+void set_layout_uniforms(unsigned program, const SampleLayout& layout, int samples);
+
 // The method without an entry point (tests add their own compute entry).
 std::string ssao_method_source(const SsaoMethod& method,
                                const std::map<std::string, std::string>& params);

@@ -51,20 +51,11 @@ float march_visibility(vec3 p, vec3 w, int steps, float xi) {
 }
 #endif
 
-// The largest divisor of `count` that is <= sqrt(count): rows of a grid.
-int grid_rows(int count) {
-    int rows = int(floor(sqrt(float(count)) + 1e-4));
-    while (count % rows != 0) {
-        rows--;
-    }
-    return rows;
-}
-
-// Cell `cell` of a rows x (count / rows) grid over the unit square, jittered
-// by the per-seed values of `salt`.
-vec2 grid_point(int cell, int count, int salt) {
-    int rows = count == u_outer ? u_grid_rows : grid_rows(count);
-    int cols = count / rows;
+// Cell `cell` of the u_grid_rows x u_grid_cols grid of u_outer cells over the
+// unit square, jittered by the per-seed values of `salt`.
+vec2 grid_point(int cell, int salt) {
+    int rows = u_grid_rows;
+    int cols = u_grid_cols;
     vec2 jitter = vec2(kernel_random(cell + salt, 0), kernel_random(cell + salt, 1));
     // cell / rows and cell % rows in float (exact for these sizes): integer
     // division does not vectorise on llvmpipe.
@@ -88,7 +79,7 @@ vec3 cosine_direction(vec2 xi) {
 // technique a jittered grid of u_outer cells turned by the tile (mis and
 // mis-march).
 vec3 mis_direction(int technique, int j, vec4 tile) {
-    vec2 xi = fract(grid_point(j, u_outer, technique * u_outer) + tile.yx);
+    vec2 xi = fract(grid_point(j, technique * u_outer) + tile.yx);
     return technique == 0 ? cosine_direction(xi) : uniform_direction(xi);
 }
 

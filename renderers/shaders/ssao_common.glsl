@@ -17,7 +17,8 @@ uniform float u_proj_scale; // S = H / (2 tan(fovy / 2)), pixels per unit at uni
 uniform int u_samples;      // N, depth fetches asked for
 uniform int u_outer;        // the method's loop counts (registry layout)
 uniform int u_inner;
-uniform int u_grid_rows;    // grid_rows(u_outer), computed once on the CPU
+uniform int u_grid_rows;    // the grid of u_outer cells, u_grid_rows x u_grid_cols
+uniform int u_grid_cols;    // (set_layout_uniforms): no integer division per sample
 uniform uint u_seed;
 uniform int u_clamp;        // 1: clamp to [0, 1] (default); 0: the raw estimate, for tests
 layout(std430, binding = 3) buffer Counters { uint zero_weight_samples; };

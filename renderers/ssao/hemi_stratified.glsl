@@ -6,7 +6,7 @@
 #include "hemi_family.glsl"
 
 vec3 kernel_direction(int i, vec4 tile) {
-    vec2 xi = grid_point(i, u_outer, 0);
+    vec2 xi = grid_point(i, 0);
     return uniform_direction(vec2(fract(xi.x + tile.y), fract(xi.y + tile.x)));
 }
 

@@ -25,7 +25,7 @@ float balance(float a, float b) {
 // Stratum j of Alg. 5 (technique 0: theta = asin xi1, so sin theta is
 // uniform) or of Alg. 6 (technique 1: uniform), turned per pixel by the tile.
 vec3 paper_direction(int technique, int j, vec4 tile) {
-    vec2 xi = fract(grid_point(j, u_outer, technique * u_outer) + tile.yx);
+    vec2 xi = fract(grid_point(j, technique * u_outer) + tile.yx);
     float sin_t = technique == 0 ? xi.x : sqrt(max(0.0, xi.x * (2.0 - xi.x))); // 1 - (1 - xi)^2
     float cos_t = technique == 0 ? sqrt(max(0.0, 1.0 - xi.x * xi.x)) : 1.0 - xi.x;
     return vec3(sin_t * cos(2.0 * PI * xi.y), sin_t * sin(2.0 * PI * xi.y), cos_t);

@@ -25,11 +25,15 @@ int coprime_step(int count) {
     }
 }
 
-int permuted(int k, int count) {
-    if (is_power_of_two(count)) {
+// The permutation b(k) of 0..count-1; step is coprime_step(count), found
+// once per pixel (0 when count is a power of two). (k step) mod count in
+// float, exact below 2^24: integer division does not vectorise on llvmpipe.
+int permuted(int k, int count, int step) {
+    if (step == 0) {
         return bit_reversed(k, count);
     }
-    return (k * coprime_step(count)) % count;
+    int m = k * step;
+    return m - count * int((float(m) + 0.5) / float(count));
 }
 
 float side_angle(vec3 n, vec3 a) {
@@ -42,9 +46,10 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
     float radius_px = u_radius * u_proj_scale / -p.z;
     float weighted = 0.0;
     float weights = 0.0;
+    int step = is_power_of_two(pairs) ? 0 : coprime_step(pairs);
     for (int k = 0; k < pairs; ++k) {
         float phi = PI * (float(k) + r4.x) / float(pairs);
-        float len = max(1.0, radius_px * (float(permuted(k, pairs)) + r4.y) / float(pairs));
+        float len = max(1.0, radius_px * (float(permuted(k, pairs, step)) + r4.y) / float(pairs));
         vec2 offset = vec2(cos(phi), sin(phi)) * len;
         vec2 left = floor(gl_FragCoord.xy + offset) + 0.5;
         vec2 right = floor(gl_FragCoord.xy - offset) + 0.5;
