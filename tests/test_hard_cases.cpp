@@ -292,7 +292,8 @@ TEST(HardCases, SamplersAtTheirLimits) {
     float cos_a = sqrt(max(0.0, 1.0 - sin_a * sin_a));
     float cos_b = 1.0 - xi[i].x;
     float sin_b = sqrt(max(0.0, 1.0 - cos_b * cos_b));
-    out_value[i] = vec4(balance(cos_a * sin_a / PI, sin_b / (2.0 * PI)), 0.0, 0.0, 0.0);)",
+    out_value[i] = vec4(balance(cos_a * sin_a / PI, sin_b / (2.0 * PI)), 0.0, 0.0, 0.0);
+    flush_zero_weights();)",
                                 &zero_weights);
     std::size_t expected_zero = 0;
     for (std::size_t i = 0; i < xi.size(); ++i) {

@@ -1,9 +1,13 @@
 // ssao_speed: the SSAO pass time of every method at 16 to 256 samples, next
-// to a bare shader that makes the same number of depth fetches (and nothing
-// else), measured in the same run on the same context. Prints the ratio and
-// the fetch rate; timing mode and GL_RENDERER are in the header.
+// to a bare shader that makes the same fetches (and nothing else): as many
+// depth fetches, and for a marched method the normal of each fetched texel
+// too, as its steps read them. Measured in the same run on the same context.
+// Prints the ratio and the fetch rate; timing mode and GL_RENDERER are in the
+// header.
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -19,6 +23,21 @@ namespace {
 
 SampleLayout bare_layout(int n, const MethodParams&) {
     return {n, 1, n};
+}
+
+// The bare loop's twin of a layout: its depth fetches, with normals when the
+// method reads one per fetch (the marched methods; no method reads another
+// share).
+RenderSettings bare_twin(RenderSettings s, const SsaoMethod& bare, const SampleLayout& layout) {
+    if (layout.normal_fetches != 0 && layout.normal_fetches != layout.fetches) {
+        throw std::runtime_error("a layout with " + std::to_string(layout.normal_fetches) +
+                                 " normal reads for " + std::to_string(layout.fetches) +
+                                 " depth fetches has no bare twin");
+    }
+    s.method_definition = &bare;
+    s.samples = layout.fetches;
+    s.params = {{"normals", layout.normal_fetches > 0 ? "on" : "off"}};
+    return s;
 }
 
 double ssao_ms(Renderer& renderer, const Scene& scene, RenderSettings s) {
@@ -81,8 +100,15 @@ int main(int argc, char** argv) {
         const Scene scene = load_scene(resolve_scene_card(scene_name, default_cards_dir()));
         const auto context = GLContext::create(parse_gl_backend(gl));
         Renderer renderer(*context, scene);
-        const SsaoMethod bare{
-            "bare-fetches", "bare_fetches.glsl", "-", "-", "", "N fetches", 1, bare_layout, {}};
+        const SsaoMethod bare{"bare-fetches",
+                              "bare_fetches.glsl",
+                              "-",
+                              "-",
+                              "",
+                              "N fetches",
+                              1,
+                              bare_layout,
+                              {{"normals", "off", {"off", "on"}, "also read each texel's normal"}}};
         RenderSettings base;
         base.width = base.height = size;
         base.blur = false;
@@ -90,9 +116,7 @@ int main(int argc, char** argv) {
         base.timed_frames = frames;
         const RenderOutput probe = [&] {
             RenderSettings s = base;
-            s.method_definition = &bare;
-            s.samples = 16;
-            return renderer.render(scene.views.front(), s);
+            return renderer.render(scene.views.front(), bare_twin(s, bare, {16, 1, 16}));
         }();
         std::printf("# ssao_speed: %s, %dx%d, median of %d frames, %s\n# GL_RENDERER %s, "
                     "GL_VERSION %s (%s); timing: %s\n",
@@ -100,8 +124,8 @@ int main(int argc, char** argv) {
                     default_malloc ? "glibc's default allocator" : "freed memory kept for reuse",
                     context->renderer().c_str(), context->version().c_str(),
                     context->platform().c_str(), probe.timing_mode.c_str());
-        std::printf("%-22s %7s %8s %10s %10s %7s %12s\n", "method", "samples", "fetches", "ssao_ms",
-                    "bare_ms", "ratio", "M_fetch/s");
+        std::printf("%-22s %7s %8s %8s %10s %10s %7s %12s\n", "method", "samples", "fetches",
+                    "normals", "ssao_ms", "bare_ms", "ratio", "M_fetch/s");
         for (const Variant& v : variants(only, params)) {
             const SsaoMethod& m = *v.method;
             for (int n : counts) {
@@ -113,14 +137,12 @@ int main(int argc, char** argv) {
                 s.samples = n;
                 s.params = v.params;
                 const double method_ms = ssao_ms(renderer, scene, s);
-                const int fetches = m.layout(n, resolve_params(m, n, v.params)).fetches;
-                RenderSettings b = base;
-                b.method_definition = &bare;
-                b.samples = fetches;
-                const double bare_ms = ssao_ms(renderer, scene, b);
-                std::printf("%-22s %7d %8d %10.2f %10.2f %7.2f %12.0f\n", v.label.c_str(), n,
-                            fetches, method_ms, bare_ms, method_ms / bare_ms,
-                            static_cast<double>(fetches) * size * size / (bare_ms * 1e3));
+                const SampleLayout layout = m.layout(n, resolve_params(m, n, v.params));
+                const double bare_ms = ssao_ms(renderer, scene, bare_twin(base, bare, layout));
+                std::printf("%-22s %7d %8d %8d %10.2f %10.2f %7.2f %12.0f\n", v.label.c_str(), n,
+                            layout.fetches, layout.normal_fetches, method_ms, bare_ms,
+                            method_ms / bare_ms,
+                            static_cast<double>(layout.fetches) * size * size / (bare_ms * 1e3));
                 std::fflush(stdout);
             }
         }

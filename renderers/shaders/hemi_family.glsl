@@ -28,26 +28,23 @@ float hemi_visibility(vec3 p, vec3 w, float s) {
 float behind_texel(vec3 q) {
     ivec2 texel = clamp(ivec2(floor(project(q))), ivec2(0), u_size - 1);
     float z = texelFetch(u_depth, texel, 0).r;
-    if (z <= 0.0) {
-        return -1.0; // background: nothing there
-    }
     vec3 surface = view_position(vec2(texel) + 0.5, z);
     vec3 m = texelFetch(u_normal, texel, 0).xyz;
     float mq = dot(m, q);
-    if (mq >= 0.0) {
-        return -1.0; // q's view ray misses the texel's plane in front of the eye
-    }
-    return -q.z * (1.0 - dot(m, surface) / mq);
+    // -1 on background (nothing there) and where q's view ray misses the
+    // texel's plane in front of the eye; selected rather than branched to.
+    return z <= 0.0 || mq >= 0.0 ? -1.0 : -q.z * (1.0 - dot(m, surface) / mq);
 }
 
+// Every step is read, even after one blocks: leaving the loop early cost
+// about 15% of hemi-march's pass on llvmpipe, more than the steps it saves.
 float march_visibility(vec3 p, vec3 w, int steps, float xi) {
+    bool blocked = false;
     for (int k = 0; k < steps; ++k) {
         float delta = behind_texel(p + u_radius * ((float(k) + 1.0 - xi) / float(steps)) * w);
-        if (delta > 0.05 * u_radius && delta < P_thickness * u_radius) {
-            return 0.0;
-        }
+        blocked = blocked || (delta > 0.05 * u_radius && delta < P_thickness * u_radius);
     }
-    return 1.0;
+    return blocked ? 0.0 : 1.0;
 }
 #endif
 

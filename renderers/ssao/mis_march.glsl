@@ -12,16 +12,27 @@
 // Sample i of 2M: the first M cosine-distributed, the next M uniform.
 vec3 kernel_direction(int i, vec4 tile) { return mis_direction(i / u_outer, i % u_outer, tile); }
 
+// Direction j of technique t, marched and weighted by the balance heuristic.
+float march_term(vec3 p, vec3 n, vec3 t, vec3 b, int technique, int j, vec4 tile) {
+    vec3 d = mis_direction(technique, j, tile);
+    int i = j + technique * u_outer;
+    float v = march_visibility(p, d.x * t + d.y * b + d.z * n, u_inner, fract(kernel_random(i, 3) + tile.z));
+    return v * mis_weight(d);
+}
+
 float ssao(ivec2 pixel, vec3 p, vec3 n) {
     vec4 r = tile_random(pixel);
     vec3 t;
     vec3 b;
     tangent_frame(n, 0.0, t, b); // the per-pixel turn is in mis_direction
     float sum = 0.0;
-    for (int i = 0; i < 2 * u_outer; ++i) {
-        vec3 d = kernel_direction(i, r);
-        float v = march_visibility(p, d.x * t + d.y * b + d.z * n, u_inner, fract(kernel_random(i, 3) + r.z));
-        sum += v * mis_weight(d);
+    // One loop per technique, as mis: each loop's mapping is fixed, and the
+    // technique needs no integer division per direction.
+    for (int j = 0; j < u_outer; ++j) {
+        sum += march_term(p, n, t, b, 0, j, r);
+    }
+    for (int j = 0; j < u_outer; ++j) {
+        sum += march_term(p, n, t, b, 1, j, r);
     }
     return sum / float(2 * u_outer);
 }

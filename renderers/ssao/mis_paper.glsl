@@ -14,12 +14,22 @@
 // the bias is left in, as printed. Where a weight is 0/0 (xi1 = xi3 = 0, or
 // xi4 = xi6 = 0) the sample contributes 0 and the pass counts it.
 #include "hemi_family.glsl"
+
+// The pixel's 0/0 weights, added to the pass's counter once at its end
+// (flush_zero_weights): an atomic in the loop's branch cost 3-4% of the pass
+// on llvmpipe.
+uint zero_weights = 0u;
+
 float balance(float a, float b) {
-    if (a + b <= 0.0) {
-        atomicAdd(zero_weight_samples, 1u);
-        return 0.0;
+    bool zero = a + b <= 0.0;
+    zero_weights += zero ? 1u : 0u;
+    return zero ? 0.0 : a / (a + b);
+}
+
+void flush_zero_weights() {
+    if (zero_weights > 0u) {
+        atomicAdd(zero_weight_samples, zero_weights);
     }
-    return a / (a + b);
 }
 
 // Stratum j of Alg. 5 (technique 0: theta = asin xi1, so sin theta is
@@ -59,5 +69,6 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
                                    sample_distance(2 * j + 1, 2 * strata));
         sum += balance(pdf3, pdf4) * 2.0 * dc.z * vc;
     }
+    flush_zero_weights();
     return sum / float(strata);
 }

@@ -50,13 +50,14 @@ int march_steps(int n, const MethodParams& params, int techniques) {
 SampleLayout hemi_march_layout(int n, const MethodParams& params) {
     const int steps = march_steps(n, params, 1);
     const int directions = std::max(1, n / steps);
-    return {directions, steps, directions * steps, directions};
+    return {directions, steps, directions * steps, directions, directions * steps};
 }
 
 SampleLayout mis_march_layout(int n, const MethodParams& params) {
     const int steps = march_steps(n, params, 2);
     const int per_technique = std::max(1, n / (2 * steps));
-    return {per_technique, steps, 2 * per_technique * steps, 2 * per_technique};
+    return {per_technique, steps, 2 * per_technique * steps, 2 * per_technique,
+            2 * per_technique * steps};
 }
 
 // A parameter with the range `ssaobench tune` searches.

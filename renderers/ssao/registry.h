@@ -14,12 +14,14 @@ namespace ssao {
 // How a method spends N fetches: `outer` x `inner` loop counts, the
 // fetches it really makes (the largest count <= N its loops allow), and its
 // kernel's directions where they are fewer than its fetches (a marched
-// direction fetches once per step; 0: one direction per fetch).
+// direction fetches once per step; 0: one direction per fetch). A marched
+// step also reads its texel's normal: normal_fetches counts those reads.
 struct SampleLayout {
     int outer = 0;
     int inner = 0;
     int fetches = 0;
     int directions = 0;
+    int normal_fetches = 0;
     int kernel_directions() const { return directions > 0 ? directions : fetches; }
 };
 
