@@ -18,15 +18,39 @@
 // in front of or behind p in depth fades before one beside it (a thin pole
 // stops darkening the wall behind it); c = 0 is exactly the source's default.
 // Estimates cosine-weighted AO under the heightfield assumption.
+
+// The cosine of the highest horizon on one side of a slice (screen direction
+// dir), over K steps faded by the falloff. A call per side, not a loop over
+// an array of the two horizons: indexing it cost up to a fifth of the pass on
+// llvmpipe.
+float side_horizon(vec3 p, vec3 v, vec2 dir, int k, float u, float s_min, float radius_px,
+                   float reach) {
+    float falloff = P_falloff;
+    int steps = u_inner;
+    float cos_h = -1.0;
+    for (int j = 0; j < steps; ++j) {
+        float u_j = fract(u + float(k + j * steps) * 0.618034);
+        float s = (float(j) + u_j) / float(steps) + s_min;
+        vec2 window = floor(gl_FragCoord.xy + dir * s * radius_px) + 0.5;
+        vec3 q = view_position(window, depth_at(window));
+        vec3 w = q - p;
+        float len = length(w);
+        float c = dot(v, w) / max(len, 1e-20);
+        float falloff_len = length(vec3(w.xy, w.z * (1.0 + P_thin_occluder)));
+        float weight =
+            clamp(1.0 - (falloff_len - (1.0 - falloff) * reach) / (falloff * reach), 0.0, 1.0);
+        cos_h = max(cos_h, mix(-1.0, c, weight));
+    }
+    return cos_h;
+}
+
 float ssao(ivec2 pixel, vec3 p, vec3 n) {
     vec4 r4 = tile_random(pixel);
     int slices = u_outer;
-    int steps = u_inner;
     vec3 v = -normalize(p);
     float reach = P_radius_multiplier * u_radius; // R_e
     float radius_px = reach * u_proj_scale / -p.z;
     float s_min = 1.3 / radius_px;
-    float falloff = P_falloff;
     float sum = 0.0;
     for (int k = 0; k < slices; ++k) {
         float phi = PI * (float(k) + r4.x) / float(slices);
@@ -37,25 +61,10 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
         if (n_p_len < 1e-6) {
             continue;
         }
-        float cos_h[2] = float[2](-1.0, -1.0);
-        for (int side = 0; side < 2; ++side) {
-            vec2 dir = (side == 0 ? 1.0 : -1.0) * d.xy;
-            for (int j = 0; j < steps; ++j) {
-                float u_j = fract(r4.y + float(k + j * steps) * 0.618034);
-                float s = (float(j) + u_j) / float(steps) + s_min;
-                vec2 window = floor(gl_FragCoord.xy + dir * s * radius_px) + 0.5;
-                vec3 q = view_position(window, depth_at(window));
-                vec3 w = q - p;
-                float len = length(w);
-                float c = dot(v, w) / max(len, 1e-20);
-                float falloff_len = length(vec3(w.xy, w.z * (1.0 + P_thin_occluder)));
-                float weight =
-                    clamp(1.0 - (falloff_len - (1.0 - falloff) * reach) / (falloff * reach), 0.0, 1.0);
-                cos_h[side] = max(cos_h[side], mix(-1.0, c, weight));
-            }
-        }
-        float h2 = gamma + min(acos(cos_h[0]) - gamma, 0.5 * PI);
-        float h1 = gamma + max(-acos(cos_h[1]) - gamma, -0.5 * PI);
+        float cos_h0 = side_horizon(p, v, d.xy, k, r4.y, s_min, radius_px, reach);
+        float cos_h1 = side_horizon(p, v, -d.xy, k, r4.y, s_min, radius_px, reach);
+        float h2 = gamma + min(acos(cos_h0) - gamma, 0.5 * PI);
+        float h1 = gamma + max(-acos(cos_h1) - gamma, -0.5 * PI);
         float a = 0.25 * (-cos(2.0 * h1 - gamma) + cos(gamma) + 2.0 * h1 * sin(gamma)) +
                   0.25 * (-cos(2.0 * h2 - gamma) + cos(gamma) + 2.0 * h2 * sin(gamma));
         sum += n_p_len * a;

@@ -16,7 +16,8 @@ vec3 kernel_direction(int i, vec4 tile) { return mis_direction(i / u_outer, i % 
 float march_term(vec3 p, vec3 n, vec3 t, vec3 b, int technique, int j, vec4 tile) {
     vec3 d = mis_direction(technique, j, tile);
     int i = j + technique * u_outer;
-    float v = march_visibility(p, d.x * t + d.y * b + d.z * n, u_inner, fract(kernel_random(i, 3) + tile.z));
+    float v = march_visibility(p, d.x * t + d.y * b + d.z * n, u_inner,
+                               fract(kernel_random(i, 3) + tile.z));
     return v * mis_weight(d);
 }
 

@@ -47,10 +47,36 @@ float free_runs_integral(uint free, float gamma) {
     return visible;
 }
 
+// The sectors that the K steps on one side of a slice (sgn 1 along the
+// screen direction d, -1 against it) occlude; a call per side (a loop over
+// the sides cost about a tenth of the pass on llvmpipe).
+uint side_sectors(vec3 p, vec3 v, vec3 d, float sgn, float gamma, int k, float u, float s_min,
+                  float radius_px) {
+    int steps = u_inner;
+    uint mask = 0u;
+    for (int j = 0; j < steps; ++j) {
+        float u_j = fract(u + float(k + j * steps) * 0.618034);
+        float s = (float(j) + u_j) / float(steps) + s_min;
+        vec2 window = floor(gl_FragCoord.xy + sgn * d.xy * s * radius_px) + 0.5;
+        vec3 q = view_position(window, depth_at(window));
+        vec3 w = q - p;
+        float len = length(w);
+        if (len > u_radius || len < 1e-6 * u_radius) {
+            continue;
+        }
+        vec3 back = q * ((-q.z + P_thickness * u_radius) / -q.z) - p;
+        float front_angle = sgn * acos(clamp(dot(v, w) / len, -1.0, 1.0));
+        float back_angle = sgn * acos(clamp(dot(v, normalize(back)), -1.0, 1.0));
+        float a = (min(front_angle, back_angle) - gamma + 0.5 * PI) / PI;
+        float b = (max(front_angle, back_angle) - gamma + 0.5 * PI) / PI;
+        mask |= sector_bits(clamp(a, 0.0, 1.0), clamp(b, 0.0, 1.0));
+    }
+    return mask;
+}
+
 float ssao(ivec2 pixel, vec3 p, vec3 n) {
     vec4 r4 = tile_random(pixel);
     int slices = u_outer;
-    int steps = u_inner;
     vec3 v = -normalize(p);
     float radius_px = u_radius * u_proj_scale / -p.z;
     float s_min = 1.3 / radius_px;
@@ -64,27 +90,8 @@ float ssao(ivec2 pixel, vec3 p, vec3 n) {
         if (n_p_len < 1e-6) {
             continue;
         }
-        uint mask = 0u;
-        for (int side = 0; side < 2; ++side) {
-            float sgn = side == 0 ? 1.0 : -1.0;
-            for (int j = 0; j < steps; ++j) {
-                float u_j = fract(r4.y + float(k + j * steps) * 0.618034);
-                float s = (float(j) + u_j) / float(steps) + s_min;
-                vec2 window = floor(gl_FragCoord.xy + sgn * d.xy * s * radius_px) + 0.5;
-                vec3 q = view_position(window, depth_at(window));
-                vec3 w = q - p;
-                float len = length(w);
-                if (len > u_radius || len < 1e-6 * u_radius) {
-                    continue;
-                }
-                vec3 back = q * ((-q.z + P_thickness * u_radius) / -q.z) - p;
-                float front_angle = sgn * acos(clamp(dot(v, w) / len, -1.0, 1.0));
-                float back_angle = sgn * acos(clamp(dot(v, normalize(back)), -1.0, 1.0));
-                float a = (min(front_angle, back_angle) - gamma + 0.5 * PI) / PI;
-                float b = (max(front_angle, back_angle) - gamma + 0.5 * PI) / PI;
-                mask |= sector_bits(clamp(a, 0.0, 1.0), clamp(b, 0.0, 1.0));
-            }
-        }
+        uint mask = side_sectors(p, v, d, 1.0, gamma, k, r4.y, s_min, radius_px) |
+                    side_sectors(p, v, d, -1.0, gamma, k, r4.y, s_min, radius_px);
 #ifdef P_weight_cos
         sum += n_p_len * free_runs_integral(~mask, gamma);
 #else
