@@ -94,15 +94,12 @@ Pictures parse_pictures(const std::string& value, const std::string& option) {
     throw InputError(option + " " + value + ": expected all, report or none");
 }
 
-void write_render_outputs(const std::filesystem::path& dir, const RenderOutput& r,
-                          const nlohmann::json& info, Pictures pictures) {
-    std::filesystem::create_directories(dir);
-    const ImageChannels& image = r.image;
-    {
-        const profile::Scope stage("row output: render.exr");
-        write_exr(image, dir / "render.exr", {{"ssaobench.render", info.dump()}});
-    }
-    const profile::Scope stage("row output: PNGs and render.json");
+namespace {
+
+// The PNGs of `image` that `pictures` keeps (those of its channels it has),
+// written on threads of their own.
+void write_pictures(const std::filesystem::path& dir, const ImageChannels& image,
+                    Pictures pictures) {
     std::vector<std::function<void()>> pngs;
     const auto grey = [&](const std::string& channel, const char* file) {
         if (image.channels.count(channel)) {
@@ -130,7 +127,27 @@ void write_render_outputs(const std::filesystem::path& dir, const RenderOutput& 
         shaded("shaded_reference");
     }
     write_all(pngs);
+}
+
+} // namespace
+
+void write_render_outputs(const std::filesystem::path& dir, const RenderOutput& r,
+                          const nlohmann::json& info, Pictures pictures) {
+    std::filesystem::create_directories(dir);
+    {
+        const profile::Scope stage("row output: render.exr");
+        write_exr(r.image, dir / "render.exr", {{"ssaobench.render", info.dump()}});
+    }
+    const profile::Scope stage("row output: PNGs and render.json");
+    write_pictures(dir, r.image, pictures);
     write_text_atomically(dir / "render.json", info.dump(2) + "\n");
+}
+
+void write_view_outputs(const std::filesystem::path& dir, const ImageChannels& view,
+                        Pictures pictures) {
+    std::filesystem::create_directories(dir);
+    write_pictures(dir, view, pictures);
+    write_exr(view, dir / "view.exr"); // last: its presence says the folder is whole
 }
 
 } // namespace ssao

@@ -109,9 +109,11 @@ std::size_t drop_rows_without_files(const std::filesystem::path& dir,
     std::string first;
     for (auto& row : t.rows) {
         const std::string row_dir = t.at(row, "row_dir");
-        bool present = false;
+        bool present = true;
         try {
-            present = std::filesystem::exists(row_image_path(dir, row_dir));
+            for (const std::filesystem::path& file : row_files(dir, row_dir)) {
+                present = present && std::filesystem::exists(file);
+            }
         } catch (const InputError&) {
             present = false; // render.json gone or unreadable
         }

@@ -45,7 +45,7 @@ void merge_same_file(const std::vector<fs::path>& shards, const fs::path& out,
 // Every file under the shard's data folders, hard-linked into `out` (copied
 // across file systems); one already there must have the same bytes.
 void place_files(const fs::path& shard, const fs::path& out) {
-    for (const char* folder : {"rows", "references", "limits", "oracles"}) {
+    for (const char* folder : {"rows", "references", "limits", "oracles", "views"}) {
         if (!fs::is_directory(shard / folder)) {
             continue;
         }

@@ -447,6 +447,10 @@ const std::vector<std::string>& sweep_key_columns() {
     return k;
 }
 
+std::string view_image_file(const std::string& reference_file) {
+    return "views/" + std::filesystem::path(reference_file).stem().string() + "/view.exr";
+}
+
 const std::vector<std::string>& renders_columns() {
     static const std::vector<std::string> k = [] {
         std::vector<std::string> c = sweep_key_columns();
@@ -471,6 +475,22 @@ std::filesystem::path row_image_path(const std::filesystem::path& dir, const std
         throw InputError(json.string() + ": " + e.what());
     }
     return dir / row_dir / "render.exr";
+}
+
+std::vector<std::filesystem::path> row_files(const std::filesystem::path& dir,
+                                             const std::string& row_dir) {
+    std::vector<std::filesystem::path> files = {row_image_path(dir, row_dir)};
+    const std::filesystem::path json = dir / row_dir / "render.json";
+    try {
+        std::ifstream in(json);
+        const std::string view = nlohmann::json::parse(in).value("view_image", "");
+        if (!view.empty()) {
+            files.push_back(dir / view);
+        }
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(json.string() + ": " + e.what());
+    }
+    return files;
 }
 
 std::string key_field(const CsvTable& t, const std::vector<std::string>& row,
@@ -664,6 +684,21 @@ struct RowTools {
     const RowSink& sink;
 };
 
+// The view's shared channels, drawn into DIR/views/ before its first row
+// (and again when they are gone).
+void ensure_view_image(const SweepContext& c, Renderer& renderer, const ViewJob& job,
+                       const RenderSettings& row, const std::string& reference_file,
+                       const ImageChannels& reference) {
+    const std::filesystem::path file = c.out / view_image_file(reference_file);
+    if (std::filesystem::exists(file)) {
+        return;
+    }
+    const profile::Scope stage("view image: shading and write");
+    write_view_outputs(file.parent_path(),
+                       renderer.shade_view(job.view, row, reference.channel("AO")),
+                       parse_pictures(c.options.keep_maps, "--keep-maps"));
+}
+
 // Renders one row unless renders.csv has it; false once --max-rows is reached.
 bool render_row(SweepContext& c, const ViewJob& job, const RowTools& tools, const MethodRows& rows,
                 const RowVariant& variant) {
@@ -699,9 +734,10 @@ bool render_row(SweepContext& c, const ViewJob& job, const RowTools& tools, cons
     s.timed_frames = c.options.frames;
     s.radius_scale = job.radius_scale;
     s.ssao_shading_normal = job.reference.shading_normal;
-    s.gbuffer_channels = false; // the view's, not the row's
+    s.view_channels = false; // the view's, not the row's: DIR/views/ (ensure_view_image)
     const ImageChannels& reference =
         references.get(job.card, job.scene, job.reference, job.view, job.radius_scale);
+    ensure_view_image(c, renderer, job, s, references.file(), reference);
     const std::string limit = c.options.limit_samples > 0
                                   ? ensure_limit(c, renderer, job.scene, job.view, rows, s)
                                   : std::string();
@@ -710,6 +746,7 @@ bool render_row(SweepContext& c, const ViewJob& job, const RowTools& tools, cons
     const std::string row_dir = DirNames{job.scene, job.view, job.radius_scale}.method_row(
         rows.file_stem(), samples, seed, variant.accumulate);
     nlohmann::json info = describe_render(s, r, context, m, job.scene, job.view, references.file());
+    info["view_image"] = view_image_file(references.file()); // its shading of the reference
     if (rows.tuned) { // fitted against AO, from tuned.json
         info["row_kind"] = "tuned";
         info["reference_channel"] = "AO";

@@ -95,10 +95,20 @@ std::string key_field(const CsvTable& table, const std::vector<std::string>& row
 // or for an oracle row the oracle image in DIR/oracles/ that its render.json
 // names. InputError naming the file when render.json is unreadable.
 std::filesystem::path row_image_path(const std::filesystem::path& dir, const std::string& row_dir);
+// The files of the row itself: its image and, for a sweep's method row, the
+// view image its render.json names (view_image_file). InputError as above.
+std::vector<std::filesystem::path> row_files(const std::filesystem::path& dir,
+                                             const std::string& row_dir);
 
 // renders.csv: the key columns, then the row's folder, its reference and its
 // limit (paths relative to DIR; the limit is empty without one).
 const std::vector<std::string>& renders_columns();
+
+// What every method row of a view shares, drawn once (Renderer::shade_view):
+// for the reference `reference_file` (references/<stem>.exr, relative to
+// DIR) the file views/<stem>/view.exr with mask, shaded_uniform.* and
+// shaded_reference.*, which a row's render.exr then leaves out.
+std::string view_image_file(const std::string& reference_file);
 
 // The limit's seed: apart from the sweep's seeds 0..K-1, so that a row and
 // its limit draw independent kernels.

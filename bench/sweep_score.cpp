@@ -208,9 +208,11 @@ metrics::BiasVariance split_against_limit(const ImageChannels& ref, const ImageC
     return metrics::split_bias_variance(in);
 }
 
+// `shading` holds the shading of the reference AO (the row's image itself, or
+// its view's image from DIR/views/).
 RowScores score_images(const ImageChannels& ref, const ImageChannels& img,
-                       const std::string& metric_list, const std::string& own_channel,
-                       const std::filesystem::path& maps_dir) {
+                       const ImageChannels& shading, const std::string& metric_list,
+                       const std::string& own_channel, const std::filesystem::path& maps_dir) {
     RowScores s;
     metrics::CompareOptions o;
     metrics::parse_metric_list(metric_list, o);
@@ -237,13 +239,13 @@ RowScores score_images(const ImageChannels& ref, const ImageChannels& img,
     if (img.channels.count("AO_blurred")) {
         s.ao_blurred = rmse_only(ref, img, "AO", "AO_blurred");
     }
-    // Shaded: the render's own shading of the reference AO is the reference
+    // Shaded: the renderer's own shading of the reference AO is the reference
     // (an oracle's image has no shading).
-    if (img.channels.count("shaded_reference.R")) {
-        s.shaded = rmse_only(img, img, "shaded_reference", "shaded");
+    if (img.channels.count("shaded.R") && shading.channels.count("shaded_reference.R")) {
+        s.shaded = rmse_only(shading, img, "shaded_reference", "shaded");
     }
-    if (img.channels.count("shaded_blurred.R")) {
-        s.shaded_blurred = rmse_only(img, img, "shaded_reference", "shaded_blurred");
+    if (img.channels.count("shaded_blurred.R") && shading.channels.count("shaded_reference.R")) {
+        s.shaded_blurred = rmse_only(shading, img, "shaded_reference", "shaded_blurred");
     }
     if (!own_channel.empty() && own_channel != "AO" && ref.channels.count(own_channel)) {
         s.own = rmse_only(ref, img, own_channel, "AO");
@@ -374,6 +376,7 @@ struct SweepScorer::Cache {
             }
         }
     }
+    bool has(const std::string& file) const { return files.count(file) > 0; }
     const ImageChannels& at(const std::string& file) const {
         const File& f = files.at(file);
         if (f.error) {
@@ -439,6 +442,22 @@ std::string row_line(std::map<std::string, std::string>& v, double rmse, bool or
 
 } // namespace
 
+// A row's shading of the reference AO: its view's, when its render.json
+// names a view image (a sweep's method row), else its own (an oracle's image
+// has none); an InputError naming the view's file when that is gone.
+const ImageChannels& SweepScorer::shading_of(const ImageChannels& image,
+                                             const std::string& view) const {
+    if (view.empty()) {
+        return image;
+    }
+    if (!cache_->has(view)) {
+        throw InputError((out_ / view).string() +
+                         " is missing: it holds the shading of the reference that the row's "
+                         "render.exr leaves out; run the sweep again to draw it");
+    }
+    return cache_->at(view);
+}
+
 SweepScorer::Scored SweepScorer::score_one(const Pending& p) const {
     const CsvTable renders{renders_columns(), {}};
     const auto field = [&](const std::string& c) { return renders.at(p.renders_row, c); };
@@ -451,9 +470,11 @@ SweepScorer::Scored SweepScorer::score_one(const Pending& p) const {
         p.image ? ImageChannels() : read_exr(row_image_path(out_, field("row_dir")));
     const ImageChannels& image = p.image ? *p.image : read;
     const ImageChannels& ref = cache_->at(field("reference"));
+    const ImageChannels& shading = shading_of(image, info.value("view_image", ""));
     stage.stop();
-    RowScores s = score_images(ref, image, metrics_, info.value("reference_channel", "AO"),
-                               maps_ ? row_dir / "maps" : std::filesystem::path());
+    RowScores s =
+        score_images(ref, image, shading, metrics_, info.value("reference_channel", "AO"),
+                     maps_ ? row_dir / "maps" : std::filesystem::path());
     if (!field("limit").empty()) {
         const ImageChannels& limit = cache_->at(field("limit"));
         s.limit_samples = limit_sample_count(limit, out_ / field("limit"));
@@ -509,6 +530,10 @@ void SweepScorer::flush() {
                 if (const std::string f = renders.at(p.renders_row, c); !f.empty()) {
                     files.insert(f);
                 }
+            }
+            const std::string view = view_image_file(renders.at(p.renders_row, "reference"));
+            if (std::filesystem::exists(out_ / view)) {
+                files.insert(view);
             }
             rows.push_back(std::move(p));
         }

@@ -57,6 +57,7 @@ class SweepScorer {
     struct Cache;
     struct Scored;
     Scored score_one(const Pending& p) const;
+    const ImageChannels& shading_of(const ImageChannels& image, const std::string& view) const;
     std::filesystem::path out_;
     std::string metrics_;
     bool maps_;

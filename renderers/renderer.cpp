@@ -197,6 +197,10 @@ struct Renderer::Impl {
                      RenderOutput& out);
     void read_back(const Targets& t, const RenderSettings& s, const glm::mat3& view_rotation,
                    const std::vector<float>* reference_ao, ImageChannels& img) const;
+    void shade_view_channels(const Targets& t, const RenderSettings& s,
+                             const std::vector<float>* reference_ao, ImageChannels& img) const;
+    ImageChannels shade_view(const View& view, const RenderSettings& s,
+                             const std::vector<float>& reference_ao);
     void draw_ao_only(const Camera& cam, const View& view, const Targets& t, GLuint ssao,
                       const RenderSettings& s, RenderOutput& out);
 
@@ -363,7 +367,7 @@ void Renderer::Impl::read_back(const Targets& t, const RenderSettings& s,
                                const std::vector<float>* reference_ao, ImageChannels& img) const {
     const glm::ivec2 size(s.width, s.height);
     read_depth_and_mask(t, s.width, s.height, img);
-    if (s.gbuffer_channels) {
+    if (s.view_channels) {
         store_normals(img, "Ng", gl::read_texture(t.geometric_normal.id(), s.width, s.height, 4),
                       view_rotation);
         store_normals(img, "Ns", gl::read_texture(t.shading_normal.id(), s.width, s.height, 4),
@@ -377,18 +381,31 @@ void Renderer::Impl::read_back(const Targets& t, const RenderSettings& s,
         store_rgb(img, name, gl::read_texture(t.shaded.id(), s.width, s.height, 4));
     };
     shade_into("shaded", t.ao_raw.id(), false);
-    shade_into("shaded_uniform", t.ao_raw.id(), true);
     if (s.blur) {
         img.channels["AO_blurred"] = gl::read_texture(t.ao_blurred.id(), s.width, s.height, 1);
         shade_into("shaded_blurred", t.ao_blurred.id(), false);
     }
+    if (s.view_channels) {
+        shade_view_channels(t, s, reference_ao, img);
+    }
+    gl::check("read-back");
+}
+
+// shaded_uniform and, with a reference AO, shaded_reference, from the
+// G-buffer in `t`.
+void Renderer::Impl::shade_view_channels(const Targets& t, const RenderSettings& s,
+                                         const std::vector<float>* reference_ao,
+                                         ImageChannels& img) const {
+    const glm::ivec2 size(s.width, s.height);
+    shade_pass(t, t.ao_raw.id(), true, size);
+    store_rgb(img, "shaded_uniform", gl::read_texture(t.shaded.id(), s.width, s.height, 4));
     if (reference_ao) {
         const std::vector<float> gl_rows = flipped_rows(*reference_ao, s.width, s.height);
         glTextureSubImage2D(t.ao_input.id(), 0, 0, 0, s.width, s.height, GL_RED, GL_FLOAT,
                             gl_rows.data());
-        shade_into("shaded_reference", t.ao_input.id(), false);
+        shade_pass(t, t.ao_input.id(), false, size);
+        store_rgb(img, "shaded_reference", gl::read_texture(t.shaded.id(), s.width, s.height, 4));
     }
-    gl::check("read-back");
 }
 
 void Renderer::Impl::draw_ao_only(const Camera& cam, const View& view, const Targets& t,
@@ -438,6 +455,27 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
     return out;
 }
 
+ImageChannels Renderer::Impl::shade_view(const View& view, const RenderSettings& s,
+                                         const std::vector<float>& reference_ao) {
+    const Camera cam(view, s.width, s.height);
+    const Targets& t = targets(s.width, s.height);
+    gpu.set_eye(cam.eye());
+    const glm::mat3 view_rotation(glm::mat3(cam.view_rotation()));
+    set(gbuffer_program.id(), "u_view_rotation", view_rotation);
+    set(gbuffer_program.id(), "u_projection", glm::mat4(cam.projection_reversed_z()));
+    prepare_shading(view, s, view_rotation);
+    if (!gbuffer_view || !same_view(*gbuffer_view, view)) {
+        gbuffer_pass(cam, t);
+        gbuffer_view = view;
+    }
+    ImageChannels img;
+    read_depth_and_mask(t, s.width, s.height, img);
+    img.channels.erase("depth");
+    shade_view_channels(t, s, &reference_ao, img);
+    gl::check("view shading");
+    return img;
+}
+
 Renderer::Renderer(const GLContext& context, const Scene& scene,
                    std::shared_ptr<SsaoPrograms> programs)
     : impl_(std::make_unique<Impl>(context, scene)) {
@@ -448,6 +486,11 @@ Renderer::~Renderer() = default;
 RenderOutput Renderer::render(const View& view, const RenderSettings& settings,
                               const std::vector<float>* reference_ao) {
     return impl_->render(view, settings, reference_ao);
+}
+
+ImageChannels Renderer::shade_view(const View& view, const RenderSettings& settings,
+                                   const std::vector<float>& reference_ao) {
+    return impl_->shade_view(view, settings, reference_ao);
 }
 
 RenderOutput render_accumulated(Renderer& renderer, const View& view,

@@ -40,10 +40,11 @@ struct RenderSettings {
     // with the blur, mask and depth, one untimed frame, and the G-buffer
     // drawn again only when the view or size differs from the last render's.
     bool ao_only = false;
-    // false: the image leaves out depth, Ng.* and Ns.*, the view's G-buffer,
-    // the same in every row of a sweep's view (a third of a row's EXR; the
-    // reference holds the path tracer's, `render` writes the raster's).
-    bool gbuffer_channels = true;
+    // false: the image leaves out what is the same in every row of a sweep's
+    // view: depth, Ng.* and Ns.* (the G-buffer; the reference holds the path
+    // tracer's, `render` writes the raster's), shaded_uniform.* and
+    // shaded_reference.* (Renderer::shade_view draws those once a view).
+    bool view_channels = true;
     // When set, used instead of looking `method` up in the registry (the
     // benchmarks' bare fetch loop, which is not an SSAO method).
     const SsaoMethod* method_definition = nullptr;
@@ -56,9 +57,9 @@ struct PassTime {
 };
 
 struct RenderOutput {
-    // AO, AO_blurred, shaded.R/G/B (raw AO), shaded_blurred.*, shaded_uniform.*,
-    // shaded_reference.* (with a reference AO), mask, and with
-    // gbuffer_channels depth, Ng.*, Ns.* (world).
+    // AO, AO_blurred, shaded.R/G/B (raw AO), shaded_blurred.*, mask, and with
+    // view_channels depth, Ng.*, Ns.* (world), shaded_uniform.* and
+    // shaded_reference.* (with a reference AO).
     ImageChannels image;
     std::map<std::string, PassTime> passes; // gbuffer, ssao, blur, shading
     PassTime frame;
@@ -98,6 +99,13 @@ class Renderer {
     // `reference_ao` (width x height, row 0 at the top) adds its shading.
     RenderOutput render(const View& view, const RenderSettings& settings,
                         const std::vector<float>* reference_ao = nullptr);
+
+    // The channels that every render of the view at this size shares:
+    // mask, shaded_uniform.* (uniform ambient) and shaded_reference.* (the
+    // shading of `reference_ao`), the same bits as render() gives them; no
+    // SSAO pass, nothing timed.
+    ImageChannels shade_view(const View& view, const RenderSettings& settings,
+                             const std::vector<float>& reference_ao);
 
   private:
     struct Impl;

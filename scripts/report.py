@@ -36,6 +36,11 @@ def row_dir(r):
     return r["row_dir"]
 
 
+def view_dir(r):
+    """The folder of what a row's view shares (sweep_render.h's view_image_file)."""
+    return "views/" + os.path.splitext(os.path.basename(r["reference"]))[0]
+
+
 def png_of(exr):
     """The picture written beside a reference EXR."""
     return exr[:-len(".exr")] + ".png"
@@ -277,10 +282,13 @@ def fig6(rep, at_n, n, paper):
     if "mis" not in at_n:
         return
     mis = at_n["mis"]
+    uniform_png = view_dir(mis) + "/shaded_uniform.png"
+    if not os.path.exists(os.path.join(rep.root, uniform_png)):  # a folder swept before views/
+        uniform_png = row_dir(mis) + "/shaded_uniform.png"
     # Uniform ambient needs no SSAO pass: its frame is the G-buffer and shading passes.
     uniform_ms = float(mis["gbuffer_ms"]) + float(mis["shading_ms"])
     cells = [(f"uniform ambient ({1000 / uniform_ms:.1f} FPS)" if uniform_ms > 0 else "uniform ambient",
-              row_dir(mis) + "/shaded_uniform.png")]
+              uniform_png)]
     for m in ("mittring", "mis"):
         if m in at_n:
             cells.append((f"{m} ({float(at_n[m]['fps']):.1f} FPS)", row_dir(at_n[m]) + "/shaded_blurred.png"))

@@ -371,6 +371,48 @@ TEST(Renderer, AccumulationIsTheMeanOfItsFrames) {
     EXPECT_THROW(render_accumulated(renderer, view, s, 0), InputError);
 }
 
+// A sweep draws what every row of a view shares once (shade_view), and its
+// rows leave it out (view_channels = false): the same bits as a render with
+// them, whichever view the renderer drew last; an AO that is not the
+// reference's changes shaded_reference and not shaded_uniform.
+TEST(Renderer, ShadeViewGivesTheViewChannelsOfARender) {
+    REQUIRE_GL();
+    const Scene scene = builtin("sphere-on-plane");
+    Renderer renderer(*context(), scene);
+    RenderSettings s;
+    s.width = 40;
+    s.height = 32;
+    s.method = "mis";
+    s.samples = 8;
+    s.warmup_frames = 0;
+    s.timed_frames = 1;
+    std::vector<float> ao(static_cast<std::size_t>(s.width * s.height));
+    for (std::size_t i = 0; i < ao.size(); ++i) {
+        ao[i] = static_cast<float>(i % 7) / 7.0f;
+    }
+    for (const View& view : scene.views) {
+        const RenderOutput full = renderer.render(view, s, &ao);
+        renderer.render(scene.views.at(view.name == scene.views[0].name ? 1 : 0), s);
+        const ImageChannels shared = renderer.shade_view(view, s, ao);
+        for (const char* c : {"mask", "shaded_uniform.R", "shaded_uniform.B",
+                              "shaded_reference.G", "shaded_reference.B"}) {
+            EXPECT_EQ(shared.channel(c), full.image.channel(c)) << view.name << " " << c;
+        }
+        RenderSettings row = s;
+        row.view_channels = false;
+        const RenderOutput lean = renderer.render(view, row, &ao);
+        for (const char* c : {"depth", "Ng.X", "shaded_uniform.R", "shaded_reference.R"}) {
+            EXPECT_EQ(lean.image.channels.count(c), 0u) << c;
+        }
+        EXPECT_EQ(lean.image.channel("shaded.G"), full.image.channel("shaded.G"));
+        std::vector<float> other = ao;
+        std::reverse(other.begin(), other.end());
+        const ImageChannels changed = renderer.shade_view(view, s, other);
+        EXPECT_EQ(changed.channel("shaded_uniform.G"), shared.channel("shaded_uniform.G"));
+        EXPECT_NE(changed.channel("shaded_reference.G"), shared.channel("shaded_reference.G"));
+    }
+}
+
 } // namespace
 } // namespace ssao
 

@@ -304,23 +304,35 @@ TEST(Sweep, KeptPicturesFollowKeepMapsAndTheProfileNamesEachStage) {
     const auto row = [&](const char* keep) {
         return dir / keep / "rows" / "corner-0-mis-N8-s0-r1";
     };
-    for (const char* f : {"ao.png", "ao_blurred.png", "shaded_blurred.png", "shaded_uniform.png",
-                          "shaded.png", "shaded_reference.png", "maps/flip.png"}) {
+    const auto view = [&](const char* keep) { return dir / keep / "views" / "corner-0-r1"; };
+    for (const char* f : {"ao.png", "ao_blurred.png", "shaded_blurred.png", "shaded.png",
+                          "maps/flip.png"}) {
         EXPECT_TRUE(std::filesystem::exists(row("all") / f)) << f;
     }
-    for (const char* f : {"ao.png", "ao_blurred.png", "shaded_blurred.png", "shaded_uniform.png"}) {
+    for (const char* f : {"shaded_uniform.png", "shaded_reference.png"}) {
+        EXPECT_TRUE(std::filesystem::exists(view("all") / f)) << f;
+    }
+    for (const char* f : {"ao.png", "ao_blurred.png", "shaded_blurred.png"}) {
         EXPECT_TRUE(std::filesystem::exists(row("report") / f)) << f;
         EXPECT_FALSE(std::filesystem::exists(row("none") / f)) << f;
     }
+    EXPECT_TRUE(std::filesystem::exists(view("report") / "shaded_uniform.png"));
+    EXPECT_FALSE(std::filesystem::exists(view("report") / "shaded_reference.png"));
+    EXPECT_FALSE(std::filesystem::exists(view("none") / "shaded_uniform.png"));
     // A row's EXR holds what varies between the rows of a view; the view's
-    // G-buffer (depth, normals) is left to its reference and to `render`.
+    // G-buffer (depth, normals) is left to its reference and to `render`,
+    // and its shading with uniform ambient and with the reference's AO to
+    // the view's own image.
     const ImageChannels image = read_exr(row("all") / "render.exr");
-    for (const char* c : {"AO", "AO_blurred", "mask", "shaded.R", "shaded_blurred.G",
-                          "shaded_uniform.B", "shaded_reference.R"}) {
+    for (const char* c : {"AO", "AO_blurred", "mask", "shaded.R", "shaded_blurred.G"}) {
         EXPECT_EQ(image.channels.count(c), 1u) << c;
     }
-    for (const char* c : {"depth", "Ng.X", "Ns.Z"}) {
+    for (const char* c : {"depth", "Ng.X", "Ns.Z", "shaded_uniform.B", "shaded_reference.R"}) {
         EXPECT_EQ(image.channels.count(c), 0u) << c;
+    }
+    const ImageChannels shared = read_exr(view("none") / "view.exr");
+    for (const char* c : {"mask", "shaded_uniform.B", "shaded_reference.R"}) {
+        EXPECT_EQ(shared.channels.count(c), 1u) << c;
     }
     for (const char* keep : {"report", "none"}) {
         EXPECT_FALSE(std::filesystem::exists(row(keep) / "shaded.png"));
