@@ -206,8 +206,9 @@ Subcommand add_sweep_command(CLI::App& app) {
     sub->add_option("--metrics", o->metrics, "Metrics on the AO term")->capture_default_str();
     sub->add_option("--keep-maps", o->keep_maps,
                     "Pictures kept per row: all (every PNG and the metric maps), report (those "
-                    "the report and its viewer show: ao, ao_blurred, shaded_blurred, "
-                    "shaded_uniform) or none (render.exr and render.json only)")
+                    "the report and its viewer show: ao, ao_blurred, shaded_blurred, and the "
+                    "view's shaded_uniform in DIR/views/) or none (render.exr and render.json "
+                    "only)")
         ->capture_default_str();
     sub->add_option("--cache", o->cache_dir, "Reference cache folder")->capture_default_str();
     sub->add_option("--cards", o->cards_dir, "Folder of scene cards")->capture_default_str();
