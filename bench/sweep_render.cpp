@@ -460,7 +460,8 @@ const std::vector<std::string>& renders_columns() {
     return k;
 }
 
-std::filesystem::path row_image_path(const std::filesystem::path& dir, const std::string& row_dir) {
+std::vector<std::filesystem::path> row_files(const std::filesystem::path& dir,
+                                             const std::string& row_dir) {
     const std::filesystem::path json = dir / row_dir / "render.json";
     std::ifstream in(json);
     if (!in) {
@@ -469,28 +470,20 @@ std::filesystem::path row_image_path(const std::filesystem::path& dir, const std
     try {
         const nlohmann::json info = nlohmann::json::parse(in);
         if (info.value("row_kind", "method") == "oracle") {
-            return dir / info.at("image").get<std::string>();
+            return {dir / info.at("image").get<std::string>()};
         }
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError(json.string() + ": " + e.what());
-    }
-    return dir / row_dir / "render.exr";
-}
-
-std::vector<std::filesystem::path> row_files(const std::filesystem::path& dir,
-                                             const std::string& row_dir) {
-    std::vector<std::filesystem::path> files = {row_image_path(dir, row_dir)};
-    const std::filesystem::path json = dir / row_dir / "render.json";
-    try {
-        std::ifstream in(json);
-        const std::string view = nlohmann::json::parse(in).value("view_image", "");
-        if (!view.empty()) {
+        std::vector<std::filesystem::path> files = {dir / row_dir / "render.exr"};
+        if (const std::string view = info.value("view_image", ""); !view.empty()) {
             files.push_back(dir / view);
         }
+        return files;
     } catch (const nlohmann::json::exception& e) {
         throw InputError(json.string() + ": " + e.what());
     }
-    return files;
+}
+
+std::filesystem::path row_image_path(const std::filesystem::path& dir, const std::string& row_dir) {
+    return row_files(dir, row_dir).front();
 }
 
 std::string key_field(const CsvTable& t, const std::vector<std::string>& row,
@@ -747,7 +740,7 @@ bool render_row(SweepContext& c, const ViewJob& job, const RowTools& tools, cons
         rows.file_stem(), samples, seed, variant.accumulate);
     nlohmann::json info = describe_render(s, r, context, m, job.scene, job.view, references.file());
     info["view_image"] = view_image_file(references.file()); // its shading of the reference
-    if (rows.tuned) { // fitted against AO, from tuned.json
+    if (rows.tuned) {                                        // fitted against AO, from tuned.json
         info["row_kind"] = "tuned";
         info["reference_channel"] = "AO";
         info["tuned_from"] = c.tuned.file.string();

@@ -472,9 +472,8 @@ SweepScorer::Scored SweepScorer::score_one(const Pending& p) const {
     const ImageChannels& ref = cache_->at(field("reference"));
     const ImageChannels& shading = shading_of(image, info.value("view_image", ""));
     stage.stop();
-    RowScores s =
-        score_images(ref, image, shading, metrics_, info.value("reference_channel", "AO"),
-                     maps_ ? row_dir / "maps" : std::filesystem::path());
+    RowScores s = score_images(ref, image, shading, metrics_, info.value("reference_channel", "AO"),
+                               maps_ ? row_dir / "maps" : std::filesystem::path());
     if (!field("limit").empty()) {
         const ImageChannels& limit = cache_->at(field("limit"));
         s.limit_samples = limit_sample_count(limit, out_ / field("limit"));

@@ -394,8 +394,8 @@ TEST(Renderer, ShadeViewGivesTheViewChannelsOfARender) {
         const RenderOutput full = renderer.render(view, s, &ao);
         renderer.render(scene.views.at(view.name == scene.views[0].name ? 1 : 0), s);
         const ImageChannels shared = renderer.shade_view(view, s, ao);
-        for (const char* c : {"mask", "shaded_uniform.R", "shaded_uniform.B",
-                              "shaded_reference.G", "shaded_reference.B"}) {
+        for (const char* c : {"mask", "shaded_uniform.R", "shaded_uniform.B", "shaded_reference.G",
+                              "shaded_reference.B"}) {
             EXPECT_EQ(shared.channel(c), full.image.channel(c)) << view.name << " " << c;
         }
         RenderSettings row = s;

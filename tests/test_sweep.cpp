@@ -305,8 +305,8 @@ TEST(Sweep, KeptPicturesFollowKeepMapsAndTheProfileNamesEachStage) {
         return dir / keep / "rows" / "corner-0-mis-N8-s0-r1";
     };
     const auto view = [&](const char* keep) { return dir / keep / "views" / "corner-0-r1"; };
-    for (const char* f : {"ao.png", "ao_blurred.png", "shaded_blurred.png", "shaded.png",
-                          "maps/flip.png"}) {
+    for (const char* f :
+         {"ao.png", "ao_blurred.png", "shaded_blurred.png", "shaded.png", "maps/flip.png"}) {
         EXPECT_TRUE(std::filesystem::exists(row("all") / f)) << f;
     }
     for (const char* f : {"shaded_uniform.png", "shaded_reference.png"}) {
@@ -760,6 +760,17 @@ TEST(Sweep, ResumeChecksSettingsAndFilesAndDuplicatesAreRefused) {
     EXPECT_EQ(after, sorted_before); // the same rows, each once
     EXPECT_TRUE(
         std::filesystem::exists(dir / "s" / "rows" / "corner-0-mis-N8-s0-r1" / "render.exr"));
+    // Without the view's image (its shading of the reference) the method rows
+    // are done again, the oracle row is not, and the scores are the same.
+    std::filesystem::remove_all(dir / "s" / "views");
+    const Result views = ssaobench(small);
+    ASSERT_EQ(views.exit_code, 0) << views.output;
+    EXPECT_NE(views.output.find("2 finished rows had lost their files"), std::string::npos)
+        << views.output;
+    EXPECT_TRUE(std::filesystem::exists(dir / "s" / "views" / "corner-0-r1" / "view.exr"));
+    after = without_timings(dir / "s" / "sweep.csv");
+    std::sort(after.begin() + 1, after.end());
+    EXPECT_EQ(after, sorted_before);
     // A second process's rows appended to the same table: refused.
     const std::vector<std::string> text = lines(dir / "s" / "sweep.csv");
     std::ofstream(dir / "s" / "sweep.csv", std::ios::app) << text[1] << "\n";
