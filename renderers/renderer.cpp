@@ -203,6 +203,8 @@ struct Renderer::Impl {
                              const std::vector<float>& reference_ao);
     void draw_ao_only(const Camera& cam, const View& view, const Targets& t, GLuint ssao,
                       const RenderSettings& s, RenderOutput& out);
+    glm::mat3 prepare_view(const Camera& cam, const View& view, const RenderSettings& s);
+    void ensure_gbuffer(const Camera& cam, const View& view, const Targets& t);
 
     // The render targets at this size, kept between renders of one size.
     const Targets& targets(int width, int height) {
@@ -408,13 +410,30 @@ void Renderer::Impl::shade_view_channels(const Targets& t, const RenderSettings&
     }
 }
 
-void Renderer::Impl::draw_ao_only(const Camera& cam, const View& view, const Targets& t,
-                                  GLuint ssao, const RenderSettings& s, RenderOutput& out) {
-    const glm::ivec2 size(s.width, s.height);
+// The camera's uniforms of the G-buffer and shading programs; returns the
+// view rotation.
+glm::mat3 Renderer::Impl::prepare_view(const Camera& cam, const View& view,
+                                       const RenderSettings& s) {
+    gpu.set_eye(cam.eye());
+    const glm::mat3 view_rotation(glm::mat3(cam.view_rotation()));
+    set(gbuffer_program.id(), "u_view_rotation", view_rotation);
+    set(gbuffer_program.id(), "u_projection", glm::mat4(cam.projection_reversed_z()));
+    prepare_shading(view, s, view_rotation);
+    return view_rotation;
+}
+
+// The G-buffer of `view`, drawn unless the cached targets already show it.
+void Renderer::Impl::ensure_gbuffer(const Camera& cam, const View& view, const Targets& t) {
     if (!gbuffer_view || !same_view(*gbuffer_view, view)) {
         gbuffer_pass(cam, t);
         gbuffer_view = view;
     }
+}
+
+void Renderer::Impl::draw_ao_only(const Camera& cam, const View& view, const Targets& t,
+                                  GLuint ssao, const RenderSettings& s, RenderOutput& out) {
+    const glm::ivec2 size(s.width, s.height);
+    ensure_gbuffer(cam, view, t);
     ssao_pass(t, ssao, s.ssao_shading_normal, size);
     ImageChannels& img = out.image;
     read_depth_and_mask(t, s.width, s.height, img);
@@ -436,12 +455,8 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
     const Camera cam(view, s.width, s.height);
     profile::Sequence stage("render: targets and SSAO program");
     const Targets& t = targets(s.width, s.height);
-    gpu.set_eye(cam.eye());
-    const glm::mat3 view_rotation(glm::mat3(cam.view_rotation()));
-    set(gbuffer_program.id(), "u_view_rotation", view_rotation);
-    set(gbuffer_program.id(), "u_projection", glm::mat4(cam.projection_reversed_z()));
+    const glm::mat3 view_rotation = prepare_view(cam, view, s);
     const GLuint ssao = prepare_ssao(method, view, s, out);
-    prepare_shading(view, s, view_rotation);
     if (s.ao_only) {
         stage.next("render: AO only");
         draw_ao_only(cam, view, t, ssao, s, out);
@@ -459,15 +474,8 @@ ImageChannels Renderer::Impl::shade_view(const View& view, const RenderSettings&
                                          const std::vector<float>& reference_ao) {
     const Camera cam(view, s.width, s.height);
     const Targets& t = targets(s.width, s.height);
-    gpu.set_eye(cam.eye());
-    const glm::mat3 view_rotation(glm::mat3(cam.view_rotation()));
-    set(gbuffer_program.id(), "u_view_rotation", view_rotation);
-    set(gbuffer_program.id(), "u_projection", glm::mat4(cam.projection_reversed_z()));
-    prepare_shading(view, s, view_rotation);
-    if (!gbuffer_view || !same_view(*gbuffer_view, view)) {
-        gbuffer_pass(cam, t);
-        gbuffer_view = view;
-    }
+    prepare_view(cam, view, s);
+    ensure_gbuffer(cam, view, t);
     ImageChannels img;
     read_depth_and_mask(t, s.width, s.height, img);
     img.channels.erase("depth");
