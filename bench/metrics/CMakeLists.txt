@@ -20,7 +20,7 @@ target_link_libraries(ssao_metrics
 if(SSAOBENCH_BUILD_TESTS)
   add_executable(ssao_metrics_tests
     test_rmse.cpp test_bootstrap.cpp test_bias_variance.cpp test_ssim.cpp test_flip.cpp test_vdp_style.cpp
-    test_compare.cpp)
+    test_compare.cpp test_reference_memo.cpp)
   target_link_libraries(ssao_metrics_tests PRIVATE ssao_metrics ssao_scene GTest::gtest_main
                                                    ssaobench_warnings)
   target_compile_definitions(ssao_metrics_tests PRIVATE

@@ -10,11 +10,13 @@
 #include "bench/metrics/line_ops.h"
 #include "bench/metrics/metric_unit.h"
 #include "bench/metrics/picture.h"
+#include "bench/metrics/reference_memo.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "bench/metrics/parallel.h"
 #include "common/error.h"
@@ -216,6 +218,8 @@ void filter_columns(const float* in, float* out, const Kernel& kernel, int width
 struct Prepared {
     std::vector<float> lab[3];
     std::vector<float> edge, point;
+
+    std::size_t bytes() const { return 5 * edge.size() * sizeof(float); }
 };
 
 using Planes3 = std::array<std::vector<float>, 3>;
@@ -342,10 +346,31 @@ Prepared prepare(const std::vector<float>* rgb, int width, int height, const Ker
     return p;
 }
 
+ReferenceMemo<Prepared>& reference_memo() {
+    static ReferenceMemo<Prepared> memo(128u << 20);
+    return memo;
+}
+
+// prepare() of the reference, from the memo when these planes and kernels
+// were seen before.
+std::shared_ptr<const Prepared> prepared_reference(const std::vector<float>* ref, int width,
+                                                   int height, const Kernels& k) {
+    MemoKey key;
+    key.add(width).add(height);
+    for (const Kernel* kernel : {&k.yy, &k.cx, &k.cz1, &k.cz2, &k.g, &k.d1, &k.d2}) {
+        key.add(*kernel);
+    }
+    for (int c = 0; c < 3; ++c) {
+        key.add(ref[c]);
+    }
+    return reference_memo().get(std::move(key), [&] { return prepare(ref, width, height, k); });
+}
+
 // Sections 2 (steps 2-9), 3 and 4 on clamped linear RGB.
 std::vector<float> flip_linear(const std::vector<float>* ref, const std::vector<float>* test,
                                int width, int height, const Kernels& k) {
-    const Prepared r = prepare(ref, width, height, k);
+    const std::shared_ptr<const Prepared> prepared_ref = prepared_reference(ref, width, height, k);
+    const Prepared& r = *prepared_ref;
     const Prepared t = prepare(test, width, height, k);
     const float cmax = colour_cmax();
     const float pccmax = kPc * cmax;
@@ -790,6 +815,10 @@ void flip_maps(const LoadedPair& loaded, const CompareResult& r, MapSink& sink) 
 }
 
 } // namespace
+
+MemoControl& flip_reference_memo() {
+    return reference_memo();
+}
 
 const MetricUnit& flip_unit() {
     static const MetricUnit unit{

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bench/metrics/metric_image.h"
+#include "bench/metrics/reference_memo.h"
 
 namespace ssao::metrics {
 
@@ -73,5 +74,11 @@ struct FlipResult {
 // Grey AO: LDR-FLIP of the sRGB-encoded grey in all three channels; sRGB
 // files: LDR-FLIP; shaded HDR: HDR-FLIP. Pools the covered pixels.
 FlipResult flip(const Pair& pair, const FlipOptions& options);
+
+// What FLIP keeps of each reference (its filtered Hunt-Lab and features, per
+// exposure for HDR-FLIP) for the next pair against it: found by the exact
+// planes and kernels, so a map never depends on what was scored before
+// (reference_memo.h).
+MemoControl& flip_reference_memo();
 
 } // namespace ssao::metrics

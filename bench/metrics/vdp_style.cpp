@@ -32,11 +32,12 @@
 #include "common/image.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
+#include <memory>
 
 #include "bench/metrics/parallel.h"
 #include "bench/metrics/picture.h"
+#include "bench/metrics/reference_memo.h"
 #include "common/error.h"
 
 namespace ssao::metrics {
@@ -273,48 +274,111 @@ void choose_luminance_model(const Pair& pair, const VdpOptions& o, VdpResult& r)
     }
 }
 
-// Both images' absolute luminance, clamped to [kMinLuminance, kMaxLuminance].
-std::array<std::vector<float>, 2> luminances(const Pair& pair, const Planes& test,
-                                             const VdpOptions& o, VdpResult& r) {
-    std::array<std::vector<float>, 2> lum = {
-        vdp_luminance(pair.reference, pair.encoding, o, r.scale_k, &r.clamped_display),
-        vdp_luminance(test, pair.encoding, o, r.scale_k, &r.clamped_display)};
-    for (auto& l : lum) {
-        for (float& v : l) {
-            if (!(v >= kMinLuminance && v <= kMaxLuminance)) {
-                ++r.clamped_luminance;
-                v = std::isnan(v) || v < kMinLuminance ? kMinLuminance : kMaxLuminance;
-            }
+// An image's absolute luminance, clamped to [kMinLuminance, kMaxLuminance]
+// (counted).
+std::vector<float> clamped_luminance(const Planes& image, Encoding encoding, const VdpOptions& o,
+                                     double k, std::size_t& clamped_display, std::size_t& clamped) {
+    std::vector<float> lum = vdp_luminance(image, encoding, o, k, &clamped_display);
+    for (float& v : lum) {
+        if (!(v >= kMinLuminance && v <= kMaxLuminance)) {
+            ++clamped;
+            v = std::isnan(v) || v < kMinLuminance ? kMinLuminance : kMaxLuminance;
         }
     }
-
     return lum;
 }
 
-// Per pixel, the sum over the bands of D_k^beta.
-std::vector<double> band_sum(const std::array<std::vector<float>, 2>& lum, int w, int h,
-                             const VdpOptions& o, VdpResult& r) {
-    const std::size_t n = static_cast<std::size_t>(w) * h;
-    const std::vector<Level> g_ref = pyramid(lum[0], w, h);
-    const std::vector<Level> g_test = pyramid(lum[1], w, h);
-    const std::vector<std::vector<float>> f_ref = full_resolution_lowpass(g_ref);
-    const std::vector<std::vector<float>> f_test = full_resolution_lowpass(g_test);
-    r.bands = static_cast<int>(g_ref.size()) - 1;
-
+// Daly's CSF of band k (peak frequency ppd / 2^(k+1)) for a w x h image.
+Csf band_csf(int k, int w, int h, const VdpOptions& o) {
     const double area = (w / o.ppd) * (h / o.ppd); // i^2, square degrees
-    constexpr double k1 = 0.0153, k2 = 392.498;    // and b = 4, below
+    Csf csf;
+    csf.rho = o.ppd / std::pow(2.0, k + 1);
+    csf.area_factor =
+        std::pow(std::pow(3.23 * std::pow(csf.rho * csf.rho * area, -0.3), 5.0) + 1.0, -0.2);
+    csf.peak = o.peak_sensitivity;
+    return csf;
+}
+
+// What the bands take from the reference alone, kept across the pairs that
+// share it (reference_memo.h).
+struct ReferenceBands {
+    std::size_t clamped_display = 0; // the reference's part of the counts
+    std::size_t clamped_luminance = 0;
+    std::vector<std::vector<float>> lowpass;      // F_j, j = 0..K
+    std::vector<std::vector<double>> sensitivity; // per band, the CSF at the reference's G_{k+1}
+
+    std::size_t bytes() const {
+        std::size_t b = 0;
+        for (const auto& f : lowpass) {
+            b += f.size() * sizeof(float);
+        }
+        for (const auto& s : sensitivity) {
+            b += s.size() * sizeof(double);
+        }
+        return b;
+    }
+};
+
+ReferenceMemo<ReferenceBands>& reference_memo() {
+    static ReferenceMemo<ReferenceBands> memo(256u << 20);
+    return memo;
+}
+
+ReferenceBands make_reference_bands(const Pair& pair, const VdpOptions& o, double scale_k) {
+    const int w = pair.reference.width;
+    const int h = pair.reference.height;
+    ReferenceBands b;
+    const std::vector<float> lum = clamped_luminance(pair.reference, pair.encoding, o, scale_k,
+                                                     b.clamped_display, b.clamped_luminance);
+    b.lowpass = full_resolution_lowpass(pyramid(lum, w, h));
+    b.sensitivity.resize(b.lowpass.size() - 1);
+    for (std::size_t k = 0; k < b.sensitivity.size(); ++k) {
+        const Csf csf = band_csf(static_cast<int>(k), w, h, o);
+        const std::vector<float>& adapt = b.lowpass[k + 1];
+        std::vector<double>& s = b.sensitivity[k];
+        s.resize(adapt.size());
+        parallel_rows(h, [&](int y) {
+            for (std::size_t i = static_cast<std::size_t>(y) * w;
+                 i < static_cast<std::size_t>(y + 1) * w; ++i) {
+                s[i] = csf(std::max(adapt[i], kMinLuminance));
+            }
+        });
+    }
+    return b;
+}
+
+// The reference's bands: from the memo when this reference, encoding,
+// options and scale were seen before.
+std::shared_ptr<const ReferenceBands> reference_bands(const Pair& pair, const VdpOptions& o,
+                                                      double scale_k) {
+    MemoKey key;
+    key.add(pair.reference.width).add(pair.reference.height).add(pair.encoding).add(scale_k);
+    for (double v : {o.ppd, o.display_peak_cd_m2, o.display_black_cd_m2, o.peak_sensitivity}) {
+        key.add(v);
+    }
+    for (const std::vector<float>& c : pair.reference.c) {
+        key.add(c);
+    }
+    return reference_memo().get(std::move(key),
+                                [&] { return make_reference_bands(pair, o, scale_k); });
+}
+
+// Per pixel, the sum over the bands of D_k^beta.
+std::vector<double> band_sum(const ReferenceBands& ref, const std::vector<float>& test_lum, int w,
+                             int h, const VdpOptions& o, VdpResult& r) {
+    const std::size_t n = static_cast<std::size_t>(w) * h;
+    const std::vector<std::vector<float>> f_test = full_resolution_lowpass(pyramid(test_lum, w, h));
+    r.bands = static_cast<int>(ref.sensitivity.size());
+
+    constexpr double k1 = 0.0153, k2 = 392.498; // and b = 4, below
     const bool beta_is_3_5 = o.beta == 3.5;
     std::vector<double> sum(n, 0.0); // sum over bands of D_k^beta
     for (int k = 0; k < r.bands; ++k) {
-        Csf csf;
-        csf.rho = o.ppd / std::pow(2.0, k + 1);
-        csf.area_factor =
-            std::pow(std::pow(3.23 * std::pow(csf.rho * csf.rho * area, -0.3), 5.0) + 1.0, -0.2);
-        csf.peak = o.peak_sensitivity;
-        const std::vector<float>& fr0 = f_ref[k];
-        const std::vector<float>& fr1 = f_ref[k + 1];
+        const std::vector<float>& fr0 = ref.lowpass[k];
+        const std::vector<float>& fr1 = ref.lowpass[k + 1];
         const std::vector<float>& ft0 = f_test[k];
         const std::vector<float>& ft1 = f_test[k + 1];
+        const std::vector<double>& sensitivity = ref.sensitivity[k];
         parallel_rows(h, [&](int y) {
             for (std::size_t i = static_cast<std::size_t>(y) * w;
                  i < static_cast<std::size_t>(y + 1) * w; ++i) {
@@ -325,7 +389,7 @@ std::vector<double> band_sum(const std::array<std::vector<float>, 2>& lum, int w
                 if (c_r == c_t) {
                     continue; // D_k = 0 whatever the CSF and the masking (the exact sum)
                 }
-                const double s = csf(adapt_r);
+                const double s = sensitivity[i];
                 const double n_r = c_r * s;
                 const double n_t = c_t * s;
                 const double m = std::min(std::abs(n_r), std::abs(n_t));
@@ -367,6 +431,10 @@ void summarize(const std::vector<double>& sum, VdpResult& r) {
 
 } // namespace
 
+MemoControl& vdp_reference_memo() {
+    return reference_memo();
+}
+
 VdpResult vdp_style(const Pair& pair, const VdpOptions& o) {
     const int w = pair.reference.width;
     const int h = pair.reference.height;
@@ -382,8 +450,12 @@ VdpResult vdp_style(const Pair& pair, const VdpOptions& o) {
     VdpResult r;
     const Planes test = mark_valid(pair, r);
     choose_luminance_model(pair, o, r);
-    const std::array<std::vector<float>, 2> lum = luminances(pair, test, o, r);
-    summarize(band_sum(lum, w, h, o, r), r);
+    const std::shared_ptr<const ReferenceBands> ref = reference_bands(pair, o, r.scale_k);
+    r.clamped_display += ref->clamped_display;
+    r.clamped_luminance += ref->clamped_luminance;
+    const std::vector<float> test_lum = clamped_luminance(test, pair.encoding, o, r.scale_k,
+                                                          r.clamped_display, r.clamped_luminance);
+    summarize(band_sum(*ref, test_lum, w, h, o, r), r);
     return r;
 }
 

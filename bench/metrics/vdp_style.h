@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bench/metrics/metric_image.h"
+#include "bench/metrics/reference_memo.h"
 
 namespace ssao::metrics {
 
@@ -41,6 +42,11 @@ struct VdpResult {
 
 // Throws InputError when the image is smaller than 8x8 pixels (no band).
 VdpResult vdp_style(const Pair& pair, const VdpOptions& options = {});
+
+// What vdp_style keeps of each reference (its luminance pyramid and CSF) for
+// the next pair against it: found by the exact reference and options, so a
+// result never depends on what was scored before (reference_memo.h).
+MemoControl& vdp_reference_memo();
 
 // The luminance (cd/m^2) the model sees, per pixel, before clamping; exposed
 // for tests. Grey and sRGB inputs use the display model with V the sRGB

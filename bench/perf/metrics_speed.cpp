@@ -2,7 +2,11 @@
 // `ssaobench compare` computes them: an AO pair (grey, with a coverage mask
 // and standard errors: RMSE with the noise correction, SSIM, LDR-FLIP,
 // VDP-style) and a shaded HDR pair (RMSE, SSIM, HDR-FLIP, VDP-style).
-// Prints the best and median of --repeats runs of each. Not a test.
+// Prints the best and median of --repeats runs of each. FLIP and VDP-style
+// are timed twice: against a new reference (their memos emptied before each
+// run, untimed), as `compare` scores one pair, and against a reference seen
+// before, as a sweep scores every row of a view but the first
+// (bench/metrics/reference_memo.h). Not a test.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -30,9 +34,12 @@ struct Timing {
     double median = 0;
 };
 
-Timing time_it(int repeats, const std::function<void()>& f) {
+// `setup` runs before each run, untimed.
+Timing time_it(
+    int repeats, const std::function<void()>& f, const std::function<void()>& setup = [] {}) {
     std::vector<double> t;
     for (int i = 0; i < repeats; ++i) {
+        setup();
         const auto start = std::chrono::steady_clock::now();
         f();
         t.push_back(
@@ -95,24 +102,41 @@ void run(int size, int repeats) {
     const Pair shaded = shaded_pair(ao, rng);
     std::printf("metrics_speed: %dx%d pair, %u hardware threads, best and median of %d runs (s)\n",
                 size, size, std::thread::hardware_concurrency(), repeats);
-    std::printf("%-8s %-30s %9s %9s\n", "pair", "metric", "best", "median");
+    std::printf("%-8s %-40s %9s %9s\n", "pair", "metric", "best", "median");
+    const auto empty_memos = [] {
+        flip_reference_memo().clear();
+        vdp_reference_memo().clear();
+    };
     for (const auto* p : {&ao, &shaded}) {
         const char* name = p == &ao ? "AO" : "shaded";
-        double best_total = 0, median_total = 0;
-        auto report = [&](const std::string& metric, const Timing& t) {
-            std::printf("%-8s %-30s %9.4f %9.4f\n", name, metric.c_str(), t.best, t.median);
-            best_total += t.best;
-            median_total += t.median;
+        double best[2] = {0, 0}, median[2] = {0, 0}; // new reference, reference seen
+        auto report = [&](const std::string& metric, const Timing& t, int totals) {
+            std::printf("%-8s %-40s %9.4f %9.4f\n", name, metric.c_str(), t.best, t.median);
+            for (int i = 0; i < 2; ++i) {
+                if (totals & (1 << i)) {
+                    best[i] += t.best;
+                    median[i] += t.median;
+                }
+            }
         };
         double sink = 0;
         report("RMSE, MAE, PSNR, noise floor",
-               time_it(repeats, [&] { sink += error_stats(*p).rmse; }));
-        report("SSIM", time_it(repeats, [&] { sink += ssim(*p).mean; }));
+               time_it(repeats, [&] { sink += error_stats(*p).rmse; }), 3);
+        report("SSIM", time_it(repeats, [&] { sink += ssim(*p).mean; }), 3);
         FlipResult f;
-        report(p == &ao ? "LDR-FLIP (67 ppd)" : "HDR-FLIP (67 ppd, ACES)",
-               time_it(repeats, [&] { f = flip(*p, {}); }));
-        report("VDP-style", time_it(repeats, [&] { sink += vdp_style(*p).mean; }));
-        std::printf("%-8s %-30s %9.4f %9.4f\n", name, "all four", best_total, median_total);
+        const std::string flip_name = p == &ao ? "LDR-FLIP (67 ppd)" : "HDR-FLIP (67 ppd, ACES)";
+        const auto run_flip = [&] { f = flip(*p, {}); };
+        const auto run_vdp = [&] { sink += vdp_style(*p).mean; };
+        report(flip_name + ", new reference", time_it(repeats, run_flip, empty_memos), 1);
+        run_flip();
+        report(flip_name + ", reference seen", time_it(repeats, run_flip), 2);
+        report("VDP-style, new reference", time_it(repeats, run_vdp, empty_memos), 1);
+        run_vdp();
+        report("VDP-style, reference seen", time_it(repeats, run_vdp), 2);
+        std::printf("%-8s %-40s %9.4f %9.4f\n", name, "all four, new reference", best[0],
+                    median[0]);
+        std::printf("%-8s %-40s %9.4f %9.4f\n", name, "all four, reference seen", best[1],
+                    median[1]);
         if (f.hdr) {
             std::printf("%-8s (HDR-FLIP ran %d exposures; FLIP mean %.6f)\n", name,
                         f.hdr->exposures, f.stats.mean);
