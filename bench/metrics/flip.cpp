@@ -347,7 +347,9 @@ Prepared prepare(const std::vector<float>* rgb, int width, int height, const Ker
 }
 
 ReferenceMemo<Prepared>& reference_memo() {
-    static ReferenceMemo<Prepared> memo(128u << 20);
+    // An entry is 8 MB at 512 x 512 (HDR-FLIP: one per exposure, three or
+    // more a reference).
+    static ReferenceMemo<Prepared> memo(96u << 20);
     return memo;
 }
 

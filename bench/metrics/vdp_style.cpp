@@ -320,7 +320,9 @@ struct ReferenceBands {
 };
 
 ReferenceMemo<ReferenceBands>& reference_memo() {
-    static ReferenceMemo<ReferenceBands> memo(256u << 20);
+    // An entry is 23 MB at 512 x 512, 92 MB at 1024 x 1024; a sweep's two
+    // scoring threads need the one or two references of the rows in flight.
+    static ReferenceMemo<ReferenceBands> memo(192u << 20);
     return memo;
 }
 
