@@ -196,8 +196,8 @@ TEST(ReferenceMemo, VdpScaleThatDependsOnTheTestIsPartOfTheKey) {
     for (auto& c : with_nan.c) {
         c[100] = std::numeric_limits<float>::quiet_NaN();
     }
-    const Pair clean = make_pair(Encoding::LinearHdr, ref, tinted(noisy_grey(64, 7)), nullptr,
-                                 nullptr, "r", "t");
+    const Pair clean =
+        make_pair(Encoding::LinearHdr, ref, tinted(noisy_grey(64, 7)), nullptr, nullptr, "r", "t");
     const Pair nan_test = make_pair(Encoding::LinearHdr, ref, with_nan, nullptr, nullptr, "r", "t");
     clear_memos();
     const VdpResult fresh = vdp_style(nan_test);
