@@ -22,6 +22,19 @@ import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker as ticker  # noqa: E402
 
 
+def map_on_cores(function, items):
+    """[function(item) for item in items] on every core, in forked processes
+    (matplotlib and PIL work on one thread; the items are independent), in
+    order. `function` must be a module-level function."""
+    items = list(items)
+    workers = min(len(items), os.cpu_count() or 1)
+    if workers < 2:
+        return [function(i) for i in items]
+    import multiprocessing
+    with multiprocessing.get_context("fork").Pool(workers) as pool:
+        return pool.map(function, items, chunksize=1)
+
+
 def rows_of(csv_path):
     """The rows of a driver CSV; a last line cut off mid-write (a sweep
     interrupted or still running) is left out, as the driver does."""

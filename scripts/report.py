@@ -17,7 +17,6 @@ import argparse
 import csv
 import html
 import json
-import multiprocessing
 import os
 import sys
 
@@ -200,14 +199,8 @@ def draw(job):
 
 def draw_all(jobs):
     """Draws the plots of `jobs` (a plot_sweep function's name and its
-    arguments) on every core, in forked processes (matplotlib draws on one
-    thread; the figures are independent). Returns each job's result, in
-    order."""
-    workers = min(len(jobs), os.cpu_count() or 1)
-    if workers < 2:
-        return [draw(j) for j in jobs]
-    with multiprocessing.get_context("fork").Pool(workers) as pool:
-        return pool.map(draw, jobs, chunksize=1)
+    arguments) on every core. Returns each job's result, in order."""
+    return plot_sweep.map_on_cores(draw, jobs)
 
 
 def scene_sections(rep, rows, oracles, plots, wanted, paper):

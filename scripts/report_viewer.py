@@ -49,25 +49,32 @@ def write_atomic(path, text):
     os.replace(path + ".tmp", path)
 
 
+def write_view(job):
+    """Writes one view's DIR/viewer/SCENE-VIEW.js; returns its index entry."""
+    root, folder, size, scene, view, images = job
+    data = {"id": f"{scene}-{view}", "images": [],
+            "mask": png_data(os.path.join(root, images[0][2]), size, "A")[0]}
+    for group, label, path in images:
+        uri, (w, h) = png_data(os.path.join(root, path), size)
+        data["images"].append({"group": group, "label": label, "png": uri})
+        data["width"], data["height"] = w, h
+    name = f"{scene}-{view}.js"
+    write_atomic(os.path.join(folder, name), "ssaoViewerData(" + json.dumps(data) + ");\n")
+    return {"id": data["id"], "title": f"{scene}, view {view}", "file": "viewer/" + name}
+
+
 def build_viewer(root, rows, oracles, size=128):
-    """Writes the viewer; returns the number of views it holds."""
+    """Writes the viewer, the views on every core; returns the number of
+    views it holds."""
     folder = os.path.join(root, "viewer")
     os.makedirs(folder, exist_ok=True)
-    views = []
     refs = plot_sweep.rows_if_present(os.path.join(root, "references.csv"))
+    jobs = []
     for scene, view in sorted({(r["scene"], r["view"]) for r in rows}):
         images = view_images(root, rows, oracles, refs, scene, view)
-        if len(images) < 2:
-            continue
-        data = {"id": f"{scene}-{view}", "images": [],
-                "mask": png_data(os.path.join(root, images[0][2]), size, "A")[0]}
-        for group, label, path in images:
-            uri, (w, h) = png_data(os.path.join(root, path), size)
-            data["images"].append({"group": group, "label": label, "png": uri})
-            data["width"], data["height"] = w, h
-        name = f"{scene}-{view}.js"
-        write_atomic(os.path.join(folder, name), "ssaoViewerData(" + json.dumps(data) + ");\n")
-        views.append({"id": data["id"], "title": f"{scene}, view {view}", "file": "viewer/" + name})
+        if len(images) >= 2:
+            jobs.append((root, folder, size, scene, view, images))
+    views = plot_sweep.map_on_cores(write_view, jobs)
     write_atomic(os.path.join(folder, "index.js"), "window.SSAO_VIEWS = " + json.dumps(views, indent=1) + ";\n")
     shutil.copyfile(os.path.join(os.path.dirname(os.path.abspath(__file__)), "viewer.html"),
                     os.path.join(root, "viewer.html"))

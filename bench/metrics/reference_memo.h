@@ -57,7 +57,7 @@ struct MemoCounts {
     std::size_t misses = 0;
 };
 
-// What tests see of a metric's memo.
+// What tests and benchmarks see of a metric's memo: its counts, and emptying it.
 class MemoControl {
   public:
     virtual ~MemoControl() = default;
