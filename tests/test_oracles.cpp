@@ -6,7 +6,6 @@
 // mends it. Two estimates with standard errors s1, s2 agree at a pixel
 // when they differ by at most max(4 sqrt(s1^2 + s2^2), e), e per test.
 #include <cmath>
-#include <cstring>
 
 #include <tbb/global_control.h>
 
@@ -17,6 +16,7 @@
 #include "renderers/renderer.h"
 #include "scenes/scene_library.h"
 #include "tests/gl_test_context.h"
+#include "tests/same_bits.h"
 #include "tests/test_util.h"
 
 namespace ssao {
@@ -41,9 +41,7 @@ std::vector<ImageChannels> oracle(const Scene& scene, const ReferenceSettings& s
     return render_oracle(find_oracle(name), embree, scene.views[0], s, thickness, 0, stats);
 }
 
-bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
-}
+using test::same_bits;
 
 // Pixels whose R-neighbourhood projects inside the image: a projected
 // radius bounded by R S / (z - R), S = H / (2 tan(fov / 2)).

@@ -2,7 +2,6 @@
 // only the exact inputs find an entry, the budget holds, and a result from
 // the memo has the bits of the same result computed afresh.
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <random>
 
@@ -10,6 +9,7 @@
 #include "bench/metrics/reference_memo.h"
 #include "bench/metrics/test_util_metrics.h"
 #include "bench/metrics/vdp_style.h"
+#include "tests/same_bits.h"
 
 namespace ssao::metrics {
 namespace {
@@ -97,9 +97,7 @@ Planes tinted(const Planes& grey) {
     return test::rgb(grey.width, grey.height, r, g, b);
 }
 
-template <class T> bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
+using ::ssao::test::same_bits;
 
 struct Scores {
     FlipResult flip;
