@@ -34,6 +34,10 @@ struct Timing {
     double median = 0;
 };
 
+// The two cases FLIP and VDP-style are timed in, as bits of report()'s
+// `cases`: against a new reference, against one seen before.
+enum Case : unsigned { kNew = 1u << 0, kSeen = 1u << 1, kBoth = kNew | kSeen };
+
 // `setup` runs before each run, untimed.
 Timing time_it(
     int repeats, const std::function<void()>& f, const std::function<void()>& setup = [] {}) {
@@ -109,11 +113,12 @@ void run(int size, int repeats) {
     };
     for (const auto* p : {&ao, &shaded}) {
         const char* name = p == &ao ? "AO" : "shaded";
-        double best[2] = {0, 0}, median[2] = {0, 0}; // new reference, reference seen
-        auto report = [&](const std::string& metric, const Timing& t, int totals) {
+        double best[2] = {0, 0}, median[2] = {0, 0}; // [bit of Case]: new, seen
+        // `cases`: the "all four" totals the timing counts in (a bit per Case).
+        auto report = [&](const std::string& metric, const Timing& t, unsigned cases) {
             std::printf("%-8s %-40s %9.4f %9.4f\n", name, metric.c_str(), t.best, t.median);
             for (int i = 0; i < 2; ++i) {
-                if (totals & (1 << i)) {
+                if (cases & (1u << i)) {
                     best[i] += t.best;
                     median[i] += t.median;
                 }
@@ -121,18 +126,18 @@ void run(int size, int repeats) {
         };
         double sink = 0;
         report("RMSE, MAE, PSNR, noise floor",
-               time_it(repeats, [&] { sink += error_stats(*p).rmse; }), 3);
-        report("SSIM", time_it(repeats, [&] { sink += ssim(*p).mean; }), 3);
+               time_it(repeats, [&] { sink += error_stats(*p).rmse; }), kBoth);
+        report("SSIM", time_it(repeats, [&] { sink += ssim(*p).mean; }), kBoth);
         FlipResult f;
         const std::string flip_name = p == &ao ? "LDR-FLIP (67 ppd)" : "HDR-FLIP (67 ppd, ACES)";
         const auto run_flip = [&] { f = flip(*p, {}); };
         const auto run_vdp = [&] { sink += vdp_style(*p).mean; };
-        report(flip_name + ", new reference", time_it(repeats, run_flip, empty_memos), 1);
-        run_flip();
-        report(flip_name + ", reference seen", time_it(repeats, run_flip), 2);
-        report("VDP-style, new reference", time_it(repeats, run_vdp, empty_memos), 1);
+        report(flip_name + ", new reference", time_it(repeats, run_flip, empty_memos), kNew);
+        run_flip(); // untimed: puts the reference into the memo
+        report(flip_name + ", reference seen", time_it(repeats, run_flip), kSeen);
+        report("VDP-style, new reference", time_it(repeats, run_vdp, empty_memos), kNew);
         run_vdp();
-        report("VDP-style, reference seen", time_it(repeats, run_vdp), 2);
+        report("VDP-style, reference seen", time_it(repeats, run_vdp), kSeen);
         std::printf("%-8s %-40s %9.4f %9.4f\n", name, "all four, new reference", best[0],
                     median[0]);
         std::printf("%-8s %-40s %9.4f %9.4f\n", name, "all four, reference seen", best[1],
