@@ -36,6 +36,7 @@ struct RenderOptions {
     std::string ssao_normal = "geometric";
     std::string reference;
     int frames = 5;
+    int warmup_frames = RenderSettings{}.warmup_frames;
     std::string out;
     std::string cards_dir = default_cards_dir().string();
 };
@@ -62,6 +63,9 @@ void run_render(const RenderOptions& o) {
     if (o.frames < 1) {
         throw InputError("--frames " + std::to_string(o.frames) + ": at least 1");
     }
+    if (o.warmup_frames < 0) {
+        throw InputError("--warmup-frames " + std::to_string(o.warmup_frames) + ": 0 or more");
+    }
     const GLBackend backend = parse_gl_backend(o.gl);
     const SsaoMethod& method = find_ssao_method(o.method);
     RenderSettings s;
@@ -73,6 +77,7 @@ void run_render(const RenderOptions& o) {
     s.ssao_shading_normal = o.ssao_normal == "shading";
     s.seed = o.seed;
     s.timed_frames = o.frames;
+    s.warmup_frames = o.warmup_frames;
     const SceneCard card = resolve_scene_card(o.scene, o.cards_dir);
     s.width = o.width.value_or(card.resolution.x);
     s.height = o.height.value_or(card.resolution.y);
@@ -131,7 +136,9 @@ Subcommand add_render_command(CLI::App& app) {
                     "Normal the SSAO pass reads: geometric or shading")
         ->capture_default_str();
     sub->add_option("--reference", o->reference, "A reference EXR whose AO is shaded too");
-    sub->add_option("--frames", o->frames, "Timed frames after 2 warm-up frames")
+    sub->add_option("--frames", o->frames, "Timed frames, after the warm-up ones")
+        ->capture_default_str();
+    sub->add_option("--warmup-frames", o->warmup_frames, "Untimed frames before the timed ones")
         ->capture_default_str();
     sub->add_option("--cards", o->cards_dir, "Folder of scene cards")->capture_default_str();
     sub->add_option("--out", o->out, "Output folder")->required();

@@ -31,6 +31,7 @@ struct ReproduceOptions {
     std::optional<int> size;         // default: the cards' (quick: 256)
     std::string gl = "auto";
     std::string keep_maps = "report";
+    int warmup_frames = RenderSettings{}.warmup_frames;
     std::string tuned; // tuned.json of ssaobench tune
     std::string cache_dir = default_cache_dir().string();
     std::string cards_dir = default_cards_dir().string();
@@ -62,6 +63,7 @@ void run_reproduce(const ReproduceOptions& o) {
     s.out = o.out;
     s.gl = o.gl;
     s.keep_maps = o.keep_maps;
+    s.warmup_frames = o.warmup_frames;
     s.cache_dir = o.cache_dir;
     s.cards_dir = o.cards_dir;
     s.scenes = o.scenes;
@@ -138,6 +140,9 @@ Subcommand add_reproduce_command(CLI::App& app) {
     sub->add_option("--gl", o->gl, "GL platform: auto, egl or osmesa")->capture_default_str();
     sub->add_option("--keep-maps", o->keep_maps,
                     "Pictures kept per row, as for sweep: all, report or none")
+        ->capture_default_str();
+    sub->add_option("--warmup-frames", o->warmup_frames,
+                    "Untimed frames before each row's timed ones, as for sweep")
         ->capture_default_str();
     sub->add_option("--tuned", o->tuned,
                     "tuned.json of ssaobench tune: the tuned methods beside the defaults "

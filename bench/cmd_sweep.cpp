@@ -186,6 +186,10 @@ Subcommand add_sweep_command(CLI::App& app) {
                   "jobs; workflow/Snakefile), and stop");
     sub->add_option("--gl", o->gl, "GL platform: auto, egl or osmesa")->capture_default_str();
     sub->add_option("--frames", o->frames, "Timed frames per row")->capture_default_str();
+    sub->add_option("--warmup-frames", o->warmup_frames,
+                    "Untimed frames before each row's timed ones (render.json keeps every "
+                    "frame's times, each_frame_ms)")
+        ->capture_default_str();
     sub->add_option("--limit-samples", o->limit_samples,
                     "Samples of each variant's converged limit, for the bias/variance split "
                     "(0: none)")

@@ -69,7 +69,9 @@ nlohmann::json describe_render(const RenderSettings& s, const RenderOutput& r, c
             {"passes", passes},
             {"frame", pass_json(r.frame)},
             {"fps", r.frame.median_ms > 0 ? 1000.0 / r.frame.median_ms : 0.0},
+            {"warmup_frames", s.warmup_frames},
             {"timed_frames", s.timed_frames},
+            {"each_frame_ms", r.each_frame_ms}, // in order, the warm-up frames first
             {"timing_mode", r.timing_mode},
             {"gl_renderer", ctx.renderer()},
             {"gl_version", ctx.version()},

@@ -183,6 +183,10 @@ void validate_options(const SweepOptions& o, const std::vector<const SsaoMethod*
     if (o.views < 1 || o.seeds < 1 || o.frames < 1) {
         throw InputError("--views, --seeds and --frames must be at least 1");
     }
+    if (o.warmup_frames < 0) {
+        throw InputError("--warmup-frames " + std::to_string(o.warmup_frames) +
+                         ": expected 0 or more");
+    }
     for (int k : o.accumulate) {
         if (k < 1 || k > 1024) {
             throw InputError("--accumulate " + std::to_string(k) + ": expected 1 to 1024 frames");
@@ -725,6 +729,7 @@ bool render_row(SweepContext& c, const ViewJob& job, const RowTools& tools, cons
     s.seed = static_cast<std::uint32_t>(seed);
     s.params = given;
     s.timed_frames = c.options.frames;
+    s.warmup_frames = c.options.warmup_frames;
     s.radius_scale = job.radius_scale;
     s.ssao_shading_normal = job.reference.shading_normal;
     s.view_channels = false; // the view's, not the row's: DIR/views/ (ensure_view_image)

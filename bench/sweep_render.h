@@ -21,6 +21,7 @@
 #include "common/image.h"
 #include "reference/oracle_catalogue.h"
 #include "reference/reference_settings.h"
+#include "renderers/renderer.h"
 #include "renderers/ssao/registry.h"
 #include "scenes/scene.h"
 #include "scenes/scene_card.h"
@@ -43,6 +44,7 @@ struct SweepOptions {
     std::vector<std::string> params; // METHOD.KEY=VALUE
     std::string gl = "auto";
     int frames = 3;
+    int warmup_frames = RenderSettings{}.warmup_frames; // untimed, before each row's frames
     int limit_samples = 1024; // 0: no limit renders, no bias/variance split
     // Oracle rows (reference/oracles/), computed with the references; "none"
     // for none. The thick oracle gets one row per thickness (units of R).

@@ -321,7 +321,7 @@ void Renderer::Impl::prepare_shading(const View& view, const RenderSettings& s,
 }
 
 // The warm-up frames, then the timed ones: each pass timed on its own, the
-// median, min and max of the timed frames kept.
+// median, min and max of the timed frames kept, and every frame's times.
 void Renderer::Impl::time_frames(const Camera& cam, const Targets& t, GLuint ssao,
                                  const RenderSettings& s, RenderOutput& out) {
     const glm::ivec2 size(s.width, s.height);
@@ -330,8 +330,6 @@ void Renderer::Impl::time_frames(const Camera& cam, const Targets& t, GLuint ssa
                           ? "GL_TIME_ELAPSED queries"
                           : "wall clock after glFinish (GL_TIME_ELAPSED is unreliable on " +
                                 context.renderer() + ")";
-    std::map<std::string, std::vector<double>> ms;
-    std::vector<double> frame_ms;
     const std::uint32_t zero = 0;
     for (int frame = 0; frame < s.warmup_frames + s.timed_frames; ++frame) {
         glNamedBufferSubData(counters.id(), 0, sizeof zero, &zero);
@@ -344,20 +342,23 @@ void Renderer::Impl::time_frames(const Camera& cam, const Targets& t, GLuint ssa
         }
         pass["shading"] = timer.time(
             [&] { shade_pass(t, s.blur ? t.ao_blurred.id() : t.ao_raw.id(), false, size); });
-        if (frame >= s.warmup_frames) {
-            double total = 0;
-            for (const auto& [name, value] : pass) {
-                ms[name].push_back(value);
-                total += value;
-            }
-            frame_ms.push_back(total);
+        double total = 0;
+        for (const auto& [name, value] : pass) {
+            out.each_frame_ms[name].push_back(value);
+            total += value;
         }
+        out.each_frame_ms["frame"].push_back(total);
     }
     gl::check("frame");
-    for (const auto& [name, values] : ms) {
-        out.passes[name] = summarize(values);
+    for (const auto& [name, values] : out.each_frame_ms) {
+        const PassTime timed =
+            summarize(std::vector<double>(values.begin() + s.warmup_frames, values.end()));
+        if (name == "frame") {
+            out.frame = timed;
+        } else {
+            out.passes[name] = timed;
+        }
     }
-    out.frame = summarize(frame_ms);
     glGetNamedBufferSubData(counters.id(), 0, sizeof out.zero_weight_samples,
                             &out.zero_weight_samples);
 }

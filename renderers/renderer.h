@@ -30,7 +30,12 @@ struct RenderSettings {
     bool blur = true;
     bool ssao_shading_normal = false; // default: the geometric normal, as the reference
     std::uint32_t seed = 0;
-    int warmup_frames = 2;
+    // One untimed frame first: paired against two in each of 882 rows of the
+    // quick study's sweep, the timed frame's median moved by a factor of
+    // 1.0001 (standard error 0.0014); with none, by 1.0050 (0.0021), since
+    // the first frame after a change of program is slower
+    // (results/perf/warmup_frames.txt).
+    int warmup_frames = 1;
     int timed_frames = 5;
     BlurSettings blur_settings;
     float ambient = 0.4f;
@@ -63,6 +68,9 @@ struct RenderOutput {
     ImageChannels image;
     std::map<std::string, PassTime> passes; // gbuffer, ssao, blur, shading
     PassTime frame;
+    // Every frame's times in order, the warm-up frames first: per pass and
+    // "frame" (their sum); what `passes` and `frame` summarise.
+    std::map<std::string, std::vector<double>> each_frame_ms;
     std::string timing_mode;
     SampleLayout layout;
     std::map<std::string, std::string> params; // with defaults

@@ -235,7 +235,9 @@ TEST(Cli, RenderBadInputIsAClearErrorWithExitCodeTwo) {
              {"--scene plane --method mis --samples 100000", "--samples 100000"},
              {"--scene plane --method mis --samples 16 --gl vulkan", "--gl vulkan"},
              {"--scene plane --method mis --samples 16 --param colour=red", "colour"},
-             {"--scene plane --method mis --samples 16 --blur maybe", "--blur"}}) {
+             {"--scene plane --method mis --samples 16 --blur maybe", "--blur"},
+             {"--scene plane --method mis --samples 16 --warmup-frames -1",
+              "--warmup-frames -1"}}) {
         const CommandResult r = ssaobench("render " + args + out);
         EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
         EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;

@@ -13,6 +13,7 @@
 #include "scenes/builtin/builtin_scenes.h"
 #include "scenes/builtin/mesh_builder.h"
 #include "scenes/scene_library.h"
+#include "tests/same_bits.h"
 #include "tests/test_util.h"
 
 namespace ssao {
@@ -369,6 +370,48 @@ TEST(Renderer, AccumulationIsTheMeanOfItsFrames) {
         EXPECT_EQ(mean.image.channel(channel), frames[0].image.channel(channel)) << channel;
     }
     EXPECT_THROW(render_accumulated(renderer, view, s, 0), InputError);
+}
+
+// Warm-up frames change timings only: the image is the same bits with none
+// or two, every frame's times are kept in order, and the summaries are of
+// the timed ones (the last K), each frame's time the sum of its passes'.
+TEST(Renderer, WarmupFramesAreRecordedAndLeaveTheImageAlone) {
+    REQUIRE_GL();
+    const Scene scene = builtin("cornell-like");
+    const View& view = scene.views.at(0);
+    Renderer renderer(*context(), scene);
+    RenderSettings s;
+    s.width = s.height = 32;
+    s.method = "mis";
+    s.samples = 16;
+    s.warmup_frames = 2;
+    s.timed_frames = 3;
+    const RenderOutput warm = renderer.render(view, s);
+    s.warmup_frames = 0;
+    const RenderOutput cold = renderer.render(view, s);
+    ASSERT_EQ(warm.image.channels.size(), cold.image.channels.size());
+    for (const auto& [name, values] : warm.image.channels) {
+        EXPECT_TRUE(test::same_bits(values, cold.image.channel(name))) << name;
+    }
+    ASSERT_EQ(warm.each_frame_ms.size(), warm.passes.size() + 1); // the passes and "frame"
+    const std::vector<double>& frame = warm.each_frame_ms.at("frame");
+    ASSERT_EQ(frame.size(), 5u);
+    EXPECT_EQ(cold.each_frame_ms.at("frame").size(), 3u);
+    for (std::size_t f = 0; f < frame.size(); ++f) {
+        double sum = 0;
+        for (const auto& [name, pass] : warm.passes) {
+            sum += warm.each_frame_ms.at(name).at(f);
+        }
+        EXPECT_DOUBLE_EQ(frame[f], sum) << "frame " << f;
+    }
+    for (const auto& [name, pass] : warm.passes) {
+        std::vector<double> timed(warm.each_frame_ms.at(name).begin() + 2,
+                                  warm.each_frame_ms.at(name).end());
+        std::sort(timed.begin(), timed.end());
+        EXPECT_EQ(pass.median_ms, timed[1]) << name;
+        EXPECT_EQ(pass.min_ms, timed[0]) << name;
+        EXPECT_EQ(pass.max_ms, timed[2]) << name;
+    }
 }
 
 // A sweep draws what every row of a view shares once (shade_view), and its

@@ -798,6 +798,9 @@ TEST(Sweep, BadInput) {
         2);
     EXPECT_EQ(ssaobench("sweep --scenes no-such-scene --methods mis --samples 8" + out).exit_code,
               2);
+    EXPECT_EQ(ssaobench("sweep --scenes plane --methods mis --samples 8 --warmup-frames -1" + out)
+                  .exit_code,
+              2);
     EXPECT_FALSE(std::filesystem::exists(dir / "x")); // nothing written on bad input
     EXPECT_EQ(
         ssaobench("sweep --scenes plane --methods mis --samples 8 --param mis.colour=red" + out)
