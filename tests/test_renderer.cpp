@@ -328,6 +328,18 @@ TEST(Renderer, BadMethodsSamplesAndParameters) {
     EXPECT_THROW(parse_gl_backend("vulkan"), InputError);
 }
 
+// A 32 x 32 render of `method` at `samples`, with these frame counts.
+RenderSettings small_render(const std::string& method, int samples, int warmup_frames,
+                            int timed_frames) {
+    RenderSettings s;
+    s.width = s.height = 32;
+    s.method = method;
+    s.samples = samples;
+    s.warmup_frames = warmup_frames;
+    s.timed_frames = timed_frames;
+    return s;
+}
+
 // Temporal accumulation is the mean of its frames, drawn with seeds s K to
 // s K + K - 1; what does not change between frames keeps its bits.
 TEST(Renderer, AccumulationIsTheMeanOfItsFrames) {
@@ -335,13 +347,8 @@ TEST(Renderer, AccumulationIsTheMeanOfItsFrames) {
     const Scene scene = builtin("cornell-like");
     const View& view = scene.views.at(0);
     Renderer renderer(*context(), scene);
-    RenderSettings s;
-    s.width = s.height = 32;
-    s.method = "hemi-uniform";
-    s.samples = 8;
+    RenderSettings s = small_render("hemi-uniform", 8, 0, 1);
     s.seed = 1;
-    s.warmup_frames = 0;
-    s.timed_frames = 1;
     const RenderOutput mean = render_accumulated(renderer, view, s, 3);
     EXPECT_EQ(mean.accumulated_frames, 3);
     std::vector<RenderOutput> frames;
@@ -380,12 +387,7 @@ TEST(Renderer, WarmupFramesAreRecordedAndLeaveTheImageAlone) {
     const Scene scene = builtin("cornell-like");
     const View& view = scene.views.at(0);
     Renderer renderer(*context(), scene);
-    RenderSettings s;
-    s.width = s.height = 32;
-    s.method = "mis";
-    s.samples = 16;
-    s.warmup_frames = 2;
-    s.timed_frames = 3;
+    RenderSettings s = small_render("mis", 16, 2, 3);
     const RenderOutput warm = renderer.render(view, s);
     s.warmup_frames = 0;
     const RenderOutput cold = renderer.render(view, s);
