@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <tbb/parallel_for.h>
@@ -67,19 +68,29 @@ std::filesystem::path reference_path(const SweepRows& s, std::size_t r) {
     return s.dir / s.at(r, "reference");
 }
 
-// Raw AO block errors against the reference, one per row, computed for
-// every row at once: the rows of each reference on one core (the reference
-// read once), the references in parallel; only the channels scored are read.
+// Raw AO block errors against the reference, one per row: those the error
+// budget scored taken from it, the others computed for every row at once:
+// the rows of each reference on one core (the reference read once), the
+// references in parallel; only the channels scored are read.
 class BlockCache {
   public:
-    explicit BlockCache(const SweepRows& s) : s_(s), blocks_(s.table.rows.size()) {
+    BlockCache(const SweepRows& s, std::vector<std::optional<metrics::BlockErrors>> known)
+        : s_(s), blocks_(s.table.rows.size()) {
         std::map<std::filesystem::path, std::vector<std::size_t>> by_reference;
         for (std::size_t r = 0; r < s.table.rows.size(); ++r) {
-            by_reference[reference_path(s, r)].push_back(r);
+            if (r < known.size() && known[r]) {
+                blocks_[r] = std::move(*known[r]);
+            } else {
+                by_reference[reference_path(s, r)].push_back(r);
+            }
         }
         const std::vector<std::pair<std::filesystem::path, std::vector<std::size_t>>> groups(
             by_reference.begin(), by_reference.end());
         ProgressBar bar("analyze");
+        std::size_t to_do = 0;
+        for (const auto& group : groups) {
+            to_do += group.second.size();
+        }
         std::atomic<std::size_t> done{0};
         tbb::parallel_for(std::size_t{0}, groups.size(), [&](std::size_t g) {
             const ImageChannels reference = read_exr(groups[g].first, {"AO", "mask"});
@@ -91,7 +102,7 @@ class BlockCache {
                 const metrics::LoadedPair p = metrics::pair_from_images(
                     reference, img, o, groups[g].first.string(), "render");
                 blocks_[r] = metrics::block_errors(p.pair, metrics::kBootstrapBlock);
-                bar.update(static_cast<double>(++done) / static_cast<double>(blocks_.size()));
+                bar.update(static_cast<double>(++done) / static_cast<double>(to_do));
             }
         });
     }
@@ -357,13 +368,16 @@ void analyze_sweep(const std::filesystem::path& dir) {
     reject_duplicate_keys(s.table, dir / "sweep.csv");
     const std::filesystem::path out = dir / "analysis";
     std::filesystem::create_directories(out);
-    profile::Sequence stage("analyze: block errors of every row");
-    const BlockCache cache(s);
+    // The budget first: it scores each method row's raw AO against the
+    // reference, whose block errors the tables below need too.
+    profile::Sequence stage("analyze: error budget");
+    ErrorBudget budget_result = write_error_budget(s.table, dir, out);
+    const std::size_t budget = budget_result.lines;
+    stage.next("analyze: block errors of the other rows");
+    const BlockCache cache(s, std::move(budget_result.raw_block_errors));
     stage.next("analyze: scene RMSE and significance");
     write_scene_rmse(s, cache, out);
     write_significance(s, cache, out);
-    stage.next("analyze: error budget");
-    const std::size_t budget = write_error_budget(s.table, dir, out);
     stage.next("analyze: Table 2 and Fig. 9");
     std::cout << "analyze: "
               << (budget > 0 ? "error_budget.csv (" + std::to_string(budget) + " stages)"

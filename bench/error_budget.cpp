@@ -26,6 +26,7 @@ struct Stage {
 struct Rmse {
     double value = 0;
     metrics::Interval interval;
+    metrics::BlockErrors blocks; // what the interval resamples
 };
 
 // RMSE of b against a over the reference's covered pixels, and its interval.
@@ -39,8 +40,9 @@ Rmse pair_rmse(const ImageChannels& reference, const Stage& a, const Stage& b) {
     o.ssim = o.flip = o.vdp = false;
     const metrics::LoadedPair p = metrics::pair_from_images(ia, ib, o, a.name, b.name);
     const metrics::ErrorStats e = *metrics::score(p.pair, o).rmse;
-    return {e.rmse,
-            metrics::rmse_interval(metrics::block_errors(p.pair, metrics::kBootstrapBlock))};
+    metrics::BlockErrors blocks = metrics::block_errors(p.pair, metrics::kBootstrapBlock);
+    const metrics::Interval interval = metrics::rmse_interval(blocks);
+    return {e.rmse, interval, std::move(blocks)};
 }
 
 // Images read once each (rows come grouped by view); only the channels the
@@ -129,7 +131,7 @@ struct ChainStage {
 // by every method row of the view, so each of their pairs is bootstrapped once.
 class PairScores {
   public:
-    Rmse get(const ImageChannels& reference, const Stage& a, const Stage& b) {
+    const Rmse& get(const ImageChannels& reference, const Stage& a, const Stage& b) {
         const std::string key = a.file + "|" + a.channel + "|" + b.file + "|" + b.channel;
         auto it = scores_.find(key);
         if (it == scores_.end()) {
@@ -148,22 +150,22 @@ void add_budget_lines(std::vector<std::vector<std::string>>& budget, const CsvTa
     std::map<std::string, const Stage*> present = {{chain[0].stage.name, &chain[0].stage}};
     for (std::size_t k = 1; k < chain.size(); ++k) {
         const Stage& s = chain[k].stage;
-        const Rmse total = scores.get(ref, chain[0].stage, s);
-        std::optional<Rmse> step;
+        const Rmse& total = scores.get(ref, chain[0].stage, s);
+        const Rmse* step = nullptr;
         std::string from;
         for (const std::string& name : chain[k].after) {
             const auto it = present.find(name);
             if (it == present.end()) {
                 continue;
             }
-            const Rmse r = scores.get(ref, *it->second, s);
+            const Rmse& r = scores.get(ref, *it->second, s);
             if (!step || r.value < step->value) {
-                step = r;
+                step = &r;
                 from = name;
             }
         }
         if (!step) {
-            step = scores.get(ref, chain[k - 1].stage, s);
+            step = &scores.get(ref, chain[k - 1].stage, s);
             from = chain[k - 1].stage.name;
         }
         std::vector<std::string> line;
@@ -181,11 +183,12 @@ void add_budget_lines(std::vector<std::vector<std::string>>& budget, const CsvTa
 namespace {
 
 // The budget lines of one method row (none for an oracle row or a view
-// without oracles).
+// without oracles), and its raw AO's block errors against the reference.
 void row_budget(const CsvTable& t, const std::vector<std::string>& row,
                 const std::filesystem::path& dir, const std::map<std::string, ViewOracles>& oracles,
                 const std::map<std::string, std::string>& limits, Images& images,
-                PairScores& scores, std::vector<std::vector<std::string>>& lines) {
+                PairScores& scores, std::vector<std::vector<std::string>>& lines,
+                std::optional<metrics::BlockErrors>& raw_blocks) {
     const auto it = oracles.find(view_key(t, row));
     if (is_oracle_row_method(t.at(row, "method")) || it == oracles.end()) {
         return;
@@ -217,16 +220,18 @@ void row_budget(const CsvTable& t, const std::vector<std::string>& row,
     const ImageChannels& render = images.get(render_path);
     std::vector<std::string> before_raw = {"limit"};
     before_raw.insert(before_raw.end(), models.begin(), models.end());
-    chain.push_back({stage("raw", render_path), before_raw});
+    const Stage raw = stage("raw", render_path);
+    chain.push_back({raw, before_raw});
     if (render.channels.count("AO_blurred")) {
         chain.push_back({stage("blurred", render_path, "AO_blurred"), {"raw"}});
     }
     add_budget_lines(lines, t, row, ref, chain, scores);
+    raw_blocks = scores.get(ref, chain[0].stage, raw).blocks; // scored above, as raw's total
 }
 
 } // namespace
 
-std::size_t write_error_budget(const CsvTable& t, const std::filesystem::path& dir,
+ErrorBudget write_error_budget(const CsvTable& t, const std::filesystem::path& dir,
                                const std::filesystem::path& out) {
     const std::map<std::string, ViewOracles> oracles = find_oracles(t);
     const std::map<std::string, std::string> limits = limits_by_row(dir);
@@ -239,24 +244,28 @@ std::size_t write_error_budget(const CsvTable& t, const std::filesystem::path& d
     const std::vector<std::pair<std::string, std::vector<std::size_t>>> views(by_view.begin(),
                                                                               by_view.end());
     std::vector<std::vector<std::vector<std::string>>> lines(t.rows.size());
+    ErrorBudget result;
+    result.raw_block_errors.resize(t.rows.size());
     tbb::parallel_for(std::size_t{0}, views.size(), [&](std::size_t v) {
         Images images(dir);
         PairScores scores;
         for (std::size_t r : views[v].second) {
             images.trim();
-            row_budget(t, t.rows[r], dir, oracles, limits, images, scores, lines[r]);
+            row_budget(t, t.rows[r], dir, oracles, limits, images, scores, lines[r],
+                       result.raw_block_errors[r]);
         }
     });
     CsvTable budget{kColumns, {}};
     for (auto& row_lines : lines) {
         budget.rows.insert(budget.rows.end(), row_lines.begin(), row_lines.end());
     }
+    result.lines = budget.rows.size();
     if (budget.rows.empty()) {
         std::filesystem::remove(out / "error_budget.csv");
-        return 0;
+        return result;
     }
     write_csv(out / "error_budget.csv", budget);
-    return budget.rows.size();
+    return result;
 }
 
 } // namespace ssao

@@ -8,14 +8,25 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
+#include <vector>
 
+#include "bench/metrics/bootstrap.h"
 #include "bench/sweep_csv.h"
 
 namespace ssao {
 
+struct ErrorBudget {
+    std::size_t lines = 0; // rows of error_budget.csv
+    // By sweep row: the raw AO's block errors against the reference, for
+    // each method row the budget scored (its "raw" stage), so that analyze
+    // need not read that row again for them.
+    std::vector<std::optional<metrics::BlockErrors>> raw_block_errors;
+};
+
 // `sweep` is DIR/sweep.csv; writes out/error_budget.csv (nothing, with a
-// note, when the sweep has no oracle rows). Returns the rows written.
-std::size_t write_error_budget(const CsvTable& sweep, const std::filesystem::path& dir,
+// note, when the sweep has no oracle rows).
+ErrorBudget write_error_budget(const CsvTable& sweep, const std::filesystem::path& dir,
                                const std::filesystem::path& out);
 
 } // namespace ssao

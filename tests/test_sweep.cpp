@@ -182,6 +182,30 @@ TEST(Sweep, ErrorBudgetHoldsEveryStageAndAgreesWithTheSweep) {
         EXPECT_GE(hi, std::stod(budget.at(b, "stage_rmse")) - 1e-9) << stage;
     }
     EXPECT_EQ(oracle_rmse["corner|oracle-onscreen"], 0.0); // every triangle is seen
+    // analyze takes the method rows' block errors from the budget: without
+    // the oracle rows (so without a budget), it computes the same ones.
+    const std::filesystem::path bare = dir / "no-oracles";
+    std::filesystem::copy(out, bare, std::filesystem::copy_options::recursive);
+    std::string kept;
+    for (const std::string& line : lines(out / "sweep.csv")) {
+        if (line.find(",oracle-") == std::string::npos) {
+            kept += line + "\n";
+        }
+    }
+    write_text_atomically(bare / "sweep.csv", kept);
+    std::filesystem::remove_all(bare / "analysis");
+    const Result bare_analyze = ssaobench("analyze " + bare.string());
+    ASSERT_EQ(bare_analyze.exit_code, 0) << bare_analyze.output;
+    EXPECT_FALSE(std::filesystem::exists(bare / "analysis" / "error_budget.csv"));
+    for (const char* file : {"scene_rmse.csv", "significance.csv"}) {
+        std::vector<std::string> with_budget;
+        for (const std::string& line : lines(out / "analysis" / file)) {
+            if (line.find(",oracle-") == std::string::npos) {
+                with_budget.push_back(line);
+            }
+        }
+        EXPECT_EQ(with_budget, lines(bare / "analysis" / file)) << file;
+    }
 }
 
 // Rows with other parameters go to folders of their own.
