@@ -12,6 +12,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "common/atomic_file.h"
 #include "common/image.h"
 #include "reference/reference_cache.h"
@@ -206,6 +208,37 @@ TEST(Sweep, ErrorBudgetHoldsEveryStageAndAgreesWithTheSweep) {
         }
         EXPECT_EQ(with_budget, lines(bare / "analysis" / file)) << file;
     }
+}
+
+// Every frame's times are kept in render.json, and warmup_frames.py pairs,
+// within each row, what fewer warm-up frames would have timed.
+TEST(Sweep, WarmupFramesAreKeptAndCompared) {
+    TempDir dir;
+    const std::string small = "sweep --scenes corner --methods mis,crytek --samples 8,16 --width "
+                              "24 --height 24 --ref-rays 16 --frames 3 --limit-samples 0 "
+                              "--oracles none --cache " +
+                              (dir / "cache").string();
+    const Result two = ssaobench(small + " --warmup-frames 2 --out " + (dir / "two").string());
+    ASSERT_EQ(two.exit_code, 0) << two.output;
+    const Table rows = table(dir / "two" / "sweep.csv");
+    ASSERT_EQ(rows.rows.size(), 4u);
+    std::ifstream in(dir / "two" / rows.at(rows.rows[0], "row_dir") / "render.json");
+    const nlohmann::json info = nlohmann::json::parse(in);
+    EXPECT_EQ(info.at("warmup_frames"), 2);
+    EXPECT_EQ(info.at("each_frame_ms").at("frame").size(), 5u);
+    EXPECT_EQ(info.at("each_frame_ms").at("ssao").size(), 5u);
+    const std::string script =
+        "/usr/bin/python3 " SSAOBENCH_SOURCE_DIR "/bench/perf/warmup_frames.py ";
+    const Result compared = test::run_command(script + (dir / "two").string());
+    ASSERT_EQ(compared.exit_code, 0) << compared.output;
+    EXPECT_NE(compared.output.find("4 rows of"), std::string::npos) << compared.output;
+    EXPECT_NE(compared.output.find("frame        1      4"), std::string::npos) << compared.output;
+    // No warm-up frame: nothing to compare, said as such.
+    const Result none = ssaobench(small + " --warmup-frames 0 --out " + (dir / "none").string());
+    ASSERT_EQ(none.exit_code, 0) << none.output;
+    const Result refused = test::run_command(script + (dir / "none").string());
+    EXPECT_NE(refused.exit_code, 0);
+    EXPECT_NE(refused.output.find("no warm-up frame"), std::string::npos) << refused.output;
 }
 
 // Rows with other parameters go to folders of their own.
