@@ -46,7 +46,9 @@ Rmse pair_rmse(const ImageChannels& reference, const Stage& a, const Stage& b) {
 }
 
 // Images read once each (rows come grouped by view); only the channels the
-// budget scores.
+// budget scores. A row's own render is forgotten after its row (no other
+// row reads it), so what stays is what the view's rows share: the
+// reference, the oracles and the limits.
 class Images {
   public:
     explicit Images(std::filesystem::path dir) : dir_(std::move(dir)) {}
@@ -57,6 +59,7 @@ class Images {
         }
         return it->second;
     }
+    void forget(const std::filesystem::path& path) { images_.erase(path.string()); }
     // Forgets every image; only between rows, when no reference to one is held.
     void trim() {
         if (images_.size() > 64) {
@@ -227,6 +230,7 @@ void row_budget(const CsvTable& t, const std::vector<std::string>& row,
     }
     add_budget_lines(lines, t, row, ref, chain, scores);
     raw_blocks = scores.get(ref, chain[0].stage, raw).blocks; // scored above, as raw's total
+    images.forget(render_path);
 }
 
 } // namespace
