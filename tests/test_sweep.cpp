@@ -44,6 +44,17 @@ std::vector<std::string> lines(const std::filesystem::path& path) {
     return out;
 }
 
+// The lines of a sweep's CSV but its oracle rows'.
+std::vector<std::string> lines_without_oracles(const std::filesystem::path& path) {
+    std::vector<std::string> out;
+    for (const std::string& line : lines(path)) {
+        if (line.find(",oracle-") == std::string::npos) {
+            out.push_back(line);
+        }
+    }
+    return out;
+}
+
 // The fields of a CSV line (quoted fields may hold commas).
 std::vector<std::string> csv_fields(const std::string& line) {
     std::vector<std::string> out(1);
@@ -189,10 +200,8 @@ TEST(Sweep, ErrorBudgetHoldsEveryStageAndAgreesWithTheSweep) {
     const std::filesystem::path bare = dir / "no-oracles";
     std::filesystem::copy(out, bare, std::filesystem::copy_options::recursive);
     std::string kept;
-    for (const std::string& line : lines(out / "sweep.csv")) {
-        if (line.find(",oracle-") == std::string::npos) {
-            kept += line + "\n";
-        }
+    for (const std::string& line : lines_without_oracles(out / "sweep.csv")) {
+        kept += line + "\n";
     }
     write_text_atomically(bare / "sweep.csv", kept);
     std::filesystem::remove_all(bare / "analysis");
@@ -200,13 +209,8 @@ TEST(Sweep, ErrorBudgetHoldsEveryStageAndAgreesWithTheSweep) {
     ASSERT_EQ(bare_analyze.exit_code, 0) << bare_analyze.output;
     EXPECT_FALSE(std::filesystem::exists(bare / "analysis" / "error_budget.csv"));
     for (const char* file : {"scene_rmse.csv", "significance.csv"}) {
-        std::vector<std::string> with_budget;
-        for (const std::string& line : lines(out / "analysis" / file)) {
-            if (line.find(",oracle-") == std::string::npos) {
-                with_budget.push_back(line);
-            }
-        }
-        EXPECT_EQ(with_budget, lines(bare / "analysis" / file)) << file;
+        EXPECT_EQ(lines_without_oracles(out / "analysis" / file), lines(bare / "analysis" / file))
+            << file;
     }
 }
 

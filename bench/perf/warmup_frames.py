@@ -24,7 +24,7 @@ import numpy as np
 
 
 def rows_of(folder):
-    """(warm-up count, {pass: [ms per frame]}) of every timed row."""
+    """(warm-up frames, timed frames, {pass: [ms per frame]}) of every timed row."""
     out = []
     for path in sorted(pathlib.Path(folder).glob("rows/**/render.json")):
         info = json.loads(path.read_text())
