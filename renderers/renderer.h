@@ -33,7 +33,7 @@ struct RenderSettings {
     // One untimed frame first: paired against two in each of 882 rows of the
     // quick study's sweep, the timed frame's median moved by a factor of
     // 1.0001 (standard error 0.0014); with none, by 1.0050 (0.0021), since
-    // the first frame after a change of program is slower
+    // a row's first frame, after the CPU work between rows, is slower
     // (results/perf/warmup_frames.txt).
     int warmup_frames = 1;
     int timed_frames = 5;

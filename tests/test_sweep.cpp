@@ -236,7 +236,13 @@ TEST(Sweep, WarmupFramesAreKeptAndCompared) {
     const Result compared = test::run_command(script + (dir / "two").string());
     ASSERT_EQ(compared.exit_code, 0) << compared.output;
     EXPECT_NE(compared.output.find("4 rows of"), std::string::npos) << compared.output;
-    EXPECT_NE(compared.output.find("frame        1      4"), std::string::npos) << compared.output;
+    EXPECT_NE(compared.output.find("frame         1      4"), std::string::npos) << compared.output;
+    // Split by what came before each row in render order: mis at 8, then
+    // mis at 16 after it, then the same for crytek.
+    const std::size_t after = compared.output.find("# rows after a row of the same method");
+    ASSERT_NE(after, std::string::npos) << compared.output;
+    EXPECT_NE(compared.output.find("frame         1      2", after), std::string::npos)
+        << compared.output;
     // No warm-up frame: nothing to compare, said as such.
     const Result none = ssaobench(small + " --warmup-frames 0 --out " + (dir / "none").string());
     ASSERT_EQ(none.exit_code, 0) << none.output;

@@ -10,12 +10,15 @@ W .. W + K - 1), as a geometric mean over the rows with its standard error
 and percentiles, for the whole frame and for the SSAO pass; and each frame
 position's time over the timed median. A ratio whose geometric mean is
 within about two standard errors of 1 is a warm-up count that does not
-change the timings.
+change the timings. Then the same apart for a method's first row on a view
+and for the rows drawn right after a row of the same method (renders.csv's
+order), which tells a change of program from the work between rows.
 
 Usage: /usr/bin/python3 bench/perf/warmup_frames.py DIR
 (DIR from, for example, ssaobench sweep ... --render-only --warmup-frames 2)
 """
 import argparse
+import csv
 import json
 import pathlib
 import sys
@@ -24,14 +27,22 @@ import numpy as np
 
 
 def rows_of(folder):
-    """(warm-up frames, timed frames, {pass: [ms per frame]}) of every timed row."""
+    """(warm-up frames, timed frames, {pass: [ms per frame]}, follows) of every
+    timed row, in the order renders.csv lists them (the order they were
+    drawn); follows: the row before it was of the same method on the same
+    view, so that no other program ran between them."""
     out = []
-    for path in sorted(pathlib.Path(folder).glob("rows/**/render.json")):
+    before = None
+    for row in csv.DictReader(open(pathlib.Path(folder) / "renders.csv", newline="")):
+        path = pathlib.Path(folder) / row["row_dir"] / "render.json"
         info = json.loads(path.read_text())
         each = info.get("each_frame_ms")
         if each is None or "warmup_frames" not in info:
-            continue  # an oracle's row, or a folder older than each_frame_ms
-        out.append((int(info["warmup_frames"]), int(info["timed_frames"]), each))
+            continue  # a folder older than each_frame_ms
+        method = (row["scene"], row["view"], row["method"], row["radius_scale"])
+        out.append((int(info["warmup_frames"]), int(info["timed_frames"]), each,
+                    method == before))
+        before = method
     return out
 
 
@@ -44,11 +55,11 @@ def summary(log_ratios):
 
 
 def report(rows, warmup, timed, name):
-    times = np.array([each[name] for _, _, each in rows])
+    times = np.array([each[name] for _, _, each, _ in rows])
     reference = np.median(times[:, warmup:warmup + timed], axis=1)
     for w in range(warmup):
         median = np.median(times[:, w:w + timed], axis=1)
-        print(f"{name:6s} {w:7d} " + summary(np.log(median / reference)))
+        print(f"{name:7s} {w:7d} " + summary(np.log(median / reference)))
     positions = np.exp(np.log(times / reference[:, None]).mean(axis=0))
     print(f"# {name}: frame k's time over the timed median, geometric mean over the rows, "
           f"k = 0..{times.shape[1] - 1}: " + " ".join(f"{p:.3f}" for p in positions))
@@ -59,10 +70,12 @@ def main():
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("dir", help="a sweep folder whose rows had at least one warm-up frame")
     args = parser.parse_args()
+    if not (pathlib.Path(args.dir) / "renders.csv").is_file():
+        sys.exit(f"warmup_frames: {args.dir}/renders.csv is not a file: expected a sweep folder")
     rows = rows_of(args.dir)
     if not rows:
         sys.exit(f"warmup_frames: no rows with each_frame_ms under {args.dir}/rows")
-    counts = {(w, k) for w, k, _ in rows}
+    counts = {(w, k) for w, k, _, _ in rows}
     if len(counts) != 1:
         sys.exit(f"warmup_frames: rows of several (warm-up, timed) counts {sorted(counts)}: "
                  "expected one sweep's")
@@ -72,10 +85,19 @@ def main():
     print(f"# warmup_frames: {len(rows)} rows of {args.dir}, each with {warmup} warm-up and "
           f"{timed} timed frames; ratio = median of the frames a sweep with w warm-up frames "
           f"would time / the row's timed median")
-    print(f"{'pass':6s} {'w':>7s} {'rows':>6s} {'geo_mean':>10s} {'se_log':>8s} {'p5':>7s} "
+    print(f"{'pass':7s} {'w':>7s} {'rows':>6s} {'geo_mean':>10s} {'se_log':>8s} {'p5':>7s} "
           f"{'p50':>7s} {'p95':>7s} {'max':>7s}")
     for name in ("frame", "ssao"):
         report(rows, warmup, timed, name)
+    # The same, apart: a method's first row on a view (after its limit, when
+    # the sweep renders limits) and the rows that follow a row of its own.
+    for follows, what in ((False, "first rows of a method on a view"),
+                          (True, "rows after a row of the same method")):
+        group = [r for r in rows if r[3] == follows]
+        if group:
+            print(f"# {what}:")
+            for name in ("frame", "ssao", "gbuffer"):
+                report(group, warmup, timed, name)
 
 
 if __name__ == "__main__":
