@@ -18,6 +18,7 @@ Usage: /usr/bin/python3 bench/perf/warmup_frames.py DIR
 (DIR from, for example, ssaobench sweep ... --render-only --warmup-frames 2)
 """
 import argparse
+import collections
 import csv
 import json
 import pathlib
@@ -26,11 +27,15 @@ import sys
 import numpy as np
 
 
+# A timed row: its warm-up and timed frame counts, {pass: [ms per frame]},
+# and whether the row drawn before it was of the same method on the same
+# view (so that no other method's program ran between them).
+Row = collections.namedtuple("Row", "warmup timed each follows")
+
+
 def rows_of(folder):
-    """(warm-up frames, timed frames, {pass: [ms per frame]}, follows) of every
-    timed row, in the order renders.csv lists them (the order they were
-    drawn); follows: the row before it was of the same method on the same
-    view, so that no other program ran between them."""
+    """Every timed row, in the order renders.csv lists them (the order they
+    were drawn)."""
     out = []
     before = None
     for row in csv.DictReader(open(pathlib.Path(folder) / "renders.csv", newline="")):
@@ -40,8 +45,8 @@ def rows_of(folder):
         if each is None or "warmup_frames" not in info:
             continue  # a folder older than each_frame_ms
         method = (row["scene"], row["view"], row["method"], row["radius_scale"])
-        out.append((int(info["warmup_frames"]), int(info["timed_frames"]), each,
-                    method == before))
+        out.append(Row(int(info["warmup_frames"]), int(info["timed_frames"]), each,
+                       method == before))
         before = method
     return out
 
@@ -55,7 +60,7 @@ def summary(log_ratios):
 
 
 def report(rows, warmup, timed, name):
-    times = np.array([each[name] for _, _, each, _ in rows])
+    times = np.array([row.each[name] for row in rows])
     reference = np.median(times[:, warmup:warmup + timed], axis=1)
     for w in range(warmup):
         median = np.median(times[:, w:w + timed], axis=1)
@@ -75,7 +80,7 @@ def main():
     rows = rows_of(args.dir)
     if not rows:
         sys.exit(f"warmup_frames: no rows with each_frame_ms under {args.dir}/rows")
-    counts = {(w, k) for w, k, _, _ in rows}
+    counts = {(row.warmup, row.timed) for row in rows}
     if len(counts) != 1:
         sys.exit(f"warmup_frames: rows of several (warm-up, timed) counts {sorted(counts)}: "
                  "expected one sweep's")
@@ -93,7 +98,7 @@ def main():
     # the sweep renders limits) and the rows that follow a row of its own.
     for follows, what in ((False, "first rows of a method on a view"),
                           (True, "rows after a row of the same method")):
-        group = [r for r in rows if r[3] == follows]
+        group = [row for row in rows if row.follows == follows]
         if group:
             print(f"# {what}:")
             for name in ("frame", "ssao", "gbuffer"):
