@@ -25,24 +25,50 @@ float hemi_visibility(vec3 p, vec3 w, float s) {
 // ray in depth: a plane seen at a grazing angle is then no staircase, which
 // would read as occlusion. Each step reads its texel's depth and normal.
 #ifdef P_thickness
-float behind_texel(vec3 q) {
-    ivec2 texel = clamp(ivec2(floor(project(q))), ivec2(0), u_size - 1);
+// A step's camera arithmetic as products: the reciprocals of project's and
+// view_position's divisors, taken once a direction. llvmpipe divides at
+// several times the cost of a product; q's texel and its surface point move
+// by float rounding only.
+struct MarchCamera {
+    vec2 ndc_per_view;  // 1 / (tan(fov_y / 2) aspect, tan(fov_y / 2))
+    vec2 view_per_ndc;  // (tan(fov_y / 2) aspect, tan(fov_y / 2))
+    vec2 ndc_per_texel; // 2 / size
+};
+
+MarchCamera march_camera() {
+    MarchCamera c;
+    c.view_per_ndc = vec2(u_tan_half_fov_y * u_aspect, u_tan_half_fov_y);
+    c.ndc_per_view = 1.0 / c.view_per_ndc;
+    c.ndc_per_texel = 2.0 / vec2(u_size);
+    return c;
+}
+
+// Whether q lies behind its texel's plane by more than beta R and less than
+// T R along its view ray: behind = -q.z (1 - m.s / m.q) for the texel's
+// centre s and normal m, compared through the product by m.q < 0, so that
+// no step divides. Never on background (nothing there) or where q's view
+// ray misses the texel's plane in front of the eye.
+bool blocked_at(vec3 q, MarchCamera c) {
+    vec2 window = (q.xy * c.ndc_per_view * (1.0 / -q.z) + 1.0) * 0.5 * vec2(u_size);
+    ivec2 texel = clamp(ivec2(floor(window)), ivec2(0), u_size - 1);
     float z = texelFetch(u_depth, texel, 0).r;
-    vec3 surface = view_position(vec2(texel) + 0.5, z);
+    vec3 surface = vec3(((vec2(texel) + 0.5) * c.ndc_per_texel - 1.0) * c.view_per_ndc * z, -z);
     vec3 m = texelFetch(u_normal, texel, 0).xyz;
     float mq = dot(m, q);
-    // -1 on background (nothing there) and where q's view ray misses the
-    // texel's plane in front of the eye; selected rather than branched to.
-    return z <= 0.0 || mq >= 0.0 ? -1.0 : -q.z * (1.0 - dot(m, surface) / mq);
+    float behind_mq = -q.z * (mq - dot(m, surface));
+    return z > 0.0 && mq < 0.0 && behind_mq < 0.05 * u_radius * mq &&
+           behind_mq > P_thickness * u_radius * mq;
 }
 
 // Every step is read, even after one blocks: leaving the loop early cost
 // about 15% of hemi-march's pass on llvmpipe, more than the steps it saves.
 float march_visibility(vec3 p, vec3 w, int steps, float xi) {
+    MarchCamera c = march_camera();
+    vec3 step = (u_radius / float(steps)) * w;
     bool blocked = false;
     for (int k = 0; k < steps; ++k) {
-        float delta = behind_texel(p + u_radius * ((float(k) + 1.0 - xi) / float(steps)) * w);
-        blocked = blocked || (delta > 0.05 * u_radius && delta < P_thickness * u_radius);
+        bool here = blocked_at(p + (float(k) + 1.0 - xi) * step, c);
+        blocked = blocked || here;
     }
     return blocked ? 0.0 : 1.0;
 }
