@@ -251,6 +251,41 @@ TEST(Sweep, WarmupFramesAreKeptAndCompared) {
     EXPECT_NE(refused.output.find("no warm-up frame"), std::string::npos) << refused.output;
 }
 
+// limit_samples.py compares the bias/variance split of two sweeps that
+// differ only in --limit-samples, and refuses two that are not the same rows.
+TEST(Sweep, LimitSamplesAreCompared) {
+    TempDir dir;
+    const std::string small = "sweep --scenes corner --methods crytek,hemi-uniform --samples 8,16 "
+                              "--width 24 --height 24 --ref-rays 16 --frames 1 --oracles none "
+                              "--cache " +
+                              (dir / "cache").string();
+    for (const char* limit : {"64", "32"}) {
+        const Result r =
+            ssaobench(small + " --limit-samples " + limit + " --out " + (dir / limit).string());
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+    const std::string script =
+        "/usr/bin/python3 " SSAOBENCH_SOURCE_DIR "/bench/perf/limit_samples.py ";
+    const Result compared =
+        test::run_command(script + (dir / "64").string() + " " + (dir / "32").string());
+    ASSERT_EQ(compared.exit_code, 0) << compared.output;
+    EXPECT_NE(compared.output.find("4 method rows, limit samples 64 (A) against 32 (B)"),
+              std::string::npos)
+        << compared.output;
+    EXPECT_NE(compared.output.find("bias_ao "), std::string::npos) << compared.output;
+    // Against another reference (32 rays, not 16) the same rows have other
+    // RMSEs: not the same renders, said as such.
+    std::string other_sweep = small;
+    other_sweep.replace(other_sweep.find("--ref-rays 16"), 13, "--ref-rays 32");
+    const Result other =
+        ssaobench(other_sweep + " --limit-samples 32 --out " + (dir / "other").string());
+    ASSERT_EQ(other.exit_code, 0) << other.output;
+    const Result refused =
+        test::run_command(script + (dir / "64").string() + " " + (dir / "other").string());
+    EXPECT_NE(refused.exit_code, 0);
+    EXPECT_NE(refused.output.find("differ in rmse_ao"), std::string::npos) << refused.output;
+}
+
 // Rows with other parameters go to folders of their own.
 TEST(Sweep, ParametersNameTheRowFolder) {
     TempDir dir;

@@ -21,14 +21,14 @@ import sys
 
 
 def method_rows(folder):
-    """{(scene, view, method, params, samples, seed): row} of DIR/sweep.csv's method rows."""
+    """{row key: row} of DIR/sweep.csv's method rows (the key: sweep.h's key columns)."""
     path = pathlib.Path(folder) / "sweep.csv"
     if not path.is_file():
         sys.exit(f"limit_samples: {path} is not a file")
     with path.open(newline="") as f:
         rows = [r for r in csv.DictReader(f) if r.get("row_kind") == "method"]
-    return {(r["scene"], r["view"], r["method"], r["params"], r["samples"], r["seed"]): r
-            for r in rows}
+    return {(r["scene"], r["view"], r["method"], r["params"], r["samples"], r["seed"],
+             r.get("accumulate", "1"), r["radius_scale"]): r for r in rows}
 
 
 def limit_samples_of(rows, folder):
