@@ -36,9 +36,11 @@ Row = collections.namedtuple("Row", "warmup timed each follows")
 def rows_of(folder):
     """Every timed row, in the order renders.csv lists them (the order they
     were drawn)."""
+    with open(pathlib.Path(folder) / "renders.csv", newline="") as f:
+        renders = list(csv.DictReader(f))
     out = []
     before = None
-    for row in csv.DictReader(open(pathlib.Path(folder) / "renders.csv", newline="")):
+    for row in renders:
         path = pathlib.Path(folder) / row["row_dir"] / "render.json"
         info = json.loads(path.read_text())
         each = info.get("each_frame_ms")
