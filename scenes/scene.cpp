@@ -193,6 +193,26 @@ void transform_geometry(Scene& scene, double scale, const glm::dvec3& translate)
     }
 }
 
+void add_ground_plane(Scene& scene, double y, double half_size, glm::dvec2 centre_xz,
+                      glm::vec3 color) {
+    const auto first = static_cast<std::uint32_t>(scene.positions.size());
+    const double corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (const auto& c : corners) {
+        scene.positions.push_back(
+            {centre_xz.x + c[0] * half_size, y, centre_xz.y + c[1] * half_size});
+        scene.normals.push_back({0, 1, 0});
+        if (!scene.uvs.empty()) {
+            scene.uvs.push_back({0, 0}); // the ground's material has no mask
+        }
+    }
+    const auto material = static_cast<std::uint32_t>(scene.materials.size());
+    scene.materials.push_back(Material{"ground", color, std::nullopt});
+    // Counter-clockwise seen from above (+y): (-,-) (-,+) (+,+), then (+,+) (+,-) (-,-).
+    scene.triangles.push_back({first, first + 3, first + 2});
+    scene.triangles.push_back({first + 2, first + 1, first});
+    scene.triangle_materials.insert(scene.triangle_materials.end(), 2, material);
+}
+
 std::uint64_t geometry_hash(const Scene& scene) {
     XXH3_state_t* state = XXH3_createState();
     XXH3_64bits_reset(state);

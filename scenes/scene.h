@@ -94,6 +94,11 @@ void finalize_geometry(Scene& scene, const std::string& source);
 // uniform positive scale).
 void transform_geometry(Scene& scene, double scale, const glm::dvec3& translate);
 
+// Appends a square of side 2 * half_size at height y, centred on (cx, cz),
+// facing +y, with its own material: a ground the model lacks.
+void add_ground_plane(Scene& scene, double y, double half_size, glm::dvec2 centre_xz,
+                      glm::vec3 color);
+
 // A 64-bit hash of everything in the geometry that changes an AO image.
 std::uint64_t geometry_hash(const Scene& scene);
 

@@ -141,6 +141,23 @@ void read_transform(const CardReader& r, const json& v, SceneCard& card) {
     }
 }
 
+void read_ground(const CardReader& r, const json& v, SceneCard& card) {
+    r.only_fields(v, "ground", {"y", "half_size", "color"});
+    GroundPlane g;
+    g.y = r.number(r.required(v, "ground", "y"), "ground.y");
+    if (v.contains("half_size")) {
+        g.half_size = r.positive(v["half_size"], "ground.half_size");
+    }
+    if (v.contains("color")) {
+        const glm::dvec3 c = r.vec3(v["color"], "ground.color");
+        if (c.x < 0 || c.y < 0 || c.z < 0 || c.x > 1 || c.y > 1 || c.z > 1) {
+            r.fail("ground.color", "expected 3 numbers in 0..1, got " + v["color"].dump());
+        }
+        g.color = glm::vec3(c);
+    }
+    card.ground = g;
+}
+
 } // namespace
 
 SceneCard parse_scene_card(const json& j, const std::string& source,
@@ -148,7 +165,7 @@ SceneCard parse_scene_card(const json& j, const std::string& source,
     const CardReader r(source);
     r.only_fields(j, "",
                   {"name", "description", "paper_scene", "model", "builtin", "ao_radius",
-                   "resolution", "views", "light", "transform"});
+                   "resolution", "views", "light", "transform", "ground"});
     SceneCard card;
     card.source = source;
     card.json = j;
@@ -190,6 +207,9 @@ SceneCard parse_scene_card(const json& j, const std::string& source,
     }
     if (j.contains("transform")) {
         read_transform(r, j["transform"], card);
+    }
+    if (j.contains("ground")) {
+        read_ground(r, j["ground"], card);
     }
     return card;
 }

@@ -15,6 +15,14 @@
 
 namespace ssao {
 
+// A square ground quad the card adds under a model that has none (y is up):
+// at height y, centred under the model's bounds, facing +y.
+struct GroundPlane {
+    double y = 0;
+    std::optional<double> half_size; // default: 5 x the model's larger horizontal half-extent
+    glm::vec3 color{0.8f};
+};
+
 struct SceneCard {
     std::string name;
     std::string source;                         // the card's path, or "built-in"
@@ -28,7 +36,8 @@ struct SceneCard {
     DirectionalLight light;
     double scale = 1.0;
     glm::dvec3 translate{0.0};
-    nlohmann::json json; // the card as read, recorded in outputs
+    std::optional<GroundPlane> ground; // in the transformed units
+    nlohmann::json json;               // the card as read, recorded in outputs
 };
 
 // `source` names the card in messages; `base_dir` resolves `model`.

@@ -148,6 +148,13 @@ Scene load_scene(const SceneCard& card) {
     if (card.scale != 1.0 || card.translate != glm::dvec3(0.0)) {
         transform_geometry(scene, card.scale, card.translate);
     }
+    if (card.ground) {
+        const Bounds b = scene.bounds();
+        const double half = card.ground->half_size.value_or(
+            5.0 * 0.5 * std::max(b.max.x - b.min.x, b.max.z - b.min.z));
+        add_ground_plane(scene, card.ground->y, half, {b.center().x, b.center().z},
+                         card.ground->color);
+    }
     scene.name = card.name;
     scene.views = card.views;
     scene.ao_radius_world = card.ao_radius_world;

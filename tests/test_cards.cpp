@@ -116,6 +116,43 @@ TEST(SceneCard, TransformScalesAndTranslatesTheModel) {
     EXPECT_NEAR(b.max.y, 4.0, 1e-9); // the unit sphere's top, at y = 2, scaled
 }
 
+// A card's ground: two triangles facing +y under the model, their own
+// material, and a different geometry hash (the reference cache's key).
+TEST(SceneCard, GroundAddsAQuadFacingUpUnderTheModel) {
+    json j = valid_card();
+    const Scene bare = load_scene(parse_scene_card(j, "card.json", "."));
+    j["ground"] = {{"y", -1.5}, {"color", {0.5, 0.5, 0.5}}};
+    const Scene s = load_scene(parse_scene_card(j, "card.json", "."));
+    ASSERT_EQ(s.triangles.size(), bare.triangles.size() + 2);
+    const Bounds b = bare.bounds();
+    const double half = 2.5 * std::max(b.max.x - b.min.x, b.max.z - b.min.z);
+    for (std::size_t t = bare.triangles.size(); t < s.triangles.size(); ++t) {
+        const glm::uvec3 tri = s.triangles[t];
+        const glm::dvec3 n = glm::cross(s.positions[tri[1]] - s.positions[tri[0]],
+                                        s.positions[tri[2]] - s.positions[tri[0]]);
+        EXPECT_GT(n.y, 0.0); // counter-clockwise from above
+        EXPECT_NEAR(n.y, 4 * half * half, 1e-6 * half * half); // twice a half-square
+        EXPECT_EQ(s.materials[s.triangle_materials[t]].name, "ground");
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_DOUBLE_EQ(s.positions[tri[k]].y, -1.5);
+            EXPECT_EQ(s.normals[tri[k]], glm::vec3(0, 1, 0));
+        }
+    }
+    EXPECT_NE(geometry_hash(s), geometry_hash(bare));
+    j["ground"] = {{"y", 0}, {"half_size", 3}};
+    EXPECT_NEAR(load_scene(parse_scene_card(j, "card.json", ".")).bounds().max.x,
+                std::max(b.max.x, b.center().x + 3), 1e-9);
+
+    j["ground"] = {{"height", 0}};
+    expect_field_error(j, "ground.height");
+    j["ground"] = json::object();
+    expect_field_error(j, "ground.y");
+    j["ground"] = {{"y", 0}, {"half_size", 0}};
+    expect_field_error(j, "ground.half_size");
+    j["ground"] = {{"y", 0}, {"color", {2, 0, 0}}};
+    expect_field_error(j, "ground.color");
+}
+
 // Far from the origin, double then float precision run out: a card whose
 // coordinates cannot resolve the AO radius is bad input naming what to move
 // (an eye beyond about 1e18 made Embree abort), while one at 1e8 loads.

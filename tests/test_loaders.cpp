@@ -140,6 +140,40 @@ TEST(ObjLoader, AlphaMaskFromMapD) {
     EXPECT_THROW(load_model(dir / "nomask.obj"), InputError);
 }
 
+// Foliage exporters cut leaves by map_Kd's alpha (the scrub pine): with no
+// map_d, an RGBA map_Kd whose alpha cuts is the mask; an opaque RGBA or an
+// RGB map_Kd adds none; map_d wins where both are given.
+TEST(ObjLoader, AlphaMaskFromMapKdAlpha) {
+    TempDir dir;
+    // 2 x 2 RGBA, left column transparent; the same colours fully opaque.
+    write_png_bytes(dir / "leaf.png", 2, 2, 4, {9, 9, 9, 0, 9, 9, 9, 255, 9, 9, 9, 0, 9, 9, 9, 255},
+                    "");
+    write_png_bytes(dir / "solid.png", 2, 2, 4,
+                    {9, 9, 9, 255, 9, 9, 9, 255, 9, 9, 9, 255, 9, 9, 9, 255}, "");
+    write_png_bytes(dir / "rgb.png", 2, 2, 3, {9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9}, "");
+    write_png_grey(dir / "right.png", {1.0f, 0.0f, 1.0f, 0.0f}, 2, 2);
+    write_text(dir / "m.mtl", "newmtl cut\nmap_Kd leaf.png\nnewmtl solid\nmap_Kd solid.png\n"
+                              "newmtl rgb\nmap_Kd rgb.png\nnewmtl both\nmap_Kd leaf.png\n"
+                              "map_d right.png\nnewmtl absent\nmap_Kd absent.png\n");
+    std::string obj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\n";
+    for (const char* m : {"cut", "solid", "rgb", "both", "absent"}) {
+        obj += std::string("usemtl ") + m + "\nf 1/1 2/2 3/3\n";
+    }
+    write_text(dir / "m.obj", obj);
+    const Scene s = load_model(dir / "m.obj");
+    ASSERT_EQ(s.triangles.size(), 5u);
+    const auto mask = [&](int t) { return s.materials[s.triangle_materials[t]].alpha_mask; };
+    ASSERT_TRUE(mask(0).has_value());
+    EXPECT_FALSE(mask(0)->opaque_at({0.25f, 0.5f}));
+    EXPECT_TRUE(mask(0)->opaque_at({0.75f, 0.5f}));
+    EXPECT_FALSE(mask(1).has_value());
+    EXPECT_FALSE(mask(2).has_value());
+    ASSERT_TRUE(mask(3).has_value());
+    EXPECT_TRUE(mask(3)->opaque_at({0.25f, 0.5f})); // map_d's, not map_Kd's
+    EXPECT_FALSE(mask(3)->opaque_at({0.75f, 0.5f}));
+    EXPECT_FALSE(mask(4).has_value()); // a missing colour map is not AO's concern
+}
+
 // A glTF file with one triangle (or what `positions` and `indices` say),
 // buffer embedded as base64.
 std::string base64(const std::vector<unsigned char>& bytes) {

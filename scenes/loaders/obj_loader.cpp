@@ -1,12 +1,18 @@
 // Wavefront OBJ + MTL loader on tinyobjloader (polygons fan-triangulated).
 // Materials give Kd as base colour and map_d as alpha mask (its alpha channel
-// where it has one, else its luminance; cutoff 0.5). Other maps are ignored:
-// AO needs none of them.
+// where it has one, else its luminance; cutoff 0.5). A material without map_d
+// whose map_Kd image has an alpha channel that cuts somewhere is alpha-tested
+// by that channel, as foliage exporters write it (the scrub pine's needles);
+// an RGB map_Kd, or one whose alpha is opaque everywhere, adds no mask. Other
+// maps are ignored: AO needs none of them.
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
 
@@ -20,15 +26,10 @@ namespace ssao {
 
 namespace {
 
-AlphaMask load_mask_image(const std::filesystem::path& file, const std::string& material) {
+AlphaMask decode_mask(const std::filesystem::path& file, bool has_alpha) {
     int w = 0;
     int h = 0;
     int comps = 0;
-    if (!stbi_info(file.c_str(), &w, &h, &comps)) {
-        throw InputError(file.string() + ": alpha mask (map_d) of material '" + material +
-                         "' is missing or not a readable image");
-    }
-    const bool has_alpha = comps == 2 || comps == 4;
     unsigned char* pixels = stbi_load(file.c_str(), &w, &h, &comps, has_alpha ? 4 : 1);
     if (!pixels) {
         throw InputError(file.string() + ": cannot decode alpha mask (" + stbi_failure_reason() +
@@ -50,13 +51,60 @@ AlphaMask load_mask_image(const std::filesystem::path& file, const std::string& 
     return mask;
 }
 
+// Decoded masks by file: many materials share one atlas (Lost Empire's 14).
+class MaskImages {
+  public:
+    explicit MaskImages(std::filesystem::path dir) : dir_(std::move(dir)) {}
+
+    AlphaMask from_map_d(const std::string& name, const std::string& material) {
+        const std::filesystem::path file = dir_ / name;
+        int w = 0, h = 0, comps = 0;
+        if (!stbi_info(file.c_str(), &w, &h, &comps)) {
+            throw InputError(file.string() + ": alpha mask (map_d) of material '" + material +
+                             "' is missing or not a readable image");
+        }
+        return cached(file, comps == 2 || comps == 4);
+    }
+
+    // The map_Kd image's alpha when it has one that cuts; none otherwise. An
+    // unreadable map_Kd is left to what reads colour: AO does not need it.
+    std::optional<AlphaMask> from_map_kd(const std::string& name) {
+        const std::filesystem::path file = dir_ / name;
+        int w = 0, h = 0, comps = 0;
+        if (!stbi_info(file.c_str(), &w, &h, &comps) || (comps != 2 && comps != 4)) {
+            return std::nullopt;
+        }
+        AlphaMask mask = cached(file, true);
+        const bool cuts = std::any_of(mask.alpha.begin(), mask.alpha.end(), [&](std::uint8_t a) {
+            return static_cast<float>(a) / 255.0f < mask.cutoff;
+        });
+        return cuts ? std::optional<AlphaMask>(std::move(mask)) : std::nullopt;
+    }
+
+  private:
+    const AlphaMask& cached(const std::filesystem::path& file, bool has_alpha) {
+        const std::string key = file.string() + (has_alpha ? "#a" : "#l");
+        auto it = masks_.find(key);
+        if (it == masks_.end()) {
+            it = masks_.emplace(key, decode_mask(file, has_alpha)).first;
+        }
+        return it->second;
+    }
+
+    std::filesystem::path dir_;
+    std::map<std::string, AlphaMask> masks_;
+};
+
 std::vector<Material> obj_materials(const std::vector<tinyobj::material_t>& mats,
                                     const std::filesystem::path& dir) {
     std::vector<Material> out;
+    MaskImages images(dir);
     for (const tinyobj::material_t& m : mats) {
         Material mat{m.name, glm::vec3(m.diffuse[0], m.diffuse[1], m.diffuse[2]), std::nullopt};
         if (!m.alpha_texname.empty()) {
-            mat.alpha_mask = load_mask_image(dir / m.alpha_texname, m.name);
+            mat.alpha_mask = images.from_map_d(m.alpha_texname, m.name);
+        } else if (!m.diffuse_texname.empty()) {
+            mat.alpha_mask = images.from_map_kd(m.diffuse_texname);
         }
         out.push_back(std::move(mat));
     }
