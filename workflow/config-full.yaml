@@ -10,7 +10,8 @@ work: out/workflow-full-shards
 cache: ""
 
 common:
-  scenes: [builtin, sibenik, sponza-dabrovic, living-room, cornell-box, bunny, dragon, buddha, lucy]
+  scenes: [builtin, sibenik, sponza-dabrovic, living-room, cornell-box, bunny, dragon, buddha, lucy,
+           lost-empire, scrub-pine, sports-car, mori-knob]
   views: 8
   width: null  # each card's resolution (a --configfile extends config.yaml: null drops a key)
   height: null
