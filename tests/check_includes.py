@@ -12,7 +12,7 @@ may include any):
   renderers/     common/, scenes/, renderers/ (not reference/, not Embree or TBB:
                  the renderer-only build has neither)
   bench/metrics/ common/, scenes/, bench/metrics/ (not renderers/ or reference/)
-  bench/tune/    common/, scenes/, renderers/, bench/tune/
+  bench/tune/    common/, scenes/, renderers/, bench/metrics/, bench/tune/
   bench/folder/  common/, scenes/, reference/oracle_catalogue.h, bench/metrics/,
                  bench/folder/ (the sweep folder's layout: what sweep and
                  analysis both read, so it is neither's)
@@ -39,7 +39,7 @@ ALLOWED = {
     "reference": ("common/", "scenes/", "reference/"),
     "renderers": ("common/", "scenes/", "renderers/"),
     "bench/metrics": ("common/", "scenes/", "bench/metrics/"),
-    "bench/tune": ("common/", "scenes/", "renderers/", "bench/tune/"),
+    "bench/tune": ("common/", "scenes/", "renderers/", "bench/metrics/", "bench/tune/"),
     "bench/folder": ("common/", "scenes/", "reference/oracle_catalogue.h", "bench/metrics/",
                      "bench/folder/"),
     "bench/analysis": ("common/", "scenes/", "reference/", "renderers/code_hash.h",

@@ -66,7 +66,8 @@ TEST(TunedSweep, RowsCarryTheirFoldAndAgreeWithTheTunesScores) {
     ASSERT_EQ(tune.exit_code, 0) << tune.output;
     std::ifstream in(dir / "t" / "tuned.json");
     const nlohmann::json tuned = nlohmann::json::parse(in);
-    const nlohmann::json& hbao = tuned.at("methods").at("hbao").at("folds");
+    const nlohmann::json& hbao =
+        tuned.at("methods").at("hbao").at("variants").at("rmse_ao/affine/8").at("folds");
     ASSERT_TRUE(hbao.contains("corner") && hbao.contains("*"));
 
     const auto sweep =
@@ -104,6 +105,72 @@ TEST(TunedSweep, RowsCarryTheirFoldAndAgreeWithTheTunesScores) {
                   common + " --out " + (dir / "b").string());
     EXPECT_EQ(bad.exit_code, 2);
     EXPECT_NE(bad.output.find("bad.json"), std::string::npos) << bad.output;
+}
+
+// Tuned per sample count: rows at N take the fit at N, or at the nearest N
+// the tune has (the sweep says so); a test scene's rows take the fit on all
+// training scenes; --tuned-variant picks another calibration's fits.
+TEST(TunedSweep, RowsTakeTheFitOfTheirSampleCount) {
+    TempDir dir;
+    const std::string common =
+        " --width 32 --height 32 --ref-rays 16 --cache " + (dir / "cache").string();
+    const auto tune = ssaobench("tune --methods hbao --scenes corner,sphere-on-plane "
+                                "--test-scenes cornell-like --samples 8,16 "
+                                "--calibration affine,offset --max-evaluations 5 --no-self" +
+                                common + " --out " + (dir / "t").string());
+    ASSERT_EQ(tune.exit_code, 0) << tune.output;
+    std::ifstream in(dir / "t" / "tuned.json");
+    const nlohmann::json variants =
+        nlohmann::json::parse(in).at("methods").at("hbao").at("variants");
+    ASSERT_EQ(variants.size(), 4u);
+    const nlohmann::json& test = variants.at("rmse_ao/affine/16").at("test");
+    ASSERT_TRUE(test.contains("cornell-like"));
+    EXPECT_EQ(variants.at("rmse_ao/offset/8").at("folds").at("*").at("params").at("ao_scale"), "1");
+
+    const auto sweep =
+        ssaobench("sweep --scenes cornell-like --methods hbao --samples 8,16,32 "
+                  "--frames 1 --limit-samples 0 --oracles none --tuned " +
+                  (dir / "t" / "tuned.json").string() + common + " --out " + (dir / "s").string());
+    ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
+    EXPECT_NE(sweep.output.find("hbao+tuned: tuned.json has no fit at some sample counts; the "
+                                "nearest is used (32 uses 16)"),
+              std::string::npos)
+        << sweep.output;
+    const auto rows = csv_rows(dir / "s" / "sweep.csv");
+    for (const auto& [samples, fit] : {std::pair{"8", "8"}, {"16", "16"}, {"32", "16"}}) {
+        const std::map<std::string, std::string>* row = nullptr;
+        for (const auto& r : rows) {
+            row = r.at("method") == "hbao+tuned" && r.at("samples") == samples ? &r : row;
+        }
+        ASSERT_TRUE(row) << samples;
+        const nlohmann::json& params =
+            variants.at(std::string("rmse_ao/affine/") + fit).at("folds").at("*").at("params");
+        for (const auto& [key, value] : params.items()) {
+            EXPECT_NE(row->at("params").find(key + "=" + value.get<std::string>()),
+                      std::string::npos)
+                << samples << ": " << row->at("params");
+        }
+    }
+    const auto offset = ssaobench(
+        "sweep --scenes cornell-like --methods hbao --samples 8 --frames 1 --limit-samples 0 "
+        "--oracles none --tuned-variant rmse_ao/offset --tuned " +
+        (dir / "t" / "tuned.json").string() + common + " --out " + (dir / "o").string());
+    ASSERT_EQ(offset.exit_code, 0) << offset.output;
+    const auto offset_rows = csv_rows(dir / "o" / "sweep.csv");
+    const auto* row = find_row(offset_rows, "cornell-like", "hbao+tuned");
+    ASSERT_TRUE(row);
+    for (const auto& [key, value] :
+         variants.at("rmse_ao/offset/8").at("folds").at("*").at("params").items()) {
+        EXPECT_NE(row->at("params").find(key + "=" + value.get<std::string>()), std::string::npos)
+            << row->at("params");
+    }
+    const auto missing = ssaobench(
+        "sweep --scenes cornell-like --methods hbao --samples 8 --tuned-variant ssim_shaded/affine "
+        "--tuned " +
+        (dir / "t" / "tuned.json").string() + common + " --out " + (dir / "m").string());
+    EXPECT_EQ(missing.exit_code, 2);
+    EXPECT_NE(missing.output.find("no fit of variant ssim_shaded/affine"), std::string::npos)
+        << missing.output;
 }
 
 } // namespace

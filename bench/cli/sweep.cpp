@@ -41,7 +41,11 @@ void add_selection_options(CLI::App* sub, SweepOptions* o) {
     sub->add_option("--param", o->params, "METHOD.KEY=VALUE (repeatable)");
     sub->add_option("--tuned", o->tuned,
                     "tuned.json of ssaobench tune: each tuned method also at its scene's fold's "
-                    "parameters (method METHOD+tuned, row_kind tuned)");
+                    "parameters, fitted at the row's sample count or the nearest the tune has "
+                    "(method METHOD+tuned, row_kind tuned)");
+    sub->add_option("--tuned-variant", o->tuned_variant,
+                    "The tune's OBJECTIVE/CALIBRATION whose fits --tuned uses")
+        ->capture_default_str();
     sub->add_option("--redo", o->redo,
                     "Methods whose rows and limits are done again even where their code hashes "
                     "match today's (a resume redoes what changed by itself)")

@@ -1,7 +1,10 @@
 // `ssaobench tune`: each method at its best parameters, fitted on other
-// scenes and scored on held-out ones (bench/tune/cross_validation.h). Writes
-// DIR/tuned.json after each method (a rerun with the same settings keeps the
-// methods done); `sweep --tuned DIR/tuned.json` renders the tuned variants.
+// scenes and scored on held-out ones and on a test set no search sees
+// (bench/tune/cross_validation.h), for every sample count, objective and
+// calibration asked for (a variant each). Writes DIR/tuned.json after each
+// method and variant (a rerun with the same settings keeps what is done, and
+// one with other variants adds them); `sweep --tuned DIR/tuned.json` renders
+// the tuned variants.
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -30,11 +33,12 @@ struct TuneCommandOptions {
     MethodSources method_sources;
     std::vector<std::string> methods{"all"};
     std::vector<std::string> scenes;
+    std::vector<std::string> test_scenes;
     std::vector<std::string> bounds; // METHOD.KEY=LO:HI
     std::vector<std::string> params; // METHOD.KEY=VALUE, kept fixed
-    std::string objective = "rmse_ao";
-    std::string calibration = "affine";
-    int samples = 64;
+    std::vector<std::string> objectives{"rmse_ao"};
+    std::vector<std::string> calibrations{"affine"};
+    std::vector<int> samples{64};
     int width = 256;
     int height = 256;
     int views = 0; // 0: every view
@@ -74,18 +78,47 @@ std::vector<const SsaoMethod*> tune_methods(const std::vector<std::string>& name
     return out;
 }
 
+void check_lists(const TuneCommandOptions& o) {
+    for (int n : o.samples) {
+        if (n < 1 || n > kMaxSamples) {
+            throw InputError("--samples " + std::to_string(n) + ": expected 1 to " +
+                             std::to_string(kMaxSamples));
+        }
+    }
+    const auto check = [](const std::vector<std::string>& given,
+                          const std::vector<std::string>& known, const std::string& option) {
+        for (const std::string& g : given) {
+            if (std::find(known.begin(), known.end(), g) == known.end()) {
+                std::string list;
+                for (const std::string& k : known) {
+                    list += (list.empty() ? "" : ", ") + k;
+                }
+                throw InputError(option + " " + g + ": expected one of " + list);
+            }
+        }
+    };
+    check(o.objectives, tune::objective_names(), "--objective");
+    check(o.calibrations, tune::calibration_names(), "--calibration");
+    for (const std::string& t : o.test_scenes) {
+        if (std::find(o.scenes.begin(), o.scenes.end(), t) != o.scenes.end()) {
+            throw InputError("--test-scenes " + t +
+                             ": also in --scenes; a test scene is one "
+                             "that no search sees");
+        }
+    }
+}
+
 tune::TuneOptions parse_options(const TuneCommandOptions& o,
                                 const std::vector<const SsaoMethod*>& methods) {
+    check_lists(o);
     tune::TuneOptions t;
-    if (o.calibration != "affine" && o.calibration != "none") {
-        throw InputError("--calibration " + o.calibration + ": expected affine or none");
+    if (o.samples.empty() || o.objectives.empty() || o.calibrations.empty() || o.width < 8 ||
+        o.height < 8 || o.views < 0 || o.max_evaluations < 3) {
+        throw InputError("--samples, --objective and --calibration (at least one each), --width "
+                         "and --height (8 or more), --views (0: all) and --max-evaluations (3 or "
+                         "more) out of range");
     }
-    if (o.samples < 1 || o.samples > kMaxSamples || o.width < 8 || o.height < 8 || o.views < 0 ||
-        o.max_evaluations < 3) {
-        throw InputError("--samples (1 to 1024), --width and --height (8 or more), --views (0: "
-                         "all) and --max-evaluations (3 or more) out of range");
-    }
-    t.objective = {o.objective,          o.samples, o.width, o.height, o.calibration == "affine", 0,
+    t.objective = {o.objectives[0],      o.samples[0], o.width, o.height, o.calibrations[0], 0,
                    o.normal == "shading"};
     if (o.normal != "geometric" && o.normal != "shading") {
         throw InputError("--normal " + o.normal + ": expected geometric or shading");
@@ -96,6 +129,7 @@ tune::TuneOptions parse_options(const TuneCommandOptions& o,
     }
     t.search.f_tolerance = o.f_tolerance;
     t.self_fits = !o.no_self;
+    t.test_scenes = o.test_scenes;
     if (o.scan < 0 || o.scan == 1 || o.scan > 1000) {
         throw InputError("--scan " + std::to_string(o.scan) + ": expected 0 (none) or 2 to 1000");
     }
@@ -115,25 +149,20 @@ tune::TuneOptions parse_options(const TuneCommandOptions& o,
     }
     for (const SsaoMethod* m : methods) {
         tune::search_box(*m, t); // bad bounds: before any work
-        resolve_params(*m, std::max(o.samples, m->min_samples),
-                       t.fixed.count(m->name) ? t.fixed.at(m->name) : tune::Params{});
+        for (int n : o.samples) {
+            resolve_params(*m, std::max(n, m->min_samples),
+                           t.fixed.count(m->name) ? t.fixed.at(m->name) : tune::Params{});
+        }
     }
     return t;
 }
 
 nlohmann::json settings_json(const TuneCommandOptions& o) {
-    return {{"scenes", o.scenes},
-            {"objective", o.objective},
-            {"calibration", o.calibration},
-            {"samples", o.samples},
-            {"width", o.width},
-            {"height", o.height},
-            {"views", o.views},
-            {"reference_rays", o.ref_rays},
-            {"normal", o.normal},
-            {"params", o.params},
-            {"bounds", o.bounds},
-            {"max_evaluations", o.max_evaluations},
+    return {{"scenes", o.scenes},     {"test_scenes", o.test_scenes},
+            {"width", o.width},       {"height", o.height},
+            {"views", o.views},       {"reference_rays", o.ref_rays},
+            {"normal", o.normal},     {"params", o.params},
+            {"bounds", o.bounds},     {"max_evaluations", o.max_evaluations},
             {"self_fits", !o.no_self}};
 }
 
@@ -143,7 +172,9 @@ std::vector<std::unique_ptr<StudyScene>> load_study(const TuneCommandOptions& o,
                                                     const std::vector<const SsaoMethod*>& methods) {
     std::vector<std::unique_ptr<StudyScene>> study;
     const auto programs = std::make_shared<SsaoPrograms>();
-    for (const std::string& name : o.scenes) {
+    std::vector<std::string> names = o.scenes;
+    names.insert(names.end(), o.test_scenes.begin(), o.test_scenes.end());
+    for (const std::string& name : names) {
         auto s = std::make_unique<StudyScene>();
         s->card = resolve_scene_card(name, o.cards_dir);
         s->scene = load_scene(s->card);
@@ -183,7 +214,7 @@ std::vector<tune::TuneView> study_views(const std::vector<std::unique_ptr<StudyS
 // a tune of other settings.
 nlohmann::json open_tuned(const std::filesystem::path& file, const nlohmann::json& settings) {
     if (!std::filesystem::exists(file)) {
-        return {{"format", "ssaobench tuned 1"},
+        return {{"format", "ssaobench tuned 2"},
                 {"settings", settings},
                 {"methods", nlohmann::json::object()}};
     }
@@ -193,6 +224,10 @@ nlohmann::json open_tuned(const std::filesystem::path& file, const nlohmann::jso
         tuned = nlohmann::json::parse(in);
     } catch (const nlohmann::json::exception& e) {
         throw InputError(file.string() + ": not JSON (" + e.what() + ")");
+    }
+    if (tuned.value("format", "") != "ssaobench tuned 2") {
+        throw InputError(file.string() + ": not a tuned.json of this version (format '" +
+                         tuned.value("format", "") + "'); choose another --out");
     }
     if (tuned.value("settings", nlohmann::json()) != settings) {
         throw InputError(file.string() + ": made with other settings (" +
@@ -213,14 +248,44 @@ void print_summary(const tune::MethodTuning& t) {
             ++folds;
         }
     }
+    const std::string key = tune::variant_key(t.objective);
     if (folds > 0) {
-        std::printf("tune: %-16s mean held-out RMSE: defaults %.4f, calibrated %.4f, tuned %.4f "
-                    "(%d folds)\n",
-                    t.method.c_str(), defaults / folds, calibrated / folds, held_out / folds,
-                    folds);
+        std::printf("tune: %-16s %s mean held-out RMSE: defaults %.4f, calibrated %.4f, tuned "
+                    "%.4f (%d folds)\n",
+                    t.method.c_str(), key.c_str(), defaults / folds, calibrated / folds,
+                    held_out / folds, folds);
     }
-    std::printf("tune: %-16s %d renders in %.1f s\n", t.method.c_str(), t.renders, t.seconds);
+    double test = 0;
+    for (const tune::Fit& f : t.test) {
+        test += f.rmse_held_out * f.rmse_held_out;
+    }
+    if (!t.test.empty()) {
+        std::printf("tune: %-16s %s test-set RMSE (root mean over %zu scenes): tuned %.4f\n",
+                    t.method.c_str(), key.c_str(), t.test.size(),
+                    std::sqrt(test / static_cast<double>(t.test.size())));
+    }
+    std::printf("tune: %-16s %s %d renders in %.1f s\n", t.method.c_str(), key.c_str(), t.renders,
+                t.seconds);
     std::fflush(stdout);
+}
+
+// Every variant asked for: each sample count under each objective and
+// calibration.
+std::vector<tune::ObjectiveSettings> variants(const TuneCommandOptions& o,
+                                              const tune::ObjectiveSettings& first) {
+    std::vector<tune::ObjectiveSettings> out;
+    for (int n : o.samples) {
+        for (const std::string& objective : o.objectives) {
+            for (const std::string& calibration : o.calibrations) {
+                tune::ObjectiveSettings s = first;
+                s.samples = n;
+                s.objective = objective;
+                s.calibration = calibration;
+                out.push_back(s);
+            }
+        }
+    }
+    return out;
 }
 
 void run_tune(const TuneCommandOptions& o) {
@@ -229,26 +294,32 @@ void run_tune(const TuneCommandOptions& o) {
     }
     load_method_sources(o.method_sources);
     const std::vector<const SsaoMethod*> methods = tune_methods(o.methods);
-    const tune::TuneOptions options = parse_options(o, methods);
+    tune::TuneOptions options = parse_options(o, methods);
     const std::filesystem::path file = std::filesystem::path(o.out) / "tuned.json";
     nlohmann::json tuned = open_tuned(file, settings_json(o));
     const auto context = GLContext::create(parse_gl_backend(o.gl));
     const auto study = load_study(o, *context, methods);
     const std::vector<tune::TuneView> views = study_views(study);
     std::filesystem::create_directories(o.out);
-    for (const SsaoMethod* m : methods) {
-        if (tuned["methods"].contains(m->name)) {
-            std::cout << "tune: " << m->name << " already in " << file.string() << "\n";
-            continue;
+    for (const tune::ObjectiveSettings& variant : variants(o, options.objective)) {
+        options.objective = variant;
+        const std::string key = tune::variant_key(variant);
+        for (const SsaoMethod* m : methods) {
+            nlohmann::json& entry = tuned["methods"][m->name]["variants"];
+            if (entry.contains(key)) {
+                std::cout << "tune: " << m->name << " " << key << " already in " << file.string()
+                          << "\n";
+                continue;
+            }
+            const tune::MethodTuning t =
+                tune::tune_method(*m, views, options, [&](const std::string& line) {
+                    std::cout << "tune: " << key << " " << line << "\n" << std::flush;
+                });
+            print_summary(t);
+            entry[key] = tune::to_json(t);
+            tuned["code_version"] = code_version();
+            write_text_atomically(file, tuned.dump(2) + "\n");
         }
-        const tune::MethodTuning t =
-            tune::tune_method(*m, views, options, [](const std::string& line) {
-                std::cout << "tune: " << line << "\n" << std::flush;
-            });
-        print_summary(t);
-        tuned["methods"][m->name] = tune::to_json(t);
-        tuned["code_version"] = code_version();
-        write_text_atomically(file, tuned.dump(2) + "\n");
     }
     std::cout << "tune: " << tuned["methods"].size() << " methods in " << file.string() << "\n";
 }
@@ -265,8 +336,12 @@ Subcommand add_tune_command(CLI::App& app) {
         ->delimiter(',')
         ->capture_default_str();
     sub->add_option("--scenes", o->scenes,
-                    "Scenes: the folds (built-in names, card names or paths)")
+                    "Training scenes: the folds (built-in names, card names or paths)")
         ->required()
+        ->delimiter(',');
+    sub->add_option("--test-scenes", o->test_scenes,
+                    "Test scenes: no search sees them; the fit on all training scenes is scored "
+                    "on each")
         ->delimiter(',');
     sub->add_option("--params", o->bounds,
                     "Search bounds METHOD.KEY=LO:HI, replacing the registry's (a number "
@@ -274,13 +349,19 @@ Subcommand add_tune_command(CLI::App& app) {
         ->delimiter(',');
     sub->add_option("--param", o->params,
                     "METHOD.KEY=VALUE, kept fixed (a searched parameter so set is not searched)");
-    sub->add_option("--objective", o->objective,
-                    "rmse_ao (raw AO), rmse_ao_blurred or rmse_shaded, against the reference")
+    sub->add_option("--objective", o->objectives,
+                    "rmse_ao (raw AO), rmse_ao_blurred, rmse_shaded, or ssim_shaded (1 - SSIM of "
+                    "the shaded frame), against the reference; a list tunes each")
+        ->delimiter(',')
         ->capture_default_str();
-    sub->add_option("--calibration", o->calibration,
-                    "affine: also fit ao' = clamp(a ao + b) in closed form at every point; none")
+    sub->add_option("--calibration", o->calibrations,
+                    "affine: also fit ao' = clamp(a ao + b) in closed form at every point; "
+                    "offset: the same with a = 1 (keeps the contrast); none; a list tunes each")
+        ->delimiter(',')
         ->capture_default_str();
-    sub->add_option("--samples", o->samples, "Samples per pixel of every render")
+    sub->add_option("--samples", o->samples,
+                    "Samples per pixel of every render; a list (16,32,64,256) fits each")
+        ->delimiter(',')
         ->capture_default_str();
     sub->add_option("--width", o->width, "Image width")->capture_default_str();
     sub->add_option("--height", o->height, "Image height")->capture_default_str();

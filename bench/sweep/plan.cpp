@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <iostream>
 
 #include "bench/sweep/row_outputs.h"
 #include "common/error.h"
@@ -180,8 +181,9 @@ std::size_t planned_rows(const SweepOptions& o, const SweepPlan& plan) {
                 ? 1
                 : std::min<std::size_t>(static_cast<std::size_t>(o.views), card.views.size());
         for (const SsaoMethod* m : plan.methods) {
-            const std::size_t kinds = tuned_params_for(plan.tuned, m->name, card.name) ? 2 : 1;
             for (int n : o.samples) {
+                const std::size_t kinds =
+                    tuned_params_for(plan.tuned, m->name, card.name, n) ? 2 : 1;
                 planned += n >= m->min_samples && shard_has_part(plan, m->name)
                                ? kinds * views * per_count
                                : 0;
@@ -279,13 +281,38 @@ void validate_redo(const SweepOptions& o, const std::vector<const SsaoMethod*>& 
     }
 }
 
+namespace {
+
+// Says once per tuned method which of its rows' sample counts use a fit at
+// another N (the tune has none at theirs).
+void report_tuned_samples(const TunedParams& tuned, const std::vector<const SsaoMethod*>& methods,
+                          const std::vector<int>& samples) {
+    for (const SsaoMethod* m : methods) {
+        std::string moved;
+        for (int n : samples) {
+            const int used = tuned_samples_for(tuned, m->name, n);
+            if (used != 0 && used != n) {
+                moved += (moved.empty() ? "" : ", ") + std::to_string(n) + " uses " +
+                         std::to_string(used);
+            }
+        }
+        if (!moved.empty()) {
+            std::cout << "sweep: " << m->name << kTunedSuffix << ": tuned.json has no fit at "
+                      << "some sample counts; the nearest is used (" << moved << ")\n";
+        }
+    }
+}
+
+} // namespace
+
 SweepPlan plan_sweep(const SweepOptions& o) {
     load_methods(o.method_files, o.method_dirs);
     SweepPlan plan{selected_methods(o.methods), method_params(o.params), {}, {}, {}};
     validate_options(o, plan.methods, plan.params);
     validate_redo(o, plan.methods);
     if (!o.tuned.empty()) {
-        plan.tuned = read_tuned(o.tuned);
+        plan.tuned = read_tuned(o.tuned, o.tuned_variant);
+        report_tuned_samples(plan.tuned, plan.methods, o.samples);
     }
     for (const std::string& scene_name : o.scenes) {
         plan.cards.push_back(resolve_scene_card(scene_name, o.cards_dir));

@@ -59,6 +59,7 @@ struct SweepOptions {
     // tuned.json of `ssaobench tune`: each tuned method also with its fold's
     // parameters (rows METHOD+tuned, row_kind tuned; tuned.h).
     std::string tuned;
+    std::string tuned_variant = "rmse_ao/affine"; // its OBJECTIVE/CALIBRATION
     // Methods (the method column: a name, or NAME+tuned) whose rows and
     // limits are done again even where their hashes match.
     std::vector<std::string> redo;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -386,12 +387,20 @@ bool render_view(SweepContext& c, const ViewJob& job, const RowTools& tools) {
             continue;
         }
         const Params given = c.plan.params.count(m->name) ? c.plan.params.at(m->name) : Params{};
-        std::vector<MethodRows> kinds = {{*m, m->name, given, false, limit_hash(c, *m, given)}};
-        if (const Params* tuned = tuned_params_for(c.plan.tuned, m->name, job.scene.name)) {
-            kinds.push_back({*m, m->name + kTunedSuffix, *tuned, true, limit_hash(c, *m, *tuned)});
-        }
-        for (const MethodRows& rows : kinds) {
+        const MethodRows defaults{*m, m->name, given, false, limit_hash(c, *m, given)};
+        std::map<Params, MethodRows> tuned_rows; // the tune's fits by N share their rows' kind
+        for (bool tuned : {false, true}) {
             for (int n : c.options.samples) {
+                const Params* fit =
+                    tuned ? tuned_params_for(c.plan.tuned, m->name, job.scene.name, n) : nullptr;
+                if (tuned && !fit) {
+                    continue;
+                }
+                if (fit && !tuned_rows.count(*fit)) {
+                    tuned_rows.emplace(*fit, MethodRows{*m, m->name + kTunedSuffix, *fit, true,
+                                                        limit_hash(c, *m, *fit)});
+                }
+                const MethodRows& rows = tuned ? tuned_rows.at(*fit) : defaults;
                 for (int seed = 0; n >= m->min_samples && seed < c.options.seeds; ++seed) {
                     for (int k : c.options.accumulate) {
                         if (!render_row(c, job, tools, rows, {n, seed, k})) {

@@ -7,5 +7,6 @@ add_library(ssao_tune STATIC search.cpp calibration.cpp objective.cpp cross_vali
 target_include_directories(ssao_tune PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ssao_tune
   PUBLIC ssao_renderer ssao_scene nlohmann_json::nlohmann_json
+  PRIVATE ssao_metrics
   PRIVATE PkgConfig::NLOPT ssaobench_warnings)
 # Its tests: tests/tune/.

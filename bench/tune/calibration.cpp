@@ -39,4 +39,13 @@ Calibration CalibrationFit::solve() const {
     return {scale, my - scale * mx};
 }
 
+Calibration CalibrationFit::solve_offset() const {
+    return w_ > 0 ? Calibration{1.0, (y_ - x_) / w_} : Calibration{};
+}
+
+const std::vector<std::string>& calibration_names() {
+    static const std::vector<std::string> names = {"affine", "offset", "none"};
+    return names;
+}
+
 } // namespace ssao::tune

@@ -123,31 +123,47 @@ struct FitContext {
     Params defaults; // the box's starts
 };
 
+// Scores the defaults and `best` (with `calibration`) on `test`.
+void score_on(FitContext& c, Fit& fit, const Params& best, const Calibration& calibration,
+              const std::vector<int>& train, const std::vector<int>& test) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    if (test.empty()) {
+        fit.objective_held_out = fit.rmse_held_out = fit.rmse_default =
+            fit.rmse_default_calibrated = fit.std_ratio_held_out = fit.std_ratio_default = nan;
+        return;
+    }
+    const MethodObjective::Measures tuned = c.objective.measure(best, test, calibration);
+    const MethodObjective::Measures defaults = c.objective.measure(c.defaults, test, {});
+    fit.objective_held_out = tuned.objective;
+    fit.rmse_held_out = tuned.rmse_ao;
+    fit.std_ratio_held_out = tuned.std_ratio;
+    fit.rmse_default = defaults.rmse_ao;
+    fit.std_ratio_default = defaults.std_ratio;
+    fit.rmse_default_calibrated =
+        c.objective.measure(c.defaults, test, c.objective.fit(c.defaults, train).calibration)
+            .rmse_ao;
+}
+
 Fit run_fit(FitContext& c, Fit fit, const std::vector<int>& train, const std::vector<int>& test) {
     const SearchResult r = minimize(
         c.box,
         [&](const std::vector<double>& values) {
-            return c.objective.fit(to_params(c.box, values), train).rmse;
+            return c.objective.fit(to_params(c.box, values), train).value;
         },
         c.options.search);
     const Params best = to_params(c.box, r.best);
     const MethodObjective::Score score = c.objective.fit(best, train);
     fit.params = best;
-    if (c.options.objective.calibrate) {
+    if (c.options.objective.calibration != "none") {
         fit.params[kAoScaleParam] = value_text(score.calibration.scale);
         fit.params[kAoOffsetParam] = value_text(score.calibration.offset);
     }
     fit.evaluations = r.evaluations;
     fit.renders = r.evaluations * static_cast<int>(train.size());
     fit.stop = r.stop;
-    fit.rmse_train = score.rmse;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    fit.rmse_held_out = test.empty() ? nan : c.objective.score(best, test, score.calibration);
-    fit.rmse_default = test.empty() ? nan : c.objective.score(c.defaults, test, {});
-    fit.rmse_default_calibrated =
-        test.empty()
-            ? nan
-            : c.objective.score(c.defaults, test, c.objective.fit(c.defaults, train).calibration);
+    fit.objective_train = score.value;
+    fit.rmse_train = c.objective.measure(best, train, score.calibration).rmse_ao;
+    score_on(c, fit, best, score.calibration, train, test);
     return fit;
 }
 
@@ -174,6 +190,19 @@ std::string describe(const std::string& method, const Fit& f) {
            ";" + params;
 }
 
+// A fit's parameters without the calibration, and the calibration.
+std::pair<Params, Calibration> split_calibration(const Params& params) {
+    Params p = params;
+    Calibration c;
+    if (p.count(kAoScaleParam)) {
+        c.scale = std::stod(p.at(kAoScaleParam));
+        c.offset = std::stod(p.at(kAoOffsetParam));
+    }
+    p.erase(kAoScaleParam);
+    p.erase(kAoOffsetParam);
+    return {p, c};
+}
+
 // The scans of the fit on all scenes (`options.scan_points` points each).
 std::vector<Scan> scan_fit(FitContext& c, const Fit& fit, const std::vector<int>& all) {
     std::vector<Scan> scans;
@@ -189,7 +218,7 @@ std::vector<Scan> scan_fit(FitContext& c, const Fit& fit, const std::vector<int>
             const double x = to_values(c.box, unit)[d];
             p[c.box[d].name] = value_text(x);
             scan.values.push_back(x);
-            scan.rmse.push_back(c.objective.fit(p, all).rmse);
+            scan.rmse.push_back(c.objective.fit(p, all).value);
         }
         scans.push_back(std::move(scan));
     }
@@ -202,17 +231,22 @@ MethodTuning tune_method(const SsaoMethod& method, const std::vector<TuneView>& 
                          const TuneOptions& options,
                          const std::function<void(const std::string&)>& progress) {
     const auto start = std::chrono::steady_clock::now();
-    std::vector<std::string> scenes;
+    std::vector<std::string> scenes, test_scenes;
     std::map<std::string, std::vector<int>> views_of;
     for (std::size_t i = 0; i < views.size(); ++i) {
-        if (!views_of.count(views[i].scene)) {
-            scenes.push_back(views[i].scene);
+        const std::string& scene = views[i].scene;
+        const bool test = std::find(options.test_scenes.begin(), options.test_scenes.end(),
+                                    scene) != options.test_scenes.end();
+        std::vector<std::string>& list = test ? test_scenes : scenes;
+        if (!views_of.count(scene)) {
+            list.push_back(scene);
         }
-        views_of[views[i].scene].push_back(static_cast<int>(i));
+        views_of[scene].push_back(static_cast<int>(i));
     }
     const auto* fixed = lookup(options.fixed, method.name);
     MethodObjective objective(method, fixed ? *fixed : Params{}, views, options.objective);
-    MethodTuning out{method.name, search_box(method, options), {}, {}, {}, 0, 0};
+    MethodTuning out{
+        method.name, options.objective, search_box(method, options), {}, {}, {}, {}, 0, 0};
     std::vector<double> starts;
     for (const Dimension& d : out.box) {
         starts.push_back(round_significant(d.start));
@@ -235,12 +269,20 @@ MethodTuning tune_method(const SsaoMethod& method, const std::vector<TuneView>& 
         out.folds.push_back(run_fit(c, new_fit(scenes[s], names), train, views_of[scenes[s]]));
         report(out.folds.back());
     }
-    std::vector<int> all(views.size());
-    for (std::size_t i = 0; i < all.size(); ++i) {
-        all[i] = static_cast<int>(i);
+    std::vector<int> all;
+    for (const std::string& scene : scenes) {
+        all.insert(all.end(), views_of[scene].begin(), views_of[scene].end());
     }
     out.folds.push_back(run_fit(c, new_fit("*", scenes), all, {}));
     report(out.folds.back());
+    const auto [best, calibration] = split_calibration(out.folds.back().params);
+    for (const std::string& scene : test_scenes) {
+        Fit f = out.folds.back();
+        f.held_out = scene;
+        score_on(c, f, best, calibration, all, views_of[scene]);
+        out.test.push_back(f);
+        report(f);
+    }
     for (std::size_t s = 0; options.self_fits && s < scenes.size(); ++s) {
         const std::vector<int>& own = views_of[scenes[s]];
         out.self.push_back(run_fit(c, new_fit(scenes[s], {scenes[s]}), own, own));
@@ -266,10 +308,14 @@ nlohmann::json fits_json(const std::vector<Fit>& fits) {
                            {"evaluations", f.evaluations},
                            {"renders", f.renders},
                            {"stop", f.stop},
+                           {"objective_train", number_or_null(f.objective_train)},
                            {"rmse_train", number_or_null(f.rmse_train)},
+                           {"objective_held_out", number_or_null(f.objective_held_out)},
                            {"rmse_held_out", number_or_null(f.rmse_held_out)},
                            {"rmse_default", number_or_null(f.rmse_default)},
-                           {"rmse_default_calibrated", number_or_null(f.rmse_default_calibrated)}};
+                           {"rmse_default_calibrated", number_or_null(f.rmse_default_calibrated)},
+                           {"std_ratio_held_out", number_or_null(f.std_ratio_held_out)},
+                           {"std_ratio_default", number_or_null(f.std_ratio_default)}};
     }
     return out;
 }
@@ -289,8 +335,20 @@ nlohmann::json to_json(const MethodTuning& t) {
     for (const Scan& scan : t.scans) {
         scans[scan.name] = {{"values", scan.values}, {"rmse", scan.rmse}};
     }
-    return {{"searched", box},           {"folds", fits_json(t.folds)}, {"scans", scans},
-            {"self", fits_json(t.self)}, {"renders", t.renders},        {"seconds", t.seconds}};
+    return {{"objective", t.objective.objective},
+            {"calibration", t.objective.calibration},
+            {"samples", t.objective.samples},
+            {"searched", box},
+            {"folds", fits_json(t.folds)},
+            {"test", fits_json(t.test)},
+            {"scans", scans},
+            {"self", fits_json(t.self)},
+            {"renders", t.renders},
+            {"seconds", t.seconds}};
+}
+
+std::string variant_key(const ObjectiveSettings& o) {
+    return o.objective + "/" + o.calibration + "/" + std::to_string(o.samples);
 }
 
 } // namespace ssao::tune

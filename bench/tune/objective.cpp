@@ -1,7 +1,9 @@
 #include "bench/tune/objective.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "bench/metrics/ssim.h"
 #include "bench/tune/search.h"
 #include "common/error.h"
 
@@ -47,10 +49,35 @@ double mean_squared(const std::vector<float>& a, const std::vector<float>& b) {
     return a.empty() ? 0.0 : sum / static_cast<double>(a.size());
 }
 
+// The luminance of an HDR RGB frame, Reinhard-tone-mapped into [0, 1) (as
+// the metrics' SSIM reads an HDR image).
+std::vector<float> tone_mapped_luma(const ImageChannels& img, const std::string& name) {
+    const std::vector<float>& r = img.channel(name + ".R");
+    const std::vector<float>& g = img.channel(name + ".G");
+    const std::vector<float>& b = img.channel(name + ".B");
+    std::vector<float> out(r.size());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const float l = 0.2126f * r[i] + 0.7152f * g[i] + 0.0722f * b[i];
+        out[i] = std::isfinite(l) && l > 0 ? l / (1.0f + l) : 0.0f;
+    }
+    return out;
+}
+
+double variance(const std::vector<float>& x) {
+    double sum = 0, sq = 0;
+    for (float v : x) {
+        sum += v;
+        sq += static_cast<double>(v) * v;
+    }
+    const double n = static_cast<double>(x.size());
+    return x.empty() ? 0.0 : std::max(0.0, sq / n - (sum / n) * (sum / n));
+}
+
 } // namespace
 
 const std::vector<std::string>& objective_names() {
-    static const std::vector<std::string> names = {"rmse_ao", "rmse_ao_blurred", "rmse_shaded"};
+    static const std::vector<std::string> names = {"rmse_ao", "rmse_ao_blurred", "rmse_shaded",
+                                                   "ssim_shaded"};
     return names;
 }
 
@@ -59,14 +86,21 @@ MethodObjective::MethodObjective(const SsaoMethod& method, Params fixed,
                                  const ObjectiveSettings& settings)
     : method_(method), fixed_(std::move(fixed)), views_(views), settings_(settings),
       truth_(views.size()) {
-    bool known = false;
-    for (const std::string& name : objective_names()) {
-        known = known || name == settings.objective;
-    }
-    if (!known) {
+    const auto known = [](const std::vector<std::string>& names, const std::string& name) {
+        return std::find(names.begin(), names.end(), name) != names.end();
+    };
+    if (!known(objective_names(), settings.objective)) {
         throw InputError("--objective " + settings.objective +
-                         ": expected rmse_ao, rmse_ao_blurred or rmse_shaded");
+                         ": expected rmse_ao, rmse_ao_blurred, rmse_shaded or ssim_shaded");
     }
+    if (!known(calibration_names(), settings.calibration)) {
+        throw InputError("--calibration " + settings.calibration +
+                         ": expected affine, offset or none");
+    }
+}
+
+bool MethodObjective::shaded() const {
+    return settings_.objective == "rmse_shaded" || settings_.objective == "ssim_shaded";
 }
 
 const MethodObjective::Pixels& MethodObjective::pixels(const Params& searched, int view,
@@ -83,7 +117,6 @@ const MethodObjective::Pixels& MethodObjective::pixels(const Params& searched, i
         return hit->second;
     }
     const TuneView& v = views_[static_cast<std::size_t>(view)];
-    const bool shaded = settings_.objective == "rmse_shaded";
     RenderSettings s;
     s.width = settings_.width;
     s.height = settings_.height;
@@ -94,11 +127,20 @@ const MethodObjective::Pixels& MethodObjective::pixels(const Params& searched, i
     s.ssao_shading_normal = settings_.shading_normal;
     s.warmup_frames = 0;
     s.timed_frames = 1;
-    s.ao_only = !shaded;
+    s.ao_only = !shaded();
     s.blur = settings_.objective == "rmse_ao_blurred";
     const RenderOutput r =
-        v.renderer->render(*v.view, s, shaded ? &v.reference->channel("AO") : nullptr);
+        v.renderer->render(*v.view, s, shaded() ? &v.reference->channel("AO") : nullptr);
     ++renders_;
+    const bool ssim = settings_.objective == "ssim_shaded";
+    const auto scored = [&](const ImageChannels& img, const std::string& rgb, bool truth) {
+        if (settings_.objective == "rmse_shaded") {
+            return gather_rgb(img, rgb, truth_[static_cast<std::size_t>(view)].covered);
+        }
+        return truth ? std::vector<float>{}
+                     : gather(img.channel(s.blur ? "AO_blurred" : "AO"),
+                              truth_[static_cast<std::size_t>(view)].covered);
+    };
     ViewTruth& truth = truth_[static_cast<std::size_t>(view)];
     if (truth.ao.empty()) {
         const std::vector<float>& mask = v.reference->channel("mask");
@@ -108,43 +150,62 @@ const MethodObjective::Pixels& MethodObjective::pixels(const Params& searched, i
             }
         }
         truth.ao = gather(v.reference->channel("AO"), truth.covered);
-        if (shaded) {
-            truth.shaded = gather_rgb(r.image, "shaded_reference", truth.covered);
+        truth.scored = settings_.objective == "rmse_shaded"
+                           ? scored(r.image, "shaded_reference", true)
+                           : truth.ao;
+        if (ssim) {
+            truth.luma = tone_mapped_luma(r.image, "shaded_reference");
         }
     }
     Pixels p;
-    p.ao = gather(r.image.channel(s.blur ? "AO_blurred" : "AO"), truth.covered);
-    if (shaded) {
-        p.shaded = gather_rgb(r.image, "shaded", truth.covered);
+    p.ao = gather(r.image.channel("AO"), truth.covered);
+    p.scored = scored(r.image, "shaded", false);
+    if (ssim) {
+        p.luma = tone_mapped_luma(r.image, "shaded");
     }
     return cache_.emplace(key, std::move(p)).first->second;
 }
 
-double MethodObjective::view_mse(const Params& searched, int view, const Calibration& calibration) {
+std::vector<float> MethodObjective::calibrated_ao(const Params& searched, int view,
+                                                  const Calibration& calibration) {
+    if (settings_.objective != "rmse_ao") {
+        return pixels(searched, view, calibration).ao; // calibrated by the shader
+    }
+    std::vector<float> out = pixels(searched, view, {}).ao;
+    for (float& a : out) {
+        a = calibration.apply(a); // the shader's calibration, on the CPU
+    }
+    return out;
+}
+
+double MethodObjective::view_loss(const Params& searched, int view,
+                                  const Calibration& calibration) {
     const ViewTruth& truth = truth_[static_cast<std::size_t>(view)];
-    if (settings_.objective == "rmse_ao") { // the shader's calibration, on the CPU
-        const Pixels& p = pixels(searched, view, {});
-        double sum = 0;
-        for (std::size_t i = 0; i < p.ao.size(); ++i) {
-            const double d = static_cast<double>(calibration.apply(p.ao[i])) - truth.ao[i];
-            sum += d * d;
-        }
-        return p.ao.empty() ? 0.0 : sum / static_cast<double>(p.ao.size());
+    if (settings_.objective == "rmse_ao") {
+        return mean_squared(calibrated_ao(searched, view, calibration), truth.ao);
     }
     const Pixels& p = pixels(searched, view, calibration);
-    return settings_.objective == "rmse_shaded" ? mean_squared(p.shaded, truth.shaded)
-                                                : mean_squared(p.ao, truth.ao);
+    if (settings_.objective != "ssim_shaded") {
+        return mean_squared(p.scored, truth.scored);
+    }
+    std::vector<float> map;
+    metrics::ssim_mean(p.luma, truth.luma, settings_.width, settings_.height, &map);
+    double sum = 0;
+    for (std::size_t i : truth.covered) {
+        sum += map[i];
+    }
+    return truth.covered.empty() ? 0.0 : 1.0 - sum / static_cast<double>(truth.covered.size());
 }
 
 MethodObjective::Score MethodObjective::fit(const Params& searched, const std::vector<int>& views) {
     Calibration c;
-    if (settings_.calibrate) {
+    if (settings_.calibration != "none") {
         CalibrationFit f;
         for (int v : views) {
             const Pixels& p = pixels(searched, v, {});
             f.add_view(p.ao, truth_[static_cast<std::size_t>(v)].ao);
         }
-        c = f.solve();
+        c = settings_.calibration == "offset" ? f.solve_offset() : f.solve();
         c.scale = round_significant(c.scale);
         c.offset = round_significant(c.offset);
     }
@@ -155,9 +216,28 @@ double MethodObjective::score(const Params& searched, const std::vector<int>& vi
                               const Calibration& calibration) {
     double sum = 0;
     for (int v : views) {
-        sum += view_mse(searched, v, calibration);
+        sum += view_loss(searched, v, calibration);
     }
-    return views.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(views.size()));
+    const double mean = views.empty() ? 0.0 : sum / static_cast<double>(views.size());
+    return settings_.objective == "ssim_shaded" ? mean : std::sqrt(mean);
+}
+
+MethodObjective::Measures MethodObjective::measure(const Params& searched,
+                                                   const std::vector<int>& views,
+                                                   const Calibration& calibration) {
+    Measures m;
+    m.objective = score(searched, views, calibration);
+    double mse = 0, var_out = 0, var_ref = 0;
+    for (int v : views) {
+        const std::vector<float> ao = calibrated_ao(searched, v, calibration);
+        const std::vector<float>& truth = truth_[static_cast<std::size_t>(v)].ao;
+        mse += mean_squared(ao, truth);
+        var_out += variance(ao);
+        var_ref += variance(truth);
+    }
+    m.rmse_ao = views.empty() ? 0.0 : std::sqrt(mse / static_cast<double>(views.size()));
+    m.std_ratio = var_ref > 0 ? std::sqrt(var_out / var_ref) : 0.0;
+    return m;
 }
 
 } // namespace ssao::tune

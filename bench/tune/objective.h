@@ -1,8 +1,12 @@
-// The objective `ssaobench tune` minimizes: the RMSE of one method against
-// the reference over a set of views, at N samples and fixed seeds (so that
-// it is deterministic), after the calibration fitted in closed form on those
-// views. Renders are cached by parameters (every fold's search starts from
-// the same points) and each scene's G-buffer is kept between renders
+// The objective `ssaobench tune` minimizes, of one method against the
+// reference over a set of views, at N samples and fixed seeds (so that it is
+// deterministic), after the calibration fitted in closed form on those
+// views: an RMSE (of the raw or blurred AO, or of the shaded frame; the root
+// of the mean over views of each view's MSE) or ssim_shaded, 1 - SSIM of the
+// shaded frame's tone-mapped luminance, pooled over covered pixels and
+// averaged over views (a perceptual objective, which a flattened image does
+// not please as it pleases an RMSE). Renders are cached by parameters (every fold's search starts
+// from the same points) and each scene's G-buffer is kept between renders
 // (RenderSettings::ao_only).
 #pragma once
 
@@ -26,11 +30,11 @@ struct TuneView {
 };
 
 struct ObjectiveSettings {
-    std::string objective = "rmse_ao"; // rmse_ao, rmse_ao_blurred or rmse_shaded
+    std::string objective = "rmse_ao"; // one of objective_names()
     int samples = 64;
     int width = 256;
     int height = 256;
-    bool calibrate = true;
+    std::string calibration = "affine"; // one of calibration_names()
     std::uint32_t seed = 0;
     bool shading_normal = false;
 };
@@ -47,30 +51,44 @@ class MethodObjective {
                     const ObjectiveSettings& settings);
 
     struct Score {
-        double rmse = 0; // root of the mean over views of each view's MSE
+        double value = 0; // the objective's
         Calibration calibration;
     };
     // The calibration fitted on `views` (indices into the views; the identity
-    // without calibration) and the RMSE there with it.
+    // without calibration) and the objective there with it.
     Score fit(const Params& searched, const std::vector<int>& views);
-    // The RMSE on `views` with a given calibration.
+    // The objective on `views` with a given calibration.
     double score(const Params& searched, const std::vector<int>& views,
                  const Calibration& calibration);
+    // What every objective's fits are compared by: the objective, the RMSE of
+    // the (calibrated) AO, and the contrast kept, sqrt(sum over views of the
+    // output's variance over covered pixels / the same of the reference).
+    struct Measures {
+        double objective = 0, rmse_ao = 0, std_ratio = 0;
+    };
+    Measures measure(const Params& searched, const std::vector<int>& views,
+                     const Calibration& calibration);
     int renders() const { return renders_; } // renders made so far (cache misses)
 
   private:
-    // A render's covered pixels: its AO (raw, or blurred for rmse_ao_blurred)
-    // and, for rmse_shaded, its shaded RGB.
+    // A render's covered pixels: its AO, what the objective compares (the AO,
+    // blurred AO or shaded RGB), and for ssim_shaded the whole frame's
+    // tone-mapped luminance.
     struct Pixels {
-        std::vector<float> ao, shaded;
+        std::vector<float> ao, scored, luma;
     };
     // What a view's renders are scored against, taken from its first render.
     struct ViewTruth {
         std::vector<std::size_t> covered;
-        std::vector<float> ao, shaded;
+        std::vector<float> ao, scored, luma;
     };
+    bool shaded() const;
     const Pixels& pixels(const Params& searched, int view, const Calibration& calibration);
-    double view_mse(const Params& searched, int view, const Calibration& calibration);
+    // The view's calibrated AO (on the CPU for rmse_ao, else the shader's).
+    std::vector<float> calibrated_ao(const Params& searched, int view,
+                                     const Calibration& calibration);
+    // Its MSE, or for ssim_shaded 1 - SSIM.
+    double view_loss(const Params& searched, int view, const Calibration& calibration);
 
     const SsaoMethod& method_;
     Params fixed_;

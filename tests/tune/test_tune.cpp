@@ -1,6 +1,7 @@
 // Tests of `ssaobench tune`: the search against a dense scan of the same
 // objective, determinism, bounds, the calibration's closed form, and the
 // command's bad input.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -69,6 +70,20 @@ TEST(TuneCalibration, RecoversALineWithEachViewWeighingTheSame) {
     EXPECT_NEAR(flat.solve().offset, 0.2, 1e-6);
 }
 
+// The contrast-keeping calibration: the slope stays 1 and the shift is the
+// mean difference (each view weighing the same), where the affine fit of the
+// same data flattens the image (slope 0.5).
+TEST(TuneCalibration, OffsetKeepsTheSlopeAtOne) {
+    CalibrationFit fit;
+    fit.add_view({0.2f, 0.6f}, {0.5f, 0.7f}); // y = 0.5 x + 0.4
+    fit.add_view({0.4f}, {0.6f});
+    EXPECT_NEAR(fit.solve().scale, 0.5, 1e-6);
+    const Calibration c = fit.solve_offset();
+    EXPECT_DOUBLE_EQ(c.scale, 1.0);
+    EXPECT_NEAR(c.offset, 0.5 * (0.2 + 0.2), 1e-6); // view means: 0.2 and 0.2
+    EXPECT_DOUBLE_EQ(CalibrationFit().solve_offset().offset, 0.0);
+}
+
 TEST(TuneSearch, FindsABoxedQuadraticsMinimumAndClampsAtABound) {
     const std::vector<Dimension> box = {{"a", 0.1, 10, true, 1}, {"b", 0, 1, false, 0.5}};
     int calls = 0;
@@ -96,7 +111,7 @@ TEST(TuneSearch, ReachesTheDenseScansMinimumOfTheRadiusFromBothSides) {
     const SsaoMethod& method = find_ssao_method("hemi-cosine");
     MethodObjective objective(method, {}, views, small_objective());
     auto f = [&](double radius) {
-        return objective.fit({{kRadiusParam, value_text(radius)}}, {0}).rmse;
+        return objective.fit({{kRadiusParam, value_text(radius)}}, {0}).value;
     };
     const int steps = 48;
     const double lo = 0.25, hi = 4;
@@ -186,6 +201,61 @@ TEST(TuneCrossValidation, AMethodWithoutParametersGetsTheRadiusAndTheCalibration
     EXPECT_LT(fit.rmse_train, fit.rmse_train == 0 ? 1 : 0.5);
 }
 
+// A test scene is never trained on: it has no fold, the fit on all names
+// only the training scenes, and its figures are that fit's, scored there.
+TEST(TuneCrossValidation, TestScenesAreScoredByTheFitOnAllAndNeverTrainedOn) {
+    NEED_GL();
+    StudyScene corner("corner"), room("cornell-like"), stairs("stairs");
+    const std::vector<TuneView> views = {corner.view(), room.view(), stairs.view()};
+    TuneOptions options;
+    options.objective = small_objective();
+    options.search.max_evaluations = 8;
+    options.self_fits = false;
+    options.test_scenes = {"stairs"};
+    const MethodTuning t = tune_method(find_ssao_method("hbao"), views, options);
+    ASSERT_EQ(t.folds.size(), 3u); // corner, cornell-like, then all
+    for (const Fit& f : t.folds) {
+        EXPECT_NE(f.held_out, "stairs");
+        EXPECT_EQ(std::count(f.trained_on.begin(), f.trained_on.end(), "stairs"), 0);
+    }
+    ASSERT_EQ(t.test.size(), 1u);
+    const Fit& test = t.test[0];
+    EXPECT_EQ(test.held_out, "stairs");
+    EXPECT_EQ(test.params, t.folds.back().params);
+    // Its RMSE is the fit's on the stairs, measured again from scratch.
+    MethodObjective again(find_ssao_method("hbao"), {}, views, options.objective);
+    Params p = test.params;
+    const Calibration c{std::stod(p.at(kAoScaleParam)), std::stod(p.at(kAoOffsetParam))};
+    p.erase(kAoScaleParam);
+    p.erase(kAoOffsetParam);
+    EXPECT_NEAR(again.measure(p, {2}, c).rmse_ao, test.rmse_held_out, 1e-12);
+    EXPECT_GT(test.std_ratio_held_out, 0.0);
+}
+
+// The contrast measure follows the calibration's slope where nothing clamps,
+// and ssim_shaded scores a flattened image worse than the raw one.
+TEST(TuneObjective, StdRatioFollowsTheSlopeAndSsimPunishesFlattening) {
+    NEED_GL();
+    StudyScene room("cornell-like");
+    const std::vector<TuneView> views = {room.view()};
+    MethodObjective rmse(find_ssao_method("hbao"), {}, views, small_objective());
+    const double raw = rmse.measure({}, {0}, {}).std_ratio;
+    EXPECT_GT(raw, 0.1);
+    EXPECT_NEAR(rmse.measure({}, {0}, {0.5, 0.0}).std_ratio, 0.5 * raw, 1e-5);
+    ObjectiveSettings s = small_objective();
+    s.objective = "ssim_shaded";
+    s.calibration = "offset";
+    MethodObjective ssim(find_ssao_method("hbao"), {}, views, s);
+    const double at_raw = ssim.score({}, {0}, {});
+    const double flattened = ssim.score({}, {0}, {0.3, 0.6});
+    EXPECT_GE(at_raw, 0.0);
+    EXPECT_LT(at_raw, 1.0);
+    EXPECT_GT(flattened, at_raw);
+    EXPECT_DOUBLE_EQ(ssim.fit({}, {0}).calibration.scale, 1.0); // offset: slope 1
+    s.objective = "rmse_psnr";
+    EXPECT_THROW(MethodObjective(find_ssao_method("hbao"), {}, views, s), InputError);
+}
+
 TEST(TuneBounds, OverridesAreCheckedAndReplaceTheRegistrysRange) {
     TuneOptions options;
     parse_bound_override("gtao.radius_multiplier=0.5:3", options.bounds);
@@ -217,6 +287,16 @@ TEST(TuneCommand, BadBoundsExitTwoNamingThem) {
                  {"hbao.sigma=0.5:2", "no parameter 'sigma'"},
                  {"hbao.radius=0:2", "outside the parameter's range"},
                  {"nosuch.radius=1:2", "unknown method 'nosuch'"}};
+    for (const auto& [flags, named] : std::vector<std::pair<std::string, std::string>>{
+             {"--objective rmse_psnr", "--objective rmse_psnr"},
+             {"--calibration gamma", "--calibration gamma"},
+             {"--samples 16,0", "--samples 0"},
+             {"--test-scenes corner", "--test-scenes corner"}}) {
+        const auto r = test::ssaobench("tune --methods hbao --scenes corner " + flags +
+                                       " --out /nonexistent/t");
+        EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.output;
+        EXPECT_NE(r.output.find(named), std::string::npos) << r.output;
+    }
     for (const auto& c : cases) {
         const auto r =
             test::ssaobench(std::string("tune --methods hbao --scenes corner --params ") +
