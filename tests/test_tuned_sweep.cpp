@@ -114,7 +114,7 @@ TEST(TunedSweep, RowsTakeTheFitOfTheirSampleCount) {
     TempDir dir;
     const std::string common =
         " --width 32 --height 32 --ref-rays 16 --cache " + (dir / "cache").string();
-    const auto tune = ssaobench("tune --methods hbao --scenes corner,sphere-on-plane "
+    const auto tune = ssaobench("tune --methods hbao,crytek --scenes corner,sphere-on-plane "
                                 "--test-scenes cornell-like --samples 8,16 "
                                 "--calibration affine,offset --max-evaluations 5 --no-self" +
                                 common + " --out " + (dir / "t").string());
@@ -151,6 +151,21 @@ TEST(TunedSweep, RowsTakeTheFitOfTheirSampleCount) {
                 << samples << ": " << row->at("params");
         }
     }
+    // The report's fair comparison: held out and test, under each variant, by N.
+    ASSERT_EQ(ssaobench("analyze " + (dir / "s").string()).exit_code, 0);
+    const auto report = test::run_command("MPLBACKEND=Agg /usr/bin/python3 " SSAOBENCH_SOURCE_DIR
+                                          "/scripts/report.py --samples 16 " +
+                                          (dir / "s").string());
+    ASSERT_EQ(report.exit_code, 0) << report.output;
+    const std::string md = test::read_text(dir / "s" / "report.md");
+    for (const char* text :
+         {"A fair comparison: defaults against tuned", "**rmse_ao/affine at 16 samples**",
+          "tuned, test [95%]", "| rmse_ao/affine | rmse_ao/offset |", "fitted at each sample count",
+          "rmse_ao/offset: ranked on the training folds"}) {
+        EXPECT_NE(md.find(text), std::string::npos) << text;
+    }
+    EXPECT_TRUE(std::filesystem::exists(dir / "s" / "plots" / "tuned_folds_vs_test.png"));
+
     const auto offset = ssaobench(
         "sweep --scenes cornell-like --methods hbao --samples 8 --frames 1 --limit-samples 0 "
         "--oracles none --tuned-variant rmse_ao/offset --tuned " +
