@@ -1,10 +1,15 @@
 #include "scenes/scene_card.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 
 #include "common/error.h"
+
+#ifndef SSAOBENCH_SOURCE_DIR
+#define SSAOBENCH_SOURCE_DIR "."
+#endif
 
 namespace ssao {
 
@@ -141,6 +146,29 @@ void read_transform(const CardReader& r, const json& v, SceneCard& card) {
     }
 }
 
+// "scenes:PATH": PATH inside the scene root, relative and without "..".
+void read_scene_root_model(const CardReader& r, const std::string& model,
+                           const std::filesystem::path& scene_root, SceneCard& card) {
+    const std::string rest = model.substr(kSceneRootPrefix.size());
+    const std::filesystem::path relative(rest);
+    bool inside = !rest.empty() && relative.is_relative() && !relative.has_root_path();
+    for (const auto& part : relative) {
+        inside = inside && part != "..";
+    }
+    if (!inside) {
+        r.fail("model", "'" + model + "': expected a path inside the scene root after '" +
+                            std::string(kSceneRootPrefix) +
+                            "' (relative, no '..'), e.g. scenes:sibenik/sibenik.obj");
+    }
+    if (scene_root.empty()) {
+        r.fail("model",
+               "'" + model + "' needs a scene root (--scene-root DIR or $SSAOBENCH_SCENES)");
+    }
+    card.scene_path = rest;
+    card.scene_root = scene_root;
+    card.model = scene_root / relative;
+}
+
 void read_ground(const CardReader& r, const json& v, SceneCard& card) {
     r.only_fields(v, "ground", {"y", "half_size", "color"});
     GroundPlane g;
@@ -160,8 +188,16 @@ void read_ground(const CardReader& r, const json& v, SceneCard& card) {
 
 } // namespace
 
+std::filesystem::path default_scene_root() {
+    if (const char* env = std::getenv("SSAOBENCH_SCENES"); env && *env) {
+        return env;
+    }
+    return std::filesystem::path(SSAOBENCH_SOURCE_DIR) / ".." / "shared" / "scenes";
+}
+
 SceneCard parse_scene_card(const json& j, const std::string& source,
-                           const std::filesystem::path& base_dir) {
+                           const std::filesystem::path& base_dir,
+                           const std::filesystem::path& scene_root) {
     const CardReader r(source);
     r.only_fields(j, "",
                   {"name", "description", "paper_scene", "model", "builtin", "ao_radius",
@@ -174,7 +210,12 @@ SceneCard parse_scene_card(const json& j, const std::string& source,
         r.fail("model", "a card needs exactly one of 'model' (a file) or 'builtin' (a generator)");
     }
     if (j.contains("model")) {
-        card.model = base_dir / r.string(j["model"], "model");
+        const std::string model = r.string(j["model"], "model");
+        if (model.starts_with(kSceneRootPrefix)) {
+            read_scene_root_model(r, model, scene_root, card);
+        } else {
+            card.model = base_dir / model;
+        }
     } else {
         card.builtin = r.string(j["builtin"], "builtin");
     }
@@ -214,7 +255,8 @@ SceneCard parse_scene_card(const json& j, const std::string& source,
     return card;
 }
 
-SceneCard read_scene_card(const std::filesystem::path& path) {
+SceneCard read_scene_card(const std::filesystem::path& path,
+                          const std::filesystem::path& scene_root) {
     std::error_code ec; // a path the system cannot look up fails to open below
     if (std::filesystem::is_directory(path, ec)) {
         throw InputError(path.string() + ": a folder, not a scene card (a .json file)");
@@ -229,7 +271,7 @@ SceneCard read_scene_card(const std::filesystem::path& path) {
     } catch (const json::exception& e) { // syntax, or a number beyond double (1e999)
         throw InputError(path.string() + ": not valid JSON (" + e.what() + ")");
     }
-    return parse_scene_card(j, path.string(), path.parent_path());
+    return parse_scene_card(j, path.string(), path.parent_path(), scene_root);
 }
 
 } // namespace ssao

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 
 #include "common/error.h"
 #include "scenes/builtin/builtin_scenes.h"
@@ -89,17 +90,19 @@ std::vector<std::filesystem::path> list_cards(const std::filesystem::path& cards
 }
 
 SceneCard resolve_scene_card(const std::string& name_or_path,
-                             const std::filesystem::path& cards_dir) {
+                             const std::filesystem::path& cards_dir,
+                             const std::filesystem::path& scene_root) {
     if (const BuiltinScene* b = find_builtin_scene(name_or_path)) {
-        return parse_scene_card(nlohmann::json::parse(b->card_json), "built-in:" + b->name, {});
+        return parse_scene_card(nlohmann::json::parse(b->card_json), "built-in:" + b->name, {},
+                                scene_root);
     }
     const std::filesystem::path as_path(name_or_path);
     if (as_path.extension() == ".json" || std::filesystem::exists(as_path)) {
-        return read_scene_card(as_path);
+        return read_scene_card(as_path, scene_root);
     }
     const std::filesystem::path in_cards = cards_dir / (name_or_path + ".json");
     if (std::filesystem::exists(in_cards)) {
-        return read_scene_card(in_cards);
+        return read_scene_card(in_cards, scene_root);
     }
     std::string known;
     for (const BuiltinScene& b : builtin_scenes()) {
@@ -110,6 +113,47 @@ SceneCard resolve_scene_card(const std::string& name_or_path,
     }
     throw InputError("unknown scene '" + name_or_path +
                      "': expected a card file (.json) or one of:" + known);
+}
+
+std::string absent_model_advice(const SceneCard& card) {
+    if (card.scene_path.empty()) {
+        return "";
+    }
+    const std::string folder = std::filesystem::path(card.scene_path).begin()->string();
+    const std::filesystem::path manifest =
+        std::filesystem::path(SSAOBENCH_SOURCE_DIR) / "scenes" / "manifest.json";
+    const std::string fallback = "see scripts/scenes.py and " + manifest.string();
+    std::ifstream in(manifest);
+    if (!in) {
+        return fallback;
+    }
+    const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+    if (m.is_discarded() || !m.is_object() || !m.contains("scenes") || !m["scenes"].is_array()) {
+        return fallback;
+    }
+    // scripts/scenes.py finds the same default root; another one it is told.
+    const std::string root =
+        card.scene_root == default_scene_root() ? "" : "--root '" + card.scene_root.string() + "' ";
+    const auto text = [](const nlohmann::json& s, const char* key, const std::string& otherwise) {
+        return s.contains(key) && s[key].is_string() ? s[key].get<std::string>() : otherwise;
+    };
+    for (const nlohmann::json& s : m["scenes"]) {
+        if (!s.is_object() || text(s, "folder", "") != folder) {
+            continue;
+        }
+        const std::string changes = text(s, "changes", "");
+        const std::string source = text(s, "source", "its source");
+        if (changes == "none") {
+            return "get it with `scripts/scenes.py fetch " + root + folder + "` (from " + source +
+                   ")";
+        }
+        return "no download reproduces its files (" +
+               std::string(changes == "renames" ? "renamed files of " : "a conversion of ") +
+               source + "): copy the folder " + folder +
+               "/ from a scene root that has it and verify it with `scripts/scenes.py check " +
+               root + folder + "` (" + manifest.string() + ")";
+    }
+    return "the manifest has no scene folder '" + folder + "'; " + fallback;
 }
 
 const View& select_view(const Scene& scene, const std::string& which) {
@@ -143,6 +187,14 @@ Scene load_scene(const SceneCard& card) {
         b->generate(scene);
         finalize_geometry(scene, card.source);
     } else {
+        std::error_code ec;
+        if (!card.scene_path.empty() && !std::filesystem::exists(*card.model, ec)) {
+            throw InputError(
+                card.source + ": field 'model': " + card.model->string() +
+                " is absent from the scene root " + card.scene_root.string() +
+                " (--scene-root DIR, else $SSAOBENCH_SCENES, else ../shared/scenes); " +
+                absent_model_advice(card));
+        }
         scene = load_model(*card.model);
     }
     if (card.scale != 1.0 || card.translate != glm::dvec3(0.0)) {

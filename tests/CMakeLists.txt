@@ -26,6 +26,16 @@ add_test(NAME Layering.TheCheckerFindsPlantedViolations
 add_test(NAME Workflow.TinyStudyEqualsOneSweepAndTheFullStudyPlansOneJobPerShard
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/workflow/test_workflow.py $<TARGET_FILE:ssaobench>)
 
+# scripts/scenes.py (the real scenes by checksum): check and fetch on a tiny
+# manifest with a local mirror, and the project's scenes/manifest.json against
+# the shared scenes (skipped, exit 77, when they are absent).
+add_test(NAME Scripts.ScenesPyChecksAndFetchesByChecksum
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_scenes_script.py)
+add_test(NAME Scripts.SceneManifestMatchesTheSharedScenes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_scenes_script.py
+                 --shared ${PROJECT_SOURCE_DIR}/../shared)
+set_tests_properties(Scripts.SceneManifestMatchesTheSharedScenes PROPERTIES SKIP_RETURN_CODE 77)
+
 # The other test binaries, a folder each (every test lives under tests/): the
 # metrics', the tune's and the driver's own (registries, the folder layout).
 add_subdirectory(metrics)

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <optional>
+
 #include "common/error.h"
 #include "scenes/builtin/builtin_scenes.h"
 #include "scenes/scene_library.h"
@@ -45,6 +48,121 @@ TEST(SceneCard, ModelIsRelativeToTheCard) {
     j["model"] = "models/x.glb";
     const SceneCard c = parse_scene_card(j, "card.json", "cards");
     EXPECT_EQ(c.model->string(), "cards/models/x.glb");
+}
+
+// Sets an environment variable for one test and puts back what was there.
+class ScopedEnv {
+  public:
+    ScopedEnv(const char* name, const char* value) : name_(name) {
+        if (const char* was = std::getenv(name)) {
+            was_ = was;
+        }
+        set(value);
+    }
+    ~ScopedEnv() { set(was_ ? was_->c_str() : nullptr); }
+    ScopedEnv(const ScopedEnv&) = delete;
+    ScopedEnv& operator=(const ScopedEnv&) = delete;
+    void set(const char* value) const {
+        if (value) {
+            setenv(name_, value, 1);
+        } else {
+            unsetenv(name_);
+        }
+    }
+
+  private:
+    const char* name_;
+    std::optional<std::string> was_;
+};
+
+json model_card(const std::string& model) {
+    json j = valid_card();
+    j.erase("builtin");
+    j["model"] = model;
+    return j;
+}
+
+// A model "scenes:PATH" is PATH in the scene root, not in the card's folder;
+// a path that leaves the root, or no root at all, is an error naming the
+// field.
+TEST(SceneCard, ScenesModelIsRelativeToTheSceneRoot) {
+    const SceneCard c = parse_scene_card(model_card("scenes:x/y.obj"), "card.json", "cards",
+                                         std::filesystem::path("roots") / "shared");
+    EXPECT_EQ(c.model->string(), "roots/shared/x/y.obj");
+    EXPECT_EQ(c.scene_path, "x/y.obj");
+    EXPECT_EQ(c.scene_root.string(), "roots/shared");
+    const SceneCard plain = parse_scene_card(model_card("x/y.obj"), "card.json", "cards", "roots");
+    EXPECT_EQ(plain.model->string(), "cards/x/y.obj");
+    EXPECT_TRUE(plain.scene_path.empty());
+    for (const char* bad : {"scenes:", "scenes:/x/y.obj", "scenes:../y.obj", "scenes:x/../../y"}) {
+        expect_field_error(model_card(bad), "model");
+    }
+    try {
+        parse_scene_card(model_card("scenes:x/y.obj"), "card.json", ".", {});
+        FAIL() << "a scenes: model with no scene root was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("'model'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("scene root"), std::string::npos) << e.what();
+    }
+}
+
+// The model is found and loaded in the root the card is read with.
+TEST(SceneCard, ScenesModelLoadsFromTheGivenSceneRoot) {
+    test::TempDir root;
+    std::filesystem::create_directories(root / "x");
+    test::write_text(root / "x" / "y.obj", "v 0 0 0\nv 1 0 0\nv 0 0 -1\nf 1 2 3\n");
+    test::TempDir cards;
+    test::write_text(cards / "card.json", model_card("scenes:x/y.obj").dump());
+    const SceneCard card = read_scene_card(cards / "card.json", root.path());
+    EXPECT_EQ(*card.model, root / "x" / "y.obj");
+    EXPECT_EQ(load_scene(card).triangles.size(), 1u);
+    const SceneCard named = resolve_scene_card("card", cards.path(), root.path());
+    EXPECT_EQ(*named.model, root / "x" / "y.obj");
+}
+
+// With no root given: $SSAOBENCH_SCENES when set and not empty, else the
+// project's ../shared/scenes (the folder the tests' SSAOBENCH_SHARED_DIR
+// names), which exists as a path whether or not it exists on disk.
+TEST(SceneCard, SceneRootIsTheEnvironmentsElseTheSharedScenes) {
+    const ScopedEnv env("SSAOBENCH_SCENES", "/elsewhere/scenes");
+    EXPECT_EQ(default_scene_root(), std::filesystem::path("/elsewhere/scenes"));
+    test::TempDir cards;
+    test::write_text(cards / "card.json", model_card("scenes:x/y.obj").dump());
+    EXPECT_EQ(*read_scene_card(cards / "card.json").model,
+              std::filesystem::path("/elsewhere/scenes/x/y.obj"));
+    EXPECT_EQ(*resolve_scene_card("card", cards.path()).model,
+              std::filesystem::path("/elsewhere/scenes/x/y.obj"));
+    const std::filesystem::path shared = std::filesystem::path(SSAOBENCH_SHARED_DIR) / "scenes";
+    env.set("");
+    EXPECT_EQ(default_scene_root(), shared);
+    env.set(nullptr);
+    EXPECT_EQ(default_scene_root(), shared);
+    EXPECT_EQ(*read_scene_card(cards / "card.json").model, shared / "x" / "y.obj");
+}
+
+// An absent scenes: model names the root and how to get it: the project's
+// manifest says whether scripts/scenes.py can fetch it.
+TEST(SceneCard, AnAbsentScenesModelSaysHowToGetIt) {
+    test::TempDir root;
+    const auto message = [&](const std::string& model) {
+        try {
+            load_scene(parse_scene_card(model_card(model), "card.json", ".", root.path()));
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("(loaded)");
+    };
+    const std::string sibenik = message("scenes:sibenik/sibenik.obj");
+    EXPECT_NE(sibenik.find("card.json: field 'model'"), std::string::npos) << sibenik;
+    EXPECT_NE(sibenik.find("absent from the scene root " + root.path().string()), std::string::npos)
+        << sibenik;
+    EXPECT_NE(sibenik.find("scripts/scenes.py fetch --root '" + root.path().string() + "' sibenik"),
+              std::string::npos)
+        << sibenik;
+    const std::string bunny = message("scenes:bunny/bunny.glb");
+    EXPECT_NE(bunny.find("no download reproduces"), std::string::npos) << bunny;
+    EXPECT_NE(bunny.find("https://github.com/"), std::string::npos) << bunny;
+    EXPECT_NE(message("scenes:nothing/x.obj").find("scripts/scenes.py"), std::string::npos);
 }
 
 TEST(SceneCard, UnknownFieldsAndWrongTypesNameTheField) {
@@ -130,7 +248,7 @@ TEST(SceneCard, GroundAddsAQuadFacingUpUnderTheModel) {
         const glm::uvec3 tri = s.triangles[t];
         const glm::dvec3 n = glm::cross(s.positions[tri[1]] - s.positions[tri[0]],
                                         s.positions[tri[2]] - s.positions[tri[0]]);
-        EXPECT_GT(n.y, 0.0); // counter-clockwise from above
+        EXPECT_GT(n.y, 0.0);                                   // counter-clockwise from above
         EXPECT_NEAR(n.y, 4 * half * half, 1e-6 * half * half); // twice a half-square
         EXPECT_EQ(s.materials[s.triangle_materials[t]].name, "ground");
         for (int k = 0; k < 3; ++k) {

@@ -82,6 +82,49 @@ TEST(Cli, ScenesCardsMustBeAFolderAndACardPathListsThatCard) {
     EXPECT_NE(absent.output.find("absent.json"), std::string::npos);
 }
 
+// --scene-root (else $SSAOBENCH_SCENES) is where a card's "scenes:" model is
+// found; a card whose model is absent there says how to get it, and
+// reproduce names at its start the cards it skips.
+TEST(Cli, SceneRootFindsScenesModelsAndAbsentOnesSayHowToGetThem) {
+    TempDir root;
+    TempDir empty;
+    std::filesystem::create_directories(root / "toy");
+    write_text(root / "toy" / "toy.obj", "v 0 0 0\nv 1 0 0\nv 0 0 -1\nf 1 2 3\n");
+    write_text(root / "toy.json",
+               R"({"name": "toy-card", "model": "scenes:toy/toy.obj", "ao_radius": 1,
+        "views": [{"eye": [0, 3, 6], "target": [0, 0, 0], "fov_y_deg": 60, "near": 0.05, "far": 100}]})");
+    const std::string card = (root / "toy.json").string();
+    for (const std::string& args : {"scenes " + card + " --scene-root " + root.path().string(),
+                                    "SSAOBENCH_SCENES=" + root.path().string() + " " +
+                                        SSAOBENCH_BINARY + " scenes " + card}) {
+        const CommandResult r =
+            args.starts_with("scenes") ? ssaobench(args) : test::run_command(args);
+        EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.output;
+        EXPECT_NE(r.output.find("toy-card"), std::string::npos) << r.output;
+        EXPECT_EQ(r.output.find("unavailable"), std::string::npos) << args << "\n" << r.output;
+    }
+    const CommandResult absent =
+        ssaobench("scenes " + card + " --scene-root " + empty.path().string());
+    EXPECT_NE(absent.output.find("unavailable"), std::string::npos) << absent.output;
+    EXPECT_NE(absent.output.find("absent from the scene root " + empty.path().string()),
+              std::string::npos)
+        << absent.output;
+    // The project's cards: sibenik can be fetched, the converted bunny cannot.
+    const CommandResult reproduce =
+        ssaobench("reproduce --samples 0 --scene-root " + empty.path().string() + " --out " +
+                  (empty / "out").string());
+    EXPECT_EQ(reproduce.exit_code, 2) << reproduce.output; // --samples 0, after the listing
+    EXPECT_NE(reproduce.output.find("reproduce: skipping sibenik"), std::string::npos)
+        << reproduce.output;
+    EXPECT_NE(reproduce.output.find("scripts/scenes.py fetch --root '" + empty.path().string() +
+                                    "' sibenik"),
+              std::string::npos)
+        << reproduce.output;
+    EXPECT_NE(reproduce.output.find("reproduce: skipping bunny"), std::string::npos);
+    EXPECT_NE(reproduce.output.find("no download reproduces"), std::string::npos);
+    EXPECT_NE(reproduce.output.find("card(s) skipped"), std::string::npos);
+}
+
 TEST(Cli, ReferenceAndRenderReportDroppedTrianglesAndPreviewsSayTheyAreSrgb) {
     TempDir dir;
     const std::string note = "scene 'hard-degenerate': dropped 2 degenerate (zero-area) triangles";

@@ -9,6 +9,11 @@
 
 namespace ssao {
 
+// The help of --scene-root, which every command with --cards takes.
+inline constexpr const char* kSceneRootHelp =
+    "Scene root: the folder a card's \"scenes:PATH\" model is found in (default: "
+    "$SSAOBENCH_SCENES, else the project's ../shared/scenes)";
+
 struct Subcommand {
     CLI::App* app;
     std::function<void()> run;

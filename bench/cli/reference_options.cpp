@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "bench/cli/commands.h"
 #include "common/error.h"
 
 namespace ssao {
@@ -35,6 +36,7 @@ void add_reference_options(CLI::App* sub, ReferenceOptions& o) {
     sub->add_option("--cache", o.cache_dir, "Reference cache folder")->capture_default_str();
     sub->add_flag("--no-cache", o.no_cache, "Neither read nor write the cache");
     sub->add_option("--cards", o.cards_dir, "Folder of scene cards")->capture_default_str();
+    sub->add_option("--scene-root", o.scene_root, kSceneRootHelp)->capture_default_str();
     sub->add_option("--out", o.out, "Output EXR (a preview PNG of AO is written beside it)")
         ->required();
 }
@@ -64,7 +66,7 @@ ReferenceSettings reference_settings(const ReferenceOptions& o, const SceneCard&
 }
 
 ReferenceRun prepare_reference_run(const ReferenceOptions& o) {
-    ReferenceRun run{resolve_scene_card(o.scene, o.cards_dir), {}, {}};
+    ReferenceRun run{resolve_scene_card(o.scene, o.cards_dir, o.scene_root), {}, {}};
     run.settings = reference_settings(o, run.card);
     const auto start = std::chrono::steady_clock::now();
     run.scene = load_scene(run.card);

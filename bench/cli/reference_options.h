@@ -35,6 +35,7 @@ struct ReferenceOptions {
     bool no_cache = false;
     std::string out;
     std::string cards_dir = default_cards_dir().string();
+    std::string scene_root = default_scene_root().string();
 
     std::filesystem::path cache() const {
         return no_cache ? std::filesystem::path() : std::filesystem::path(cache_dir);

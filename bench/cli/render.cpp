@@ -41,6 +41,7 @@ struct RenderOptions {
     int warmup_frames = RenderSettings{}.warmup_frames;
     std::string out;
     std::string cards_dir = default_cards_dir().string();
+    std::string scene_root = default_scene_root().string();
 };
 
 std::map<std::string, std::string> parse_params(const std::vector<std::string>& items) {
@@ -81,7 +82,7 @@ void run_render(const RenderOptions& o) {
     s.seed = o.seed;
     s.timed_frames = o.frames;
     s.warmup_frames = o.warmup_frames;
-    const SceneCard card = resolve_scene_card(o.scene, o.cards_dir);
+    const SceneCard card = resolve_scene_card(o.scene, o.cards_dir, o.scene_root);
     s.width = o.width.value_or(card.resolution.x);
     s.height = o.height.value_or(card.resolution.y);
     for (const auto& [flag, value] : {std::pair{"--width", s.width}, {"--height", s.height}}) {
@@ -147,6 +148,7 @@ Subcommand add_render_command(CLI::App& app) {
     sub->add_option("--warmup-frames", o->warmup_frames, "Untimed frames before the timed ones")
         ->capture_default_str();
     sub->add_option("--cards", o->cards_dir, "Folder of scene cards")->capture_default_str();
+    sub->add_option("--scene-root", o->scene_root, kSceneRootHelp)->capture_default_str();
     sub->add_option("--out", o->out, "Output folder")->required();
     return {sub, [o] { run_render(*o); }};
 }

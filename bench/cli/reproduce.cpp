@@ -37,6 +37,7 @@ struct ReproduceOptions {
     std::string tuned; // tuned.json of ssaobench tune
     std::string cache_dir = default_cache_dir().string();
     std::string cards_dir = default_cards_dir().string();
+    std::string scene_root = default_scene_root().string();
     std::string out;
 };
 
@@ -61,7 +62,8 @@ std::string analysis_fingerprint(const std::filesystem::path& dir,
 }
 
 // The scenes of a reproduce without --scenes: the built-ins, and for the full
-// run every card whose model is present.
+// run every card whose model is present. The others are named at the start,
+// each with how to get its model (scenes/manifest.json).
 std::vector<std::string> default_scenes(const ReproduceOptions& o, const std::string& cards_dir) {
     std::vector<std::string> scenes;
     for (const BuiltinScene* b : workload_builtin_scenes()) {
@@ -70,14 +72,25 @@ std::vector<std::string> default_scenes(const ReproduceOptions& o, const std::st
     if (o.quick) {
         return scenes;
     }
+    int skipped = 0;
     for (const auto& path : list_cards(cards_dir)) {
-        const SceneCard card = read_scene_card(path);
-        if (!card.model || std::filesystem::exists(*card.model)) {
+        const SceneCard card = read_scene_card(path, o.scene_root);
+        std::error_code ec;
+        if (!card.model || std::filesystem::exists(*card.model, ec)) {
             scenes.push_back(path.string());
-        } else {
-            std::cout << "reproduce: skipping " << card.name << " (" << card.model->string()
-                      << " is absent)\n";
+            continue;
         }
+        const std::string advice = absent_model_advice(card);
+        std::cout << "reproduce: skipping " << card.name << " (" << card.model->string()
+                  << " is absent)" << (advice.empty() ? "" : ": " + advice) << "\n";
+        ++skipped;
+    }
+    if (skipped > 0) {
+        std::cout << "reproduce: " << skipped << " card(s) skipped: their models are absent from "
+                  << "the scene root " << o.scene_root
+                  << " (--scene-root DIR, else $SSAOBENCH_SCENES, else ../shared/scenes); "
+                  << "`scripts/scenes.py check --root '" << o.scene_root
+                  << "'` lists what it holds\n";
     }
     return scenes;
 }
@@ -90,6 +103,7 @@ SweepOptions reproduce_sweep(const ReproduceOptions& o) {
     s.warmup_frames = o.warmup_frames;
     s.cache_dir = o.cache_dir;
     s.cards_dir = o.cards_dir;
+    s.scene_root = o.scene_root;
     s.scenes = o.scenes.empty() ? default_scenes(o, s.cards_dir) : o.scenes;
     s.samples = !o.samples.empty() ? o.samples
                 : o.quick          ? std::vector<int>{16, 24, 32}
@@ -165,6 +179,7 @@ Subcommand add_reproduce_command(CLI::App& app) {
                     "(sweep --tuned) and the report's section on them");
     sub->add_option("--cache", o->cache_dir, "Reference cache folder")->capture_default_str();
     sub->add_option("--cards", o->cards_dir, "Folder of scene cards")->capture_default_str();
+    sub->add_option("--scene-root", o->scene_root, kSceneRootHelp)->capture_default_str();
     sub->add_option("--out", o->out, "Output folder")->required();
     return {sub, [o] { run_reproduce(*o); }};
 }

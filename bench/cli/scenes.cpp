@@ -38,9 +38,9 @@ void print_scene(const SceneCard& card, const std::string& kind) {
     }
 }
 
-void print_card_file(const std::filesystem::path& path) {
+void print_card_file(const std::filesystem::path& path, const std::string& scene_root) {
     try {
-        print_scene(read_scene_card(path), "card");
+        print_scene(read_scene_card(path, scene_root), "card");
     } catch (const InputError& e) {
         print_row(path.stem().string(), "card", "-", "-", "-", std::string("invalid: ") + e.what());
     }
@@ -63,15 +63,17 @@ Subcommand add_scenes_command(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("scenes", "List built-in scenes and scene cards with "
                                                  "their triangle counts");
     auto cards_dir = std::make_shared<std::string>(default_cards_dir().string());
+    auto scene_root = std::make_shared<std::string>(default_scene_root().string());
     auto names_only = std::make_shared<bool>(false);
     auto card_files = std::make_shared<std::vector<std::string>>();
     sub->add_option("CARDS", *card_files,
                     "Card files (*.json) to list instead of the built-ins and the cards folder");
     sub->add_option("--cards", *cards_dir, "Folder of scene cards")->capture_default_str();
+    sub->add_option("--scene-root", *scene_root, kSceneRootHelp)->capture_default_str();
     sub->add_flag("--builtin-names", *names_only,
                   "Print only the names of the built-in scenes of the default workload (not the "
                   "tests' orientation suite), one per line (for scripts)");
-    return {sub, [cards_dir, names_only, card_files] {
+    return {sub, [cards_dir, scene_root, names_only, card_files] {
                 if (*names_only) {
                     for (const BuiltinScene* b : workload_builtin_scenes()) {
                         std::cout << b->name << "\n";
@@ -82,17 +84,17 @@ Subcommand add_scenes_command(CLI::App& app) {
                     print_row("name", "kind", "triangles", "views", "radius", "description");
                     for (const std::string& f : *card_files) {
                         // read_scene_card names the file when it is absent or malformed.
-                        print_scene(read_scene_card(f), "card");
+                        print_scene(read_scene_card(f, *scene_root), "card");
                     }
                     return;
                 }
                 check_cards_dir(*cards_dir);
                 print_row("name", "kind", "triangles", "views", "radius", "description");
                 for (const BuiltinScene& b : builtin_scenes()) {
-                    print_scene(resolve_scene_card(b.name, *cards_dir), b.group);
+                    print_scene(resolve_scene_card(b.name, *cards_dir, *scene_root), b.group);
                 }
                 for (const auto& path : list_cards(*cards_dir)) {
-                    print_card_file(path);
+                    print_card_file(path, *scene_root);
                 }
             }};
 }

@@ -92,6 +92,7 @@ void add_rendering_options(CLI::App* sub, SweepOptions* o) {
         ->capture_default_str();
     sub->add_option("--cache", o->cache_dir, "Reference cache folder")->capture_default_str();
     sub->add_option("--cards", o->cards_dir, "Folder of scene cards")->capture_default_str();
+    sub->add_option("--scene-root", o->scene_root, kSceneRootHelp)->capture_default_str();
     sub->add_option("--max-rows", o->max_rows, "Stop after this many new rows (tests)");
     sub->add_flag("--render-only", o->render_only,
                   "Render and time only (renders.csv, rows/); references from DIR/references or "

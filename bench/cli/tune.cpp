@@ -51,6 +51,7 @@ struct TuneCommandOptions {
     std::string gl = "auto";
     std::string cache_dir = default_cache_dir().string();
     std::string cards_dir = default_cards_dir().string();
+    std::string scene_root = default_scene_root().string();
     std::string out;
 };
 
@@ -176,7 +177,7 @@ std::vector<std::unique_ptr<StudyScene>> load_study(const TuneCommandOptions& o,
     names.insert(names.end(), o.test_scenes.begin(), o.test_scenes.end());
     for (const std::string& name : names) {
         auto s = std::make_unique<StudyScene>();
-        s->card = resolve_scene_card(name, o.cards_dir);
+        s->card = resolve_scene_card(name, o.cards_dir, o.scene_root);
         s->scene = load_scene(s->card);
         ReferenceSettings rs;
         rs.width = o.width;
@@ -386,6 +387,7 @@ Subcommand add_tune_command(CLI::App& app) {
     sub->add_option("--gl", o->gl, "GL platform: auto, egl or osmesa")->capture_default_str();
     sub->add_option("--cache", o->cache_dir, "Reference cache folder")->capture_default_str();
     sub->add_option("--cards", o->cards_dir, "Folder of scene cards")->capture_default_str();
+    sub->add_option("--scene-root", o->scene_root, kSceneRootHelp)->capture_default_str();
     sub->add_option("--out", o->out, "Output folder (tuned.json)")->required();
     return {sub, [o] { run_tune(*o); }};
 }

@@ -315,7 +315,7 @@ SweepPlan plan_sweep(const SweepOptions& o) {
         report_tuned_samples(plan.tuned, plan.methods, o.samples);
     }
     for (const std::string& scene_name : o.scenes) {
-        plan.cards.push_back(resolve_scene_card(scene_name, o.cards_dir));
+        plan.cards.push_back(resolve_scene_card(scene_name, o.cards_dir, o.scene_root));
     }
     if (!o.shard.empty()) {
         plan.shard = planned_shard(o, plan);

@@ -53,6 +53,7 @@ struct SweepOptions {
     std::string keep_maps = "report";
     std::string cache_dir;
     std::string cards_dir;
+    std::string scene_root = default_scene_root().string(); // of "scenes:" models
     int max_rows = -1; // stop after this many new rows (tests of resuming)
     bool render_only = false;
     bool references_only = false;
