@@ -23,7 +23,8 @@ if(SSAOBENCH_RENDERER_ONLY)
 endif()
 
 add_library(ssao_reference STATIC ao_reference.cpp embree_scene.cpp embree_version.cpp
-  oracles/oracle_registry.cpp oracles/onscreen.cpp oracles/depth_march.cpp)
+  oracles/oracle_registry.cpp oracles/onscreen.cpp oracles/depth_march.cpp
+  oracles/layer_trace.cpp oracles/backface.cpp oracles/two_layer.cpp)
 target_include_directories(ssao_reference PUBLIC ${PROJECT_SOURCE_DIR})
 # No errno from sqrt: lets the direction loops vectorize (results are unchanged).
 target_compile_options(ssao_reference PRIVATE -fno-math-errno)

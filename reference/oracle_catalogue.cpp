@@ -19,6 +19,23 @@ std::deque<OracleInfo>& catalogue() {
          false,
          {},
          false},
+        {"two-layer",
+         "the view's depth buffer and a second layer (a deep G-buffer's: per texel the first "
+         "front-facing surface at least 0.25 R behind the first hit), each texel of each layer a "
+         "slab of thickness T R; the same exact march, a ray blocked within either slab",
+         "what lies behind both layers or between their slabs, and outside the image",
+         true,
+         {"onscreen"},
+         true},
+        {"backface",
+         "the view's depth buffer and a back-face depth pass keeping per texel the nearest back "
+         "face behind its first hit: each texel solid down to that back face (the true thickness "
+         "of closed geometry), a slab of T R where no back face lies behind (open geometry)",
+         "what lies behind the first surface's back face or behind open geometry's slab, and "
+         "outside the image",
+         true,
+         {"onscreen"},
+         true},
         {"heightfield",
          "the view's depth buffer, each texel its primary hit's tangent plane, with everything "
          "behind the first surface solid (the horizon-based methods' model); rays marched through "
@@ -26,14 +43,14 @@ std::deque<OracleInfo>& catalogue() {
          "what lies behind the first surface (it is taken as solid), and outside the image "
          "(nothing occludes there)",
          false,
-         {"onscreen"},
+         {"backface", "two-layer", "onscreen"},
          true},
         {"thick",
          "the view's depth buffer with each texel a slab of thickness T R along the view ray's "
          "depth (the thickness-aware methods' model); the same exact march",
          "everything deeper than T R behind a visible surface, and outside the image",
          true,
-         {"onscreen"},
+         {"backface", "two-layer", "onscreen"},
          true},
     };
     return entries;

@@ -172,6 +172,60 @@ TEST(Oracles, HeightfieldIsDarkBehindAThinSlabAndTheRightThicknessMendsIt) {
     }
 }
 
+// The slab of hard-thin-slab is a closed box: a back-face pass knows its
+// true thickness, so behind it the backface oracle agrees with the
+// reference, whatever T it falls back on over the open wall and floor,
+// where a slab of a guessed T is off.
+TEST(Oracles, BackfaceAgreesWithTheReferenceBehindAClosedSlab) {
+    const Scene scene = builtin("hard-thin-slab");
+    const ReferenceSettings s = small(96, 256);
+    const ImageChannels ref = test::render(scene, scene.views[0], s);
+    const std::vector<double> thickness = {0.25, 1.0};
+    const std::vector<ImageChannels> back = oracle(scene, s, "backface", thickness);
+    const std::vector<ImageChannels> thick = oracle(scene, s, "thick", thickness);
+    const auto& pz = ref.channel("P.Z");
+    const auto& px = ref.channel("P.X");
+    const auto& py = ref.channel("P.Y");
+    const auto behind = [&](std::size_t i) {
+        return ref.channel("mask")[i] > 0 && pz[i] < -0.72 && std::abs(px[i]) < 1.6 && py[i] < 2.6;
+    };
+    for (std::size_t k = 0; k < thickness.size(); ++k) {
+        const MeanDifference e = mean_difference(back[k], ref, behind);
+        ASSERT_GT(e.n, 200u);
+        EXPECT_LT(std::abs(e.mean), 4 * e.se + 0.002) << "T = " << thickness[k] << ": " << e.mean;
+        const MeanDifference guessed = mean_difference(thick[k], ref, behind);
+        EXPECT_GT(std::abs(guessed.mean), std::abs(e.mean) + 10 * e.se)
+            << "T = " << thickness[k] << ": thick " << guessed.mean << ", backface " << e.mean;
+    }
+}
+
+// hard-box-under-table: the floor beside the table is shaded by the box
+// under it, which the tabletop hides. One layer whose slab is the
+// tabletop's own thickness (T = 0.25) misses the box (too bright); the
+// second layer holds the box's top and mends part of it.
+TEST(Oracles, TwoLayerRecoversTheBoxThatOneLayerLoses) {
+    const Scene scene = builtin("hard-box-under-table");
+    const ReferenceSettings s = small(96, 256);
+    const ImageChannels ref = test::render(scene, scene.views[0], s);
+    const std::vector<double> thickness = {0.25};
+    const ImageChannels thick = oracle(scene, s, "thick", thickness).front();
+    const ImageChannels two = oracle(scene, s, "two-layer", thickness).front();
+    const auto& pz = ref.channel("P.Z");
+    const auto& px = ref.channel("P.X");
+    const auto& py = ref.channel("P.Y");
+    const auto beside = [&](std::size_t i) {
+        return ref.channel("mask")[i] > 0 && px[i] > 1.02 && px[i] < 1.4 && std::abs(pz[i]) < 0.7 &&
+               py[i] < 0.01;
+    };
+    const MeanDifference one = mean_difference(thick, ref, beside);
+    ASSERT_GT(one.n, 50u);
+    EXPECT_GT(one.mean, 10 * one.se) << one.mean << " +- " << one.se; // misses the box
+    const MeanDifference e = mean_difference(two, ref, beside);
+    const MeanDifference gap = mean_difference(two, thick, beside);
+    EXPECT_LT(std::abs(e.mean), one.mean - 10 * gap.se) << e.mean << " against " << one.mean;
+    EXPECT_LT(gap.mean, -10 * gap.se) << gap.mean; // darker where the box is
+}
+
 // RMSE of a method's raw AO against an image's AO, over its covered pixels.
 double render_rmse(const Scene& scene, const std::string& method, const MethodParams& params,
                    int samples, const ImageChannels& against) {
@@ -241,9 +295,10 @@ TEST(Oracles, VbaoCosineSectorsTrackTheReferenceOnTheCorner) {
 TEST(Oracles, DeterministicAcrossThreadCounts) {
     const Scene scene = builtin("stairs");
     const ReferenceSettings s = small(48, 32);
-    for (const char* name : {"onscreen", "heightfield", "thick"}) {
-        const std::vector<double> t =
-            std::string(name) == "thick" ? std::vector<double>{0.5} : std::vector<double>{};
+    for (const char* name : {"onscreen", "heightfield", "thick", "backface", "two-layer"}) {
+        const std::vector<double> t = find_oracle_info(name).takes_thickness
+                                          ? std::vector<double>{0.5}
+                                          : std::vector<double>{};
         std::vector<ImageChannels> one;
         std::vector<ImageChannels> two;
         {

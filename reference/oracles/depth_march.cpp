@@ -10,6 +10,11 @@
 //  - thick: each texel is a slab of thickness T R along the view ray's depth,
 //    the model of the thickness-aware methods: a ray is blocked where it
 //    first lies behind a texel by less than T R. One march serves every T.
+//  - backface and two-layer (backface.cpp, two_layer.cpp) add what a
+//    rasterizer's extra depth layers hold (DepthLayers): a texel's own
+//    thickness, down to the nearest back face behind it, where it has one;
+//    and a second layer behind the first, another plane with its own slab,
+//    tested where a ray lies behind the first plane.
 // Each ray is marched exactly through every texel its projection crosses (a
 // 2-D DDA whose crossings are mapped back to the ray's parameter); within a
 // texel, "behind" is a linear condition in the ray's parameter and "within
@@ -76,13 +81,66 @@ class DepthMarchBlocker : public RayBlocker {
     const DepthMarchView& view_;
 };
 
+// Where a ray lies behind one texel's plane within [lo, hi]: [a, b], and
+// whether it enters behind the plane inside (depth 0 behind it at a).
+struct BehindPlane {
+    bool empty = true;
+    double a = 0, b = 0;
+    double h0 = 0, h1 = 0; // h(t) = h0 + h1 t = n.q(t) - c
+    bool crosses = false;
+    bool edge_on = false;
+};
+
+BehindPlane behind_plane(const TexelPlane& p, const glm::dvec3& q0, const glm::dvec3& w, double lo,
+                         double hi) {
+    BehindPlane out;
+    out.h0 = glm::dot(p.n, q0) - p.c;
+    out.h1 = glm::dot(p.n, w);
+    if (out.h0 + out.h1 * lo >= 0 && out.h0 + out.h1 * hi >= 0) {
+        return out; // in front of this texel throughout
+    }
+    out.a = lo;
+    out.b = hi;
+    if (out.h1 < 0) {
+        out.a = std::max(out.a, -out.h0 / out.h1);
+    } else if (out.h1 > 0) {
+        out.b = std::min(out.b, -out.h0 / out.h1);
+    }
+    out.empty = out.a > out.b;
+    out.crosses = out.a > lo;
+    out.edge_on = p.c > -1e-12 * (1.0 + std::abs(q0.z));
+    return out;
+}
+
+// The first t of [a, b] behind the plane by less than tr in depth (+inf:
+// none; tr = +inf: anywhere behind). With m(t) = n.q(t) < 0 there, the depth
+// behind the plane along the view ray is d(t) h(t) / m(t), below tr where
+// g(t) = d(t) h(t) - tr m(t) > 0.
+double slab_entry(const BehindPlane& s, const TexelPlane& p, double tr, const glm::dvec3& q0,
+                  const glm::dvec3& w) {
+    if (std::isinf(tr) || s.crosses) {
+        return s.a;
+    }
+    if (s.edge_on) { // a texel seen edge-on has no slab to speak of
+        return kInf;
+    }
+    const double d0 = q0.z;
+    const double d1 = w.z;
+    const double m0 = s.h0 + p.c;
+    const double ga = (d0 + d1 * s.a) * (s.h0 + s.h1 * s.a) - tr * (m0 + s.h1 * s.a);
+    return ga > 0 ? s.a
+                  : first_root_in(d1 * s.h1, d0 * s.h1 + d1 * s.h0 - tr * s.h1, d0 * s.h0 - tr * m0,
+                                  s.a, s.b);
+}
+
 class DepthMarchView : public OracleView {
   public:
-    explicit DepthMarchView(const OracleInput& in)
+    DepthMarchView(const OracleInput& in, DepthLayers layers)
         : cam_(in.camera), width_(in.hits.width), height_(in.hits.height),
           blocks_x_((width_ + kBlock - 1) / kBlock), blocks_y_((height_ + kBlock - 1) / kBlock),
           frame_(in.camera.to_camera(in.scene.frame_origin())),
-          radius_(in.settings.ao_radius_world) {
+          radius_(in.settings.ao_radius_world),
+          front_thickness_(std::move(layers.front_thickness)) {
         for (double t : in.thickness) {
             slab_.push_back(t * radius_);
         }
@@ -93,10 +151,16 @@ class DepthMarchView : public OracleView {
         for (std::size_t i = 0; i < planes_.size(); ++i) {
             if (in.hits.covered[i]) {
                 const SurfacePoint& sp = in.hits.points[i];
-                TexelPlane& p = planes_[i];
-                p.n = cam_.rotate_to_camera(glm::dvec3(sp.geometric_normal));
-                p.c = glm::dot(p.n, cam_.to_camera(sp.position));
-                p.covered = true;
+                planes_[i] = plane_of(sp.position, sp.geometric_normal);
+            }
+        }
+        if (!layers.second.empty()) {
+            second_.resize(planes_.size());
+            for (std::size_t i = 0; i < second_.size(); ++i) {
+                if (layers.second[i]) {
+                    second_[i] =
+                        plane_of(layers.second[i]->position, layers.second[i]->geometric_normal);
+                }
             }
         }
         find_block_nearest(in.hits);
@@ -111,7 +175,14 @@ class DepthMarchView : public OracleView {
                double* first) const;
 
   private:
-    bool texel(double t0, double t1, const TexelPlane& p, const glm::dvec3& q0, const glm::dvec3& w,
+    TexelPlane plane_of(const glm::dvec3& position, const glm::vec3& normal) const {
+        TexelPlane p;
+        p.n = cam_.rotate_to_camera(glm::dvec3(normal));
+        p.c = glm::dot(p.n, cam_.to_camera(position));
+        p.covered = true;
+        return p;
+    }
+    bool texel(double t0, double t1, std::size_t i, const glm::dvec3& q0, const glm::dvec3& w,
                double* first) const;
 
     void find_block_nearest(const PrimaryHits& hits);
@@ -127,6 +198,8 @@ class DepthMarchView : public OracleView {
     double radius_;
     std::vector<double> slab_; // per variant, T R (+inf for the heightfield)
     std::vector<TexelPlane> planes_;
+    std::vector<double> front_thickness_; // per texel, or empty (DepthLayers)
+    std::vector<TexelPlane> second_;      // per texel, or empty
 };
 
 // The nearest depth of each texel's plane over its footprint: at a corner
@@ -157,47 +230,30 @@ void DepthMarchView::find_block_nearest(const PrimaryHits& hits) {
     }
 }
 
-// Within texel p over the ray's [t0, t1]: each variant not yet blocked gets
-// its first blocking t there. Behind the plane is h(t) = n.q(t) - c < 0;
-// with m(t) = n.q(t) < 0 there, the depth behind the plane along the view
-// ray is d(t) h(t) / m(t), and it is below T R where
-// g(t) = d(t) h(t) - T R m(t) > 0. Returns whether every variant is blocked.
-bool DepthMarchView::texel(double t0, double t1, const TexelPlane& p, const glm::dvec3& q0,
+// Within texel i over the ray's [t0, t1]: each variant not yet blocked gets
+// its first blocking t there, behind the texel's plane within its slab (its
+// own thickness where DepthLayers gives one, else the variant's T R), or
+// behind its second layer's plane within T R. Returns whether every variant
+// is blocked.
+bool DepthMarchView::texel(double t0, double t1, std::size_t i, const glm::dvec3& q0,
                            const glm::dvec3& w, double* first) const {
-    const double h0 = glm::dot(p.n, q0) - p.c;
-    const double h1 = glm::dot(p.n, w);
-    if (h0 + h1 * t0 >= 0 && h0 + h1 * t1 >= 0) {
-        return false; // in front of this texel throughout
-    }
-    double a = t0;
-    double b = t1;
-    if (h1 < 0) {
-        a = std::max(a, -h0 / h1);
-    } else if (h1 > 0) {
-        b = std::min(b, -h0 / h1);
-    }
-    if (a > b) {
+    const TexelPlane& p = planes_[i];
+    const BehindPlane front = behind_plane(p, q0, w, t0, t1);
+    if (front.empty) {
         return false;
     }
-    const bool crosses = a > t0; // enters behind the plane inside the texel: depth 0 there
-    const bool edge_on = p.c > -1e-12 * (1.0 + std::abs(q0.z));
+    const double own = front_thickness_.empty() ? std::nan("") : front_thickness_[i];
+    const TexelPlane* second = second_.empty() || !second_[i].covered ? nullptr : &second_[i];
+    const BehindPlane deeper =
+        second ? behind_plane(*second, q0, w, front.a, front.b) : BehindPlane{};
     bool all = true;
     for (std::size_t v = 0; v < slab_.size(); ++v) {
         if (first[v] < kInf) {
             continue; // blocked in an earlier texel: the march goes in increasing t
         }
-        const double tr = slab_[v];
-        double hit = kInf;
-        if (std::isinf(tr) || crosses) {
-            hit = a;
-        } else if (!edge_on) { // a texel seen edge-on has no slab to speak of
-            const double d0 = q0.z;
-            const double d1 = w.z;
-            const double m0 = h0 + p.c;
-            const double ga = (d0 + d1 * a) * (h0 + h1 * a) - tr * (m0 + h1 * a);
-            hit = ga > 0 ? a
-                         : first_root_in(d1 * h1, d0 * h1 + d1 * h0 - tr * h1, d0 * h0 - tr * m0, a,
-                                         b);
+        double hit = slab_entry(front, p, std::isnan(own) ? slab_[v] : own, q0, w);
+        if (!deeper.empty && hit > deeper.a) {
+            hit = std::min(hit, slab_entry(deeper, *second, slab_[v], q0, w));
         }
         first[v] = std::min(first[v], hit);
         all = all && first[v] < kInf;
@@ -277,7 +333,8 @@ void DepthMarchView::march(const glm::dvec3& origin_local, const glm::dvec3& dir
         if (h0 * z1 + s0 * slope >= 0 && h0 * z1 + s1 * slope >= 0) {
             return false;
         }
-        return texel(ray_t(s0), ray_t(s1), p, q0, w, first);
+        return texel(ray_t(s0), ray_t(s1), static_cast<std::size_t>(iy) * width_ + ix, q0, w,
+                     first);
     };
     // Blocks the segment passes wholly in front of (nearer than any of
     // their texels' planes over their footprints) are skipped: nothing
@@ -325,7 +382,11 @@ void DepthMarchBlocker::closest(RTCRayHit* hits, std::size_t count, float* first
 } // namespace
 
 std::unique_ptr<OracleView> prepare_depth_march(const OracleInput& in) {
-    return std::make_unique<DepthMarchView>(in);
+    return std::make_unique<DepthMarchView>(in, DepthLayers{});
+}
+
+std::unique_ptr<OracleView> prepare_layered_depth_march(const OracleInput& in, DepthLayers layers) {
+    return std::make_unique<DepthMarchView>(in, std::move(layers));
 }
 
 } // namespace ssao

@@ -17,6 +17,7 @@
 
 #include "reference/ao_render.h"
 #include "reference/oracle_catalogue.h"
+#include "reference/oracles/layer_trace.h"
 
 namespace ssao {
 
@@ -69,8 +70,21 @@ std::vector<ImageChannels> render_depth_marches(const EmbreeScene& scene, const 
                                                 ReferenceStats& stats,
                                                 const std::function<void(double)>& progress = {});
 
+// What the layered oracles know beyond the depth buffer, per texel (row-major;
+// a vector left empty is not used).
+struct DepthLayers {
+    // The front layer's own thickness in depth units; NaN where it has none
+    // (each variant's slab of T R there).
+    std::vector<double> front_thickness;
+    // A second layer behind the first, with a slab of each variant's T R.
+    std::vector<std::optional<LayerHit>> second;
+};
+
 // The oracles' own preparations (one file each).
 std::unique_ptr<OracleView> prepare_onscreen(const OracleInput& in);
 std::unique_ptr<OracleView> prepare_depth_march(const OracleInput& in);
+std::unique_ptr<OracleView> prepare_layered_depth_march(const OracleInput& in, DepthLayers layers);
+std::unique_ptr<OracleView> prepare_backface(const OracleInput& in);
+std::unique_ptr<OracleView> prepare_two_layer(const OracleInput& in);
 
 } // namespace ssao

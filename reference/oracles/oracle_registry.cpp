@@ -13,6 +13,8 @@ namespace {
 std::deque<Oracle>& registry() {
     static std::deque<Oracle> entries = {
         {find_oracle_info("onscreen"), prepare_onscreen},
+        {find_oracle_info("two-layer"), prepare_two_layer},
+        {find_oracle_info("backface"), prepare_backface},
         {find_oracle_info("heightfield"), prepare_depth_march},
         {find_oracle_info("thick"), prepare_depth_march},
     };

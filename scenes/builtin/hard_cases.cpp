@@ -33,6 +33,19 @@ void thin_slab(Scene& s) {
     b.box({0, 1.0, -0.7}, {1.0, 1.0, 0.01}, 0, m);
 }
 
+// A closed box on the floor under a tabletop 0.25 R thick, seen from above:
+// the tabletop is a wall between the camera and the box, which it hides
+// whole, and the box shades the floor beside the table. One depth layer of
+// slab 0.25 R holds the tabletop exactly and loses the box; a second layer
+// (the box's top, the first front face behind the tabletop) recovers part.
+void box_under_table(Scene& s) {
+    MeshBuilder b(s);
+    const std::uint32_t m = grey(b);
+    ground(b, 10, m);
+    b.box({0, 1.0, 0}, {1, 0.125, 1}, 0, m);
+    b.box({0.575, 0.4, 0}, {0.375, 0.4, 0.8}, 0, m); // x 0.2 to 0.95, y 0 to 0.8
+}
+
 // A box far in front of a wall: a depth discontinuity, where SSAO draws halos.
 void depth_discontinuity(Scene& s) {
     MeshBuilder b(s);
@@ -195,6 +208,12 @@ std::vector<BuiltinScene> hard_case_scenes() {
               "a thin slab in front of a wall (depth-buffer thickness)", 1.0,
               view("0", {2.5, 1.5, 3}, {0, 1, -0.8}, 50, 0.05, 100)),
          thin_slab, "hard"},
+        {"hard-box-under-table",
+         card("hard-box-under-table", "hard-box-under-table",
+              "a closed box hidden under a tabletop seen from above (what a second depth layer "
+              "recovers)",
+              1.0, view("0", {0, 5, 0.01}, {0, 0, 0}, 50, 0.05, 100)),
+         box_under_table, "hard"},
         {"hard-depth-discontinuity",
          card("hard-depth-discontinuity", "hard-depth-discontinuity",
               "a box far in front of a wall (halos at depth discontinuities)", 1.0,

@@ -183,9 +183,9 @@ TEST(Registries, ASweepAndItsErrorBudgetTakeUpBoth) {
     EXPECT_EQ(stages, (std::vector<std::string>{"onscreen", "heightfield", "whole-scene", "limit",
                                                 "raw", "blurred"}));
     const CsvTable catalogue = read_csv(dir / "sweep" / "analysis" / "oracles.csv");
-    ASSERT_EQ(catalogue.rows.size(), 4u);
-    EXPECT_EQ(catalogue.at(catalogue.rows[3], "oracle"), "whole-scene");
-    EXPECT_EQ(catalogue.at(catalogue.rows[3], "depth_model"), "0");
+    ASSERT_EQ(catalogue.rows.size(), oracle_catalogue().size()); // the built-ins, then ours
+    EXPECT_EQ(catalogue.at(catalogue.rows.back(), "oracle"), "whole-scene");
+    EXPECT_EQ(catalogue.at(catalogue.rows.back(), "depth_model"), "0");
 }
 
 } // namespace
