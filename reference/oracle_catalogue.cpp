@@ -97,12 +97,12 @@ void validate_thickness(const OracleInfo& oracle, const std::vector<double>& thi
     if (!oracle.takes_thickness) {
         if (!thickness.empty()) {
             throw InputError("--thickness: the " + oracle.name +
-                             " oracle takes no thickness (only thick does)");
+                             " oracle takes no thickness (thick, backface and two-layer do)");
         }
         return;
     }
     if (thickness.empty() || thickness.size() > kMaxOracleVariants) {
-        throw InputError("--thickness: the thick oracle needs 1 to " +
+        throw InputError("--thickness: the " + oracle.name + " oracle needs 1 to " +
                          std::to_string(kMaxOracleVariants) + " thicknesses (in units of R)");
     }
     for (double t : thickness) {

@@ -78,10 +78,12 @@ Subcommand add_oracle_command(CLI::App& app) {
     sub->footer("Oracles:" + kinds +
                 "\nOutside the image nothing occludes, under every oracle (one of the losses).");
     add_reference_options(sub, o->reference);
-    sub->add_option("--kind", o->kind, "onscreen, heightfield or thick")->required();
-    sub->add_option("--thickness", o->thickness,
-                    "thick only: slab thickness in units of R (default 1); several "
-                    "(comma-separated) are traced in one pass and written as OUT-t<T>.exr")
+    sub->add_option("--kind", o->kind, "onscreen, two-layer, backface, heightfield or thick")
+        ->required();
+    sub->add_option(
+           "--thickness", o->thickness,
+           "thick, backface and two-layer: slab thickness in units of R (default 1); several "
+           "(comma-separated) are traced in one pass and written as OUT-t<T>.exr")
         ->delimiter(',');
     return {sub, [o] { run_oracle(*o); }};
 }

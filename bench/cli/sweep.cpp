@@ -72,7 +72,8 @@ void add_rendering_options(CLI::App* sub, SweepOptions* o) {
         ->capture_default_str();
     sub->add_option("--oracles", o->oracles,
                     "Oracle rows per view (row_kind oracle, samples 0), computed with the "
-                    "references and cached like them: onscreen, heightfield, thick, or none")
+                    "references and cached like them: onscreen, two-layer, backface, heightfield, "
+                    "thick, or none (two-layer and backface, as thick, once per --thickness)")
         ->delimiter(',')
         ->capture_default_str();
     sub->add_option("--thickness", o->thicknesses,
