@@ -144,6 +144,15 @@ TEST(Oracles, OnscreenMissesTheWallOffScreenAndOnlyNearIt) {
     EXPECT_GT(far, 1000u);
 }
 
+// hard-thin-slab's pixels behind the slab: the wall (z = -1) and the floor
+// between slab and wall, within 0.6 of the slab's sides.
+std::function<bool(std::size_t)> behind_thin_slab(const ImageChannels& ref) {
+    return [&ref](std::size_t i) {
+        return ref.channel("mask")[i] > 0 && ref.channel("P.Z")[i] < -0.72 &&
+               std::abs(ref.channel("P.X")[i]) < 1.6 && ref.channel("P.Y")[i] < 2.6;
+    };
+}
+
 TEST(Oracles, HeightfieldIsDarkBehindAThinSlabAndTheRightThicknessMendsIt) {
     // A slab 0.02 thick with a 0.29 gap to the wall behind it (R = 1). The
     // region: the wall (z = -1) and the floor between slab and wall, within
@@ -154,12 +163,7 @@ TEST(Oracles, HeightfieldIsDarkBehindAThinSlabAndTheRightThicknessMendsIt) {
     const ImageChannels height = oracle(scene, s, "heightfield").front();
     const std::vector<double> thickness = {0.02, 0.1, 0.25};
     const std::vector<ImageChannels> thick = oracle(scene, s, "thick", thickness);
-    const auto& pz = ref.channel("P.Z");
-    const auto& px = ref.channel("P.X");
-    const auto& py = ref.channel("P.Y");
-    const auto behind = [&](std::size_t i) {
-        return ref.channel("mask")[i] > 0 && pz[i] < -0.72 && std::abs(px[i]) < 1.6 && py[i] < 2.6;
-    };
+    const auto behind = behind_thin_slab(ref);
     const MeanDifference dark = mean_difference(height, ref, behind);
     ASSERT_GT(dark.n, 200u);
     EXPECT_LT(dark.mean, -10 * dark.se) << dark.mean << " +- " << dark.se;
@@ -183,12 +187,7 @@ TEST(Oracles, BackfaceAgreesWithTheReferenceBehindAClosedSlab) {
     const std::vector<double> thickness = {0.25, 1.0};
     const std::vector<ImageChannels> back = oracle(scene, s, "backface", thickness);
     const std::vector<ImageChannels> thick = oracle(scene, s, "thick", thickness);
-    const auto& pz = ref.channel("P.Z");
-    const auto& px = ref.channel("P.X");
-    const auto& py = ref.channel("P.Y");
-    const auto behind = [&](std::size_t i) {
-        return ref.channel("mask")[i] > 0 && pz[i] < -0.72 && std::abs(px[i]) < 1.6 && py[i] < 2.6;
-    };
+    const auto behind = behind_thin_slab(ref);
     for (std::size_t k = 0; k < thickness.size(); ++k) {
         const MeanDifference e = mean_difference(back[k], ref, behind);
         ASSERT_GT(e.n, 200u);
