@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "common/depth_layers.h"
+
 namespace ssao {
 
 struct OracleInfo {
@@ -25,10 +27,6 @@ struct OracleInfo {
 
 inline constexpr int kMaxOracleVariants = 16;
 
-// The two-layer oracle's minimum separation of its second layer behind the
-// first, in units of R (Mara et al. 2016's minimum separation; a GPU second
-// layer that models it uses the same).
-inline constexpr double kTwoLayerSeparation = 0.25;
 
 // In the error budget's order; a deque, so that a registered oracle leaves
 // every reference to the others valid.

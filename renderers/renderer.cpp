@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 
+#include "common/depth_layers.h"
 #include "common/error.h"
 #include "common/stage_profile.h"
 #include "renderers/gl/gl_util.h"
@@ -87,16 +88,24 @@ struct Targets {
           base_color(gl::make_texture(GL_RGBA8, w, h)), ao_raw(gl::make_texture(GL_R32F, w, h)),
           ao_half(gl::make_texture(GL_R32F, w, h)), ao_blurred(gl::make_texture(GL_R32F, w, h)),
           ao_input(gl::make_texture(GL_R32F, w, h)), shaded(gl::make_texture(GL_RGBA32F, w, h)),
+          back_depth(gl::make_texture(GL_R32F, w, h)),
+          back_depth_buffer(gl::make_texture(GL_DEPTH_COMPONENT32F, w, h)),
+          second_depth(gl::make_texture(GL_R32F, w, h)),
+          second_depth_buffer(gl::make_texture(GL_DEPTH_COMPONENT32F, w, h)),
           gbuffer(gl::make_framebuffer(
               {linear_depth.id(), geometric_normal.id(), shading_normal.id(), base_color.id()},
               depth_buffer.id())),
           raw_fbo(gl::make_framebuffer({ao_raw.id()})),
           half_fbo(gl::make_framebuffer({ao_half.id()})),
           blurred_fbo(gl::make_framebuffer({ao_blurred.id()})),
-          shaded_fbo(gl::make_framebuffer({shaded.id()})) {}
+          shaded_fbo(gl::make_framebuffer({shaded.id()})),
+          back_fbo(gl::make_framebuffer({back_depth.id()}, back_depth_buffer.id())),
+          second_fbo(gl::make_framebuffer({second_depth.id()}, second_depth_buffer.id())) {}
     gl::Texture depth_buffer, linear_depth, geometric_normal, shading_normal, base_color;
     gl::Texture ao_raw, ao_half, ao_blurred, ao_input, shaded;
-    gl::Framebuffer gbuffer, raw_fbo, half_fbo, blurred_fbo, shaded_fbo;
+    // The optional depth layers (SsaoMethod::layers), linear depth, 0 = none.
+    gl::Texture back_depth, back_depth_buffer, second_depth, second_depth_buffer;
+    gl::Framebuffer gbuffer, raw_fbo, half_fbo, blurred_fbo, shaded_fbo, back_fbo, second_fbo;
 };
 
 // A fresh image of the G-buffer's linear depth and its coverage mask.
@@ -157,6 +166,35 @@ struct Renderer::Impl {
         gpu.draw();
     }
 
+    // One depth layer behind the G-buffer's (gbuffer.frag.glsl's u_layer).
+    void layer_pass(const Targets& t, const std::string& layer, glm::ivec2 size) const {
+        const bool back = layer == "backface";
+        glBindFramebuffer(GL_FRAMEBUFFER, back ? t.back_fbo.id() : t.second_fbo.id());
+        glViewport(0, 0, size.x, size.y);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_GREATER); // reversed Z: the nearest kept
+        glDisable(GL_CULL_FACE);
+        const float zero[4] = {0, 0, 0, 0};
+        glClearBufferfv(GL_COLOR, 0, zero);
+        glClearBufferfv(GL_DEPTH, 0, zero);
+        const GLuint p = gbuffer_program.id();
+        glUseProgram(p);
+        set(p, "u_layer", back ? 1 : 2);
+        set(p, "u_layer_gap",
+            static_cast<float>((back ? kBackFaceGap : kTwoLayerSeparation) * layer_radius));
+        glBindTextureUnit(4, t.linear_depth.id());
+        gpu.bind_buffers();
+        gpu.draw();
+        set(p, "u_layer", 0);
+    }
+
+    // The layers the method being rendered reads (none for most).
+    void layers_pass(const Targets& t, glm::ivec2 size) const {
+        for (const std::string& layer : layers) {
+            layer_pass(t, layer, size);
+        }
+    }
+
     void blur_pass(const Targets& t, glm::ivec2 size, const BlurSettings& b) const {
         const GLuint p = blur_program.id();
         set(p, "u_size", size);
@@ -184,6 +222,8 @@ struct Renderer::Impl {
     void ssao_pass(const Targets& t, GLuint program, bool shading_normal, glm::ivec2 size) const {
         glBindTextureUnit(0, t.linear_depth.id());
         glBindTextureUnit(1, shading_normal ? t.shading_normal.id() : t.geometric_normal.id());
+        glBindTextureUnit(2, t.back_depth.id());
+        glBindTextureUnit(3, t.second_depth.id());
         draw_fullscreen(program, t.raw_fbo.id(), size);
     }
 
@@ -227,6 +267,10 @@ struct Renderer::Impl {
     glm::ivec2 cached_size{0, 0};
     std::optional<View> gbuffer_view; // what the cached targets' G-buffer shows
     std::shared_ptr<SsaoPrograms> ssao_programs;
+    std::vector<std::string> layers;       // the depth layers of the method being rendered
+    double layer_radius = 0;               // R of this render, view units
+    std::vector<std::string> layers_drawn; // those the cached targets hold for gbuffer_view
+    double layers_radius_drawn = 0;        // and the R they were drawn for
 };
 
 struct SsaoPrograms::Impl {
@@ -356,6 +400,9 @@ void Renderer::Impl::time_frames(const Camera& cam, const Targets& t, GLuint ssa
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, counters.id());
         std::map<std::string, double> pass;
         pass["gbuffer"] = timer.time([&] { gbuffer_pass(cam, t); });
+        if (!layers.empty()) {
+            pass["layers"] = timer.time([&] { layers_pass(t, size); });
+        }
         pass["ssao"] = timer.time([&] { ssao_pass(t, ssao, s.ssao_shading_normal, size); });
         if (s.blur) {
             pass["blur"] = timer.time([&] { blur_pass(t, size, s.blur_settings); });
@@ -399,6 +446,10 @@ void Renderer::Impl::read_back(const Targets& t, const RenderSettings& s,
         img.channels.erase("depth");
     }
     img.channels["AO"] = gl::read_texture(t.ao_raw.id(), s.width, s.height, 1);
+    for (const std::string& layer : layers) { // what the method read, for its CPU twin's tests
+        img.channels["depth_" + layer] = gl::read_texture(
+            (layer == "backface" ? t.back_depth : t.second_depth).id(), s.width, s.height, 1);
+    }
     auto shade_into = [&](const std::string& name, GLuint ao, bool uniform_ambient) {
         shade_pass(t, ao, uniform_ambient, size);
         store_rgb(img, name, gl::read_texture(t.shaded.id(), s.width, s.height, 4));
@@ -448,6 +499,12 @@ void Renderer::Impl::ensure_gbuffer(const Camera& cam, const View& view, const T
     if (!gbuffer_view || !same_view(*gbuffer_view, view)) {
         gbuffer_pass(cam, t);
         gbuffer_view = view;
+        layers_drawn.clear();
+    }
+    if (!layers.empty() && (layers_drawn != layers || layers_radius_drawn != layer_radius)) {
+        layers_pass(t, glm::ivec2(cam.width(), cam.height()));
+        layers_drawn = layers;
+        layers_radius_drawn = layer_radius;
     }
 }
 
@@ -473,6 +530,8 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
     RenderOutput out;
     out.params = resolve_params(method, s.samples, s.params);
     out.layout = method.layout(s.samples, out.params);
+    layers = method.layers;
+    layer_radius = scene.ao_radius_world * s.radius_scale;
     const Camera cam(view, s.width, s.height);
     profile::Sequence stage("render: targets and SSAO program");
     const Targets& t = targets(s.width, s.height);
@@ -486,6 +545,8 @@ RenderOutput Renderer::Impl::render(const View& view, const RenderSettings& s,
     stage.next("render: frames (warm-up and timed)");
     time_frames(cam, t, ssao, s, out);
     gbuffer_view = view;
+    layers_drawn = layers;
+    layers_radius_drawn = layer_radius;
     stage.next("render: read-back and extra shading");
     read_back(t, s, view_rotation, reference_ao, out.image);
     return out;

@@ -6,10 +6,12 @@
 // mends it. Two estimates with standard errors s1, s2 agree at a pixel
 // when they differ by at most max(4 sqrt(s1^2 + s2^2), e), e per test.
 #include <cmath>
+#include <tuple>
 
 #include <tbb/global_control.h>
 
 #include "common/error.h"
+#include "reference/ao_render.h"
 #include "reference/oracles/oracle.h"
 #include "reference/reference_cache.h"
 #include "renderers/gl/gl_context.h"
@@ -223,6 +225,67 @@ TEST(Oracles, TwoLayerRecoversTheBoxThatOneLayerLoses) {
     const MeanDifference gap = mean_difference(two, thick, beside);
     EXPECT_LT(std::abs(e.mean), one.mean - 10 * gap.se) << e.mean << " against " << one.mean;
     EXPECT_LT(gap.mean, -10 * gap.se) << gap.mean; // darker where the box is
+}
+
+// The renderer's depth layers against their CPU twins: the back-face layer
+// and the second layer a layered method reads (drawn by the rasterizer),
+// pixel by pixel against nearest_hit_behind traced from the reference's
+// primary hits, on the scenes made for them. Both see the same surfaces at
+// pixel centres, so all but a few pixels (where a sliver falls between the
+// rasterizer's coverage rule and the tracer's) agree to float precision;
+// and only a layered method pays for the pass "layers".
+TEST(Oracles, TheRenderersDepthLayersMatchTheirCpuTwins) {
+    if (!test::gl_context()) {
+        GTEST_SKIP() << "no OpenGL 4.5 context (EGL or OSMesa) on this machine";
+    }
+    for (const auto& [scene_name, method, layer] :
+         {std::tuple{"hard-thin-slab", "vbao-backface", "backface"},
+          std::tuple{"hard-box-under-table", "vbao-two-layer", "second"}}) {
+        const Scene scene = builtin(scene_name);
+        const int size = 64;
+        Renderer renderer(*test::gl_context(), scene);
+        RenderSettings rs;
+        rs.width = rs.height = size;
+        rs.method = method;
+        rs.samples = 16;
+        rs.warmup_frames = 0;
+        rs.timed_frames = 1;
+        const RenderOutput out = renderer.render(scene.views[0], rs);
+        EXPECT_TRUE(out.passes.count("layers")) << method;
+        const std::vector<float>& gpu = out.image.channel(std::string("depth_") + layer);
+        const EmbreeScene embree(scene, 0);
+        const Camera cam(scene.views[0], size, size);
+        const PrimaryHits hits = trace_primary_hits(embree, cam);
+        const bool back = std::string(layer) == "backface";
+        const double gap = (back ? kBackFaceGap : kTwoLayerSeparation) * scene.ao_radius_world;
+        std::size_t both = 0, agree = 0, present = 0;
+        for (int y = 0; y < size; ++y) {
+            for (int x = 0; x < size; ++x) {
+                const std::size_t i = static_cast<std::size_t>(y) * size + x;
+                if (!hits.covered[i]) {
+                    continue;
+                }
+                const auto cpu = nearest_hit_behind(embree, cam, x, y, hits.points[i].depth + gap,
+                                                    back ? Facing::back : Facing::front);
+                ++both;
+                present += cpu.has_value();
+                const double g = gpu[i];
+                agree += cpu ? std::abs(g - cpu->depth) <= 1e-4 * cpu->depth : g == 0.0;
+            }
+        }
+        ASSERT_GT(present, both / 10) << method << ": the layer holds too little to test";
+        EXPECT_GE(agree, both - both / 100) << method << ": " << agree << " of " << both;
+    }
+    RenderSettings plain;
+    plain.width = plain.height = 32;
+    plain.method = "vbao";
+    plain.samples = 16;
+    plain.warmup_frames = 0;
+    plain.timed_frames = 1;
+    const Scene corner = builtin("corner");
+    Renderer renderer(*test::gl_context(), corner);
+    EXPECT_FALSE(renderer.render(corner.views[0], plain).passes.count("layers"));
+    EXPECT_EQ(find_ssao_method("vbao-backface").layout(32, {}).fetches, 32); // 2 reads a step
 }
 
 // RMSE of a method's raw AO against an image's AO, over its covered pixels.

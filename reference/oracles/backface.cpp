@@ -17,7 +17,7 @@ namespace {
 
 // Per texel, the depth from its first hit down to the nearest back face
 // behind it (NaN: none). The hit itself, seen from behind, is not behind it:
-// a back-face pass tests depth > the first hit's + 1e-4 R.
+// a back-face pass tests depth > the first hit's + kBackFaceGap R.
 std::vector<double> back_face_thickness(const OracleInput& in) {
     std::vector<double> out(in.hits.points.size(), std::nan(""));
     tbb::parallel_for(
@@ -30,7 +30,7 @@ std::vector<double> back_face_thickness(const OracleInput& in) {
                     }
                     const double depth = in.hits.points[i].depth;
                     const auto back = nearest_hit_behind(in.scene, in.camera, x, y,
-                                                         depth + 1e-4 * in.settings.ao_radius_world,
+                                                         depth + kBackFaceGap * in.settings.ao_radius_world,
                                                          Facing::back);
                     if (back && back->depth > depth) {
                         out[i] = back->depth - depth;

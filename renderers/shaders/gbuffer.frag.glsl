@@ -3,10 +3,19 @@
 // the viewer as in the reference) and base colour. Alpha-masked materials
 // discard where the mask is below its cutoff: nearest texel, repeat
 // wrapping, row 0 at v = 0, exactly as the reference's AlphaMask.
+// u_layer 1 and 2 draw a depth layer behind the G-buffer's (u_front_depth),
+// the nearest fragment kept by the depth test (reversed Z): 1, back faces
+// deeper than the first hit by more than u_layer_gap (a back-face pass that
+// keeps the nearest back face behind the first hit); 2, front faces at least
+// u_layer_gap behind it (a deep G-buffer's second layer, Mara et al. 2016's
+// two-pass construction with a minimum separation).
 in vec3 v_view_position;
 in vec3 v_normal;
 in vec2 v_uv;
 uniform mat3 u_view_rotation;
+uniform int u_layer;          // 0: the G-buffer
+uniform float u_layer_gap;    // view units
+layout(binding = 4) uniform sampler2D u_front_depth;
 layout(std430, binding = 0) readonly buffer Triangles { vec4 triangle_normal[]; }; // w: material
 struct Material { vec4 base_color; vec4 mask; }; // mask: offset, width, height, 255 cutoff (< 0: none)
 layout(std430, binding = 1) readonly buffer Materials { Material materials[]; };
@@ -33,8 +42,16 @@ void main() {
         discard;
     }
     vec3 ng = normalize(u_view_rotation * tri.xyz);
+    bool back_facing = dot(ng, v_view_position) > 0.0;
+    if (u_layer != 0) {
+        float front = texelFetch(u_front_depth, ivec2(gl_FragCoord.xy), 0).r;
+        if (front <= 0.0 || back_facing != (u_layer == 1) ||
+            -v_view_position.z <= front + u_layer_gap) {
+            discard;
+        }
+    }
     vec3 ns = dot(v_normal, v_normal) > 1e-12 ? normalize(v_normal) : ng;
-    if (dot(ng, v_view_position) > 0.0) { // seen from behind
+    if (back_facing) { // seen from behind
         ng = -ng;
         ns = -ns;
     }

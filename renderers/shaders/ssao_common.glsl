@@ -9,6 +9,11 @@
 // finite N, and the clamp biases them slightly low where nearly unoccluded.
 layout(binding = 0) uniform sampler2D u_depth;  // linear depth, 0 = background
 layout(binding = 1) uniform sampler2D u_normal; // view-space unit normal
+// The optional depth layers (a method's "layers"; drawn only when it names
+// them): linear depth of the nearest back face behind the first hit, and of
+// the first front face kTwoLayerSeparation R behind it; 0 = none.
+layout(binding = 2) uniform sampler2D u_back_depth;
+layout(binding = 3) uniform sampler2D u_second_depth;
 uniform ivec2 u_size;
 uniform float u_tan_half_fov_y;
 uniform float u_aspect;
@@ -42,6 +47,12 @@ float depth_at(vec2 window) {
     ivec2 texel = clamp(ivec2(floor(window)), ivec2(0), u_size - 1);
     float z = texelFetch(u_depth, texel, 0).r;
     return z > 0.0 ? z : 1e30;
+}
+
+// One fetch of a depth layer at the texel depth_at reads; 0 (none) where the
+// layer holds nothing there.
+float layer_depth_at(sampler2D layer, vec2 window) {
+    return texelFetch(layer, clamp(ivec2(floor(window)), ivec2(0), u_size - 1), 0).r;
 }
 
 // Integer hash (xorshift-multiply rounds) and uniform [0, 1) values.

@@ -188,6 +188,9 @@ nlohmann::ordered_json method_header(const SsaoMethod& m) {
     for (const MethodParam& p : m.params) {
         j["params"].push_back(param_json(p));
     }
+    if (!m.layers.empty()) { // named only where read, so that other headers keep their text
+        j["layers"] = m.layers;
+    }
     return j;
 }
 
@@ -247,6 +250,12 @@ SsaoMethod parse_method_file(const std::string& text, const std::string& file,
         m.compare_with.push_back(value_text(h, t, "compare_with"));
     }
     m.oracle = text_field(h, j, "oracle", false);
+    for (const auto& l : j.value("layers", nlohmann::json::array())) {
+        m.layers.push_back(value_text(h, l, "layers"));
+        if (m.layers.back() != "backface" && m.layers.back() != "second") {
+            h.fail("layers", "'" + m.layers.back() + "': expected backface or second");
+        }
+    }
     if (j.contains("orientation")) {
         m.orientation = parse_orientation(h, j.at("orientation"));
     }

@@ -67,6 +67,16 @@ SampleLayout mis_march_layout(int n, const MethodParams& params) {
             2 * per_technique * steps};
 }
 
+// gtao's loops at N / 2, each step reading its depth texel and one extra
+// layer's at the same texel: two fetches a step (a layered method pays for
+// its layer in N).
+SampleLayout gtao_two_reads_layout(int n, const MethodParams& params) {
+    SampleLayout l = gtao_layout(std::max(2, n / 2), params);
+    l.directions = l.fetches;
+    l.fetches *= 2;
+    return l;
+}
+
 struct LayoutEntry {
     const char* name;
     LayoutFunction function;
@@ -77,6 +87,7 @@ const std::vector<LayoutEntry>& layout_menu() {
                                                   {"halves", halves},
                                                   {"hbao", hbao_layout},
                                                   {"gtao", gtao_layout},
+                                                  {"gtao-two-reads", gtao_two_reads_layout},
                                                   {"hemi-march", hemi_march_layout},
                                                   {"mis-march", mis_march_layout}};
     return menu;

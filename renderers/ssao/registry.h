@@ -89,6 +89,11 @@ struct SsaoMethod {
     std::vector<std::string> tags;
     std::vector<std::string> compare_with;
     std::string oracle;
+    // The G-buffer's extra depth layers it reads (renderer.h: kDepthLayers):
+    // "backface", the nearest back face behind each texel's first hit;
+    // "second", the first front face kTwoLayerSeparation R behind it. Drawn
+    // only for a method that names them, timed as the pass "layers".
+    std::vector<std::string> layers;
     OrientationTolerance orientation;
     int order = 1000;
     bool has_tag(const std::string& tag) const;
