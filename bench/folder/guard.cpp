@@ -123,10 +123,13 @@ bool set_aside_tables_without_hashes(const std::filesystem::path& dir) {
         expected += (expected.empty() ? "" : ",") + c;
     }
     // sweep.csv's whole header is the full build's (its metrics); its hash
-    // column tells an old table in either build.
+    // column, and the layers' pass time after it came, tell an old table in
+    // either build (every row of such a table is stale by its code hash too).
+    const std::string sweep_header = is_table(sweep) ? header_line(sweep) : "";
     const bool old_renders = is_table(renders) && header_line(renders) != expected;
     const bool old_sweep =
-        is_table(sweep) && header_line(sweep).find(",score_hash,") == std::string::npos;
+        is_table(sweep) && (sweep_header.find(",score_hash,") == std::string::npos ||
+                            sweep_header.find(",layers_ms,") == std::string::npos);
     if (!old_renders && !old_sweep) {
         return false;
     }

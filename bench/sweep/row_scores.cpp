@@ -133,7 +133,7 @@ void render_fields(std::map<std::string, std::string>& v, const nlohmann::json& 
     v["width"] = std::to_string(info.at("width").get<int>());
     v["height"] = std::to_string(info.at("height").get<int>());
     v["ao_radius"] = csv_number(info.at("ao_radius").get<double>());
-    for (const char* pass : {"gbuffer", "ssao", "blur", "shading"}) {
+    for (const char* pass : {"gbuffer", "layers", "ssao", "blur", "shading"}) { // layers: 0 if none
         const nlohmann::json t = info.at("passes").value(pass, nlohmann::json::object());
         v[std::string(pass) + "_ms"] = csv_number(t.value("median_ms", 0.0));
         v[std::string(pass) + "_min_ms"] = csv_number(t.value("min_ms", 0.0));
