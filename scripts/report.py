@@ -23,6 +23,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plot_sweep  # noqa: E402
 import report_verdicts  # noqa: E402
+import report_layers  # noqa: E402
 import report_tuned  # noqa: E402
 import report_viewer  # noqa: E402
 from plot_sweep import is_base  # noqa: E402
@@ -602,6 +603,7 @@ def main():
     error_budget(rep, args.dir, plots, args.samples)
     thickness_goals(rep, rows, oracles,
                     plot_sweep.rows_if_present(os.path.join(args.dir, "analysis", "error_budget.csv")))
+    report_layers.section(rep, all_rows, tagged("layers"))
     table2(rep, args.dir, paper, scene_names, best_definition)
     significance(rep, args.dir, args.samples)
     report_tuned.section(rep, args.dir, rows, args.samples)

@@ -727,6 +727,37 @@ TEST(Sweep, ReportShowsSeedSpreadAndRadiusSensitivity) {
     EXPECT_NE(md.find("not in this sweep"), std::string::npos) << md;
 }
 
+// The layered oracles and methods through a sweep, analyze and the report:
+// their rows, the layers' pass time in sweep.csv, the error budget's
+// stages, and the report's section on them.
+TEST(Sweep, LayeredOraclesAndMethodsReachTheReport) {
+    TempDir dir;
+    const std::filesystem::path out = dir / "s";
+    const Result sweep =
+        ssaobench("sweep --scenes hard-box-under-table --methods vbao,vbao-backface,vbao-two-layer "
+                  "--samples 16 --width 32 --height 32 --ref-rays 16 --frames 1 --limit-samples 0 "
+                  "--oracles onscreen,two-layer,backface,thick --thickness 0.25 --cache " +
+                  (dir / "cache").string() + " --out " + out.string());
+    ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
+    const std::string csv = test::read_text(out / "sweep.csv");
+    for (const char* method : {",oracle-two-layer-0.25,", ",oracle-backface-0.25,",
+                               ",vbao-backface,", ",vbao-two-layer,"}) {
+        EXPECT_NE(csv.find(method), std::string::npos) << method;
+    }
+    ASSERT_EQ(ssaobench("analyze " + out.string()).exit_code, 0);
+    const std::string budget = test::read_text(out / "analysis" / "error_budget.csv");
+    EXPECT_NE(budget.find(",two-layer-0.25,"), std::string::npos) << budget;
+    EXPECT_NE(budget.find(",backface-0.25,"), std::string::npos) << budget;
+    const Result report = test::run_command("MPLBACKEND=Agg /usr/bin/python3 " SSAOBENCH_SOURCE_DIR
+                                            "/scripts/report.py --samples 16 " +
+                                            out.string());
+    ASSERT_EQ(report.exit_code, 0) << report.output;
+    const std::string md = test::read_text(out / "report.md");
+    EXPECT_NE(md.find("Beyond one depth layer"), std::string::npos);
+    EXPECT_NE(md.find("| hard-box-under-table |"), std::string::npos);
+    EXPECT_NE(md.find("Frame time of the best layered row against vbao's"), std::string::npos);
+}
+
 // The paper's own numbers stand beside the paper's scenes only.
 TEST(Sweep, ReportPutsThePapersNumbersBesideItsScenesOnly) {
     const std::filesystem::path dragon =
