@@ -49,6 +49,14 @@ MarchCamera march_camera() {
 // centre s and normal m, compared through the product by m.q < 0, so that
 // the test needs no division. Never on background (nothing there) or where
 // q's view ray misses the texel's plane in front of the eye.
+// A method may define MARCH_SLAB(texel, z), its texel's slab depth (T R by
+// default), and MARCH_SECOND_LAYER: a step then also reads the second depth
+// layer at its texel and is blocked where it lies between beta R and T R
+// behind that layer's depth (a depth layer holds no normal: its surface is
+// taken as facing the camera).
+#ifndef MARCH_SLAB
+#define MARCH_SLAB(texel, z) (P_thickness * u_radius)
+#endif
 bool blocked_at(vec3 q, MarchCamera c) {
     vec2 window = (q.xy * c.ndc_per_view * (1.0 / -q.z) + 1.0) * 0.5 * vec2(u_size);
     ivec2 texel = clamp(ivec2(floor(window)), ivec2(0), u_size - 1);
@@ -57,8 +65,14 @@ bool blocked_at(vec3 q, MarchCamera c) {
     vec3 m = texelFetch(u_normal, texel, 0).xyz;
     float mq = dot(m, q);
     float behind_mq = -q.z * (mq - dot(m, surface));
-    return z > 0.0 && mq < 0.0 && behind_mq < 0.05 * u_radius * mq &&
-           behind_mq > P_thickness * u_radius * mq;
+    bool first = z > 0.0 && mq < 0.0 && behind_mq < 0.05 * u_radius * mq &&
+                 behind_mq > MARCH_SLAB(texel, z) * mq;
+#ifdef MARCH_SECOND_LAYER
+    float z2 = texelFetch(u_second_depth, texel, 0).r;
+    float behind2 = -q.z - z2;
+    first = first || (z2 > 0.0 && behind2 > 0.05 * u_radius && behind2 < P_thickness * u_radius);
+#endif
+    return first;
 }
 
 // Every step is read, even after one blocks: leaving the loop early cost

@@ -77,19 +77,29 @@ SampleLayout gtao_two_reads_layout(int n, const MethodParams& params) {
     return l;
 }
 
+// hemi-march's loops at N / 2, each step reading its depth texel and one
+// extra layer's (its normal read counted apart, as hemi-march's).
+SampleLayout hemi_march_two_reads_layout(int n, const MethodParams& params) {
+    SampleLayout l = hemi_march_layout(std::max(1, n / 2), params);
+    l.fetches *= 2;
+    return l;
+}
+
 struct LayoutEntry {
     const char* name;
     LayoutFunction function;
 };
 
 const std::vector<LayoutEntry>& layout_menu() {
-    static const std::vector<LayoutEntry> menu = {{"taps", taps},
-                                                  {"halves", halves},
-                                                  {"hbao", hbao_layout},
-                                                  {"gtao", gtao_layout},
-                                                  {"gtao-two-reads", gtao_two_reads_layout},
-                                                  {"hemi-march", hemi_march_layout},
-                                                  {"mis-march", mis_march_layout}};
+    static const std::vector<LayoutEntry> menu = {
+        {"taps", taps},
+        {"halves", halves},
+        {"hbao", hbao_layout},
+        {"gtao", gtao_layout},
+        {"gtao-two-reads", gtao_two_reads_layout},
+        {"hemi-march", hemi_march_layout},
+        {"hemi-march-two-reads", hemi_march_two_reads_layout},
+        {"mis-march", mis_march_layout}};
     return menu;
 }
 
