@@ -185,7 +185,7 @@ def speed_error(rows, scene, view, out_dir, oracles=()):
         lo = [max(0.0, v - float(r["rmse_ao_ci_low"])) for v, r in zip(e, mine)]
         hi = [max(0.0, float(r["rmse_ao_ci_high"]) - v) for v, r in zip(e, mine)]
         ax.errorbar(t, e, yerr=[lo, hi], marker=markers[k % len(markers)], ms=4, capsize=2,
-                    color=colours[(2 * k) % len(colours) + (2 * k) // len(colours)], label=method)
+                    color=colours[(2 * k + (2 * k) // len(colours)) % len(colours)], label=method)
         points += [(a, b, f"{method} N={r['samples']}") for a, b, r in zip(t, e, mine)]
     front = pareto(points)
     ax.plot([p[0] for p in front], [p[1] for p in front], "k--", lw=1.5, zorder=5,
