@@ -171,21 +171,49 @@ def pareto(points):
     return front
 
 
+# A method's family (its name's first word: hemi-march-backface is hemi),
+# which sets its colour in the speed-against-error plots; members of one
+# family differ by marker, and tuned rows are dashed in their method's colour.
+def family(label):
+    return label.split("+")[0].split("-")[0]
+
+
+def series_styles(labels):
+    """{label: (colour, marker, line style)}: colours by family (tab10),
+    markers by member, dashed for tuned rows."""
+    families = sorted({family(label) for label in labels})
+    colours = plt.get_cmap("tab10").colors
+    members = {}
+    styles = {}
+    markers = "osD^v<>pPX*h"
+    for label in sorted(labels):
+        base = label.split("+")[0]
+        fam = family(label)
+        members.setdefault(fam, [])
+        if base not in members[fam]:
+            members[fam].append(base)
+        colour = colours[families.index(fam) % len(colours)]
+        marker = markers[members[fam].index(base) % len(markers)]
+        styles[label] = (colour, marker, "--" if label.endswith("+tuned") else "-")
+    return styles
+
+
 def speed_error(rows, scene, view, out_dir, oracles=()):
     """SSAO time against RMSE, every method's sample counts, with the Pareto
     front; returns the file name (in out_dir)."""
-    fig, ax = plt.subplots(figsize=(7.5, 5))
+    fig, ax = plt.subplots(figsize=(9.5, 5))
     points = []
-    colours = plt.get_cmap("tab20").colors
-    markers = "osD^v<>pPX*h"
-    for k, method in enumerate(sorted({r["label"] for r in rows})):
+    labels = sorted({r["label"] for r in rows})
+    styles = series_styles(labels)
+    for method in labels:
         mine = sorted((r for r in rows if r["label"] == method), key=lambda r: int(r["samples"]))
         t = [float(r["ssao_ms"]) for r in mine]
         e = [float(r["rmse_ao"]) for r in mine]
         lo = [max(0.0, v - float(r["rmse_ao_ci_low"])) for v, r in zip(e, mine)]
         hi = [max(0.0, float(r["rmse_ao_ci_high"]) - v) for v, r in zip(e, mine)]
-        ax.errorbar(t, e, yerr=[lo, hi], marker=markers[k % len(markers)], ms=4, capsize=2,
-                    color=colours[(2 * k + (2 * k) // len(colours)) % len(colours)], label=method)
+        colour, marker, line = styles[method]
+        ax.errorbar(t, e, yerr=[lo, hi], marker=marker, ms=4, capsize=2, color=colour, ls=line,
+                    label=method)
         points += [(a, b, f"{method} N={r['samples']}") for a, b, r in zip(t, e, mine)]
     front = pareto(points)
     ax.plot([p[0] for p in front], [p[1] for p in front], "k--", lw=1.5, zorder=5,
@@ -204,7 +232,8 @@ def speed_error(rows, scene, view, out_dir, oracles=()):
     ax.set_title(f"{scene} view {view}, {first['width']}x{first['height']}\n{first['gl_renderer']}",
                  fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, ncol=2)
+    ax.legend(fontsize=7, ncol=1 if len(labels) <= 18 else 2, loc="upper left",
+              bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     name = f"speed_error_{scene}_{view}.png"
     save(fig, os.path.join(out_dir, name))
     return name
@@ -297,9 +326,10 @@ def stage_of(name):
 
 
 def error_budget(budget, scene, view, samples, out_dir):
-    """Grouped bars: per method (at one count, seed 0, radius scale 1) the
-    RMSE against the reference at each stage of the chain; None without a
-    budget for the view."""
+    """Per method (at one count, seed 0, radius scale 1) the RMSE against the
+    reference at its own stages (its limit, raw and blurred), beside the
+    oracles' stages, drawn once: they are the same for every method of a
+    view. None without a budget for the view."""
     mine = [b for b in budget if b["scene"] == scene and b["view"] == view and b["samples"] == str(samples)
             and is_base(b)]
     if not mine:
@@ -308,24 +338,28 @@ def error_budget(budget, scene, view, samples, out_dir):
     methods = sorted({b["label"] for b in mine})
     fig, ax = plt.subplots(figsize=(9, 4))
     stages, colours = budget_stages(mine)
-    width = 0.8 / len(stages)
-    for k, stage in enumerate(stages):
+    oracles = [st for st in stages if st not in OWN_STAGES]
+    for k, stage in enumerate(oracles):
+        row = next((b for b in mine if stage_of(b["stage"]) == stage), None)
+        if row:
+            label = f"{row['stage']} (best T)" if takes_thickness(stage) else stage
+            ax.bar(k * 0.8 / max(1, len(oracles)) - 0.4 + 0.4 / max(1, len(oracles)),
+                   float(row["stage_rmse"]), 0.8 / max(1, len(oracles)), color=colours[k], label=label)
+    own = [st for st in OWN_STAGES if any(b["stage"] == st for b in mine)]  # no limit: none drawn
+    width = 0.8 / max(1, len(own))
+    for k, stage in enumerate(own):
         xs, ys = [], []
         for i, m in enumerate(methods):
-            row = next((b for b in mine if b["label"] == m and stage_of(b["stage"]) == stage), None)
+            row = next((b for b in mine if b["label"] == m and b["stage"] == stage), None)
             if row:
-                xs.append(i + (k - len(stages) / 2 + 0.5) * width)
+                xs.append(i + 1 + (k - len(own) / 2 + 0.5) * width)
                 ys.append(float(row["stage_rmse"]))
-        label = stage
-        if takes_thickness(stage):
-            variant = next((b["stage"] for b in mine if stage_of(b["stage"]) == stage), stage)
-            label = f"{variant} (best T)"
-        ax.bar(xs, ys, width, color=colours[k], label=label)
-    ax.set_xticks(range(len(methods)))
-    ax.set_xticklabels(methods, rotation=45, ha="right", fontsize=8)
+        ax.bar(xs, ys, width, color=OWN_STAGE_COLOURS[OWN_STAGES.index(stage)], label=stage)
+    ax.set_xticks(range(len(methods) + 1))
+    ax.set_xticklabels(["oracles"] + methods, rotation=45, ha="right", fontsize=8)
     ax.set_ylabel("RMSE against the reference")
     ax.set_title(f"{scene} view {view}: where the error comes from, at {samples} samples "
-                 "(oracles, the method's limit, the method raw and blurred)", fontsize=9)
+                 "(the oracles once, then each method's limit, raw and blurred)", fontsize=9)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     ax.grid(True, axis="y", alpha=0.3)
     name = f"error_budget_{scene}_{view}_N{samples}.png"
