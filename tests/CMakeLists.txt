@@ -35,6 +35,10 @@ add_test(NAME Scripts.SceneManifestMatchesTheSharedScenes
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_scenes_script.py
                  --shared ${PROJECT_SOURCE_DIR}/../shared)
 set_tests_properties(Scripts.SceneManifestMatchesTheSharedScenes PROPERTIES SKIP_RETURN_CODE 77)
+# docs/methods.md is generated from the method files' headers: it must be current.
+add_test(NAME Docs.MethodsPageIsCurrent
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/docs_methods.py
+                 $<TARGET_FILE:ssaobench> --check)
 
 # The other test binaries, a folder each (every test lives under tests/): the
 # metrics', the tune's and the driver's own (registries, the folder layout).
