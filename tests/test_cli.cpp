@@ -377,5 +377,30 @@ TEST(Cli, EveryCommandIsDocumented) {
     EXPECT_GE(commands, 14);
 }
 
+// Every column of a sweep.csv, as a user's sweep writes it, has its entry in
+// docs/sweep-columns.md.
+TEST(Docs, EverySweepColumnIsDocumented) {
+    TempDir dir;
+    const auto sweep = ssaobench("sweep --scenes plane --methods crytek --samples 1 --width 8 "
+                                 "--height 8 --ref-rays 16 --frames 1 --limit-samples 0 --oracles "
+                                 "none --cache " +
+                                 (dir / "cache").string() + " --out " + (dir / "s").string());
+    ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
+    std::ifstream csv(dir / "s" / "sweep.csv");
+    std::string header;
+    std::getline(csv, header);
+    std::ifstream in(std::filesystem::path(SSAOBENCH_SOURCE_DIR) / "docs" / "sweep-columns.md");
+    const std::string docs((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_FALSE(docs.empty()) << "docs/sweep-columns.md is missing";
+    std::istringstream columns(header);
+    int count = 0;
+    for (std::string column; std::getline(columns, column, ',');) {
+        ++count;
+        EXPECT_NE(docs.find("`" + column + "`"), std::string::npos)
+            << column << " has no entry in docs/sweep-columns.md";
+    }
+    EXPECT_GT(count, 60);
+}
+
 } // namespace
 } // namespace ssao
