@@ -132,38 +132,38 @@ const MethodObjective::Pixels& MethodObjective::pixels(const Params& searched, i
     const RenderOutput r =
         v.renderer->render(*v.view, s, shaded() ? &v.reference->channel("AO") : nullptr);
     ++renders_;
-    const bool ssim = settings_.objective == "ssim_shaded";
-    const auto scored = [&](const ImageChannels& img, const std::string& rgb, bool truth) {
-        if (settings_.objective == "rmse_shaded") {
-            return gather_rgb(img, rgb, truth_[static_cast<std::size_t>(view)].covered);
-        }
-        return truth ? std::vector<float>{}
-                     : gather(img.channel(s.blur ? "AO_blurred" : "AO"),
-                              truth_[static_cast<std::size_t>(view)].covered);
-    };
     ViewTruth& truth = truth_[static_cast<std::size_t>(view)];
     if (truth.ao.empty()) {
-        const std::vector<float>& mask = v.reference->channel("mask");
-        for (std::size_t i = 0; i < mask.size(); ++i) {
-            if (mask[i] > 0) {
-                truth.covered.push_back(i);
-            }
-        }
-        truth.ao = gather(v.reference->channel("AO"), truth.covered);
-        truth.scored = settings_.objective == "rmse_shaded"
-                           ? scored(r.image, "shaded_reference", true)
-                           : truth.ao;
-        if (ssim) {
-            truth.luma = tone_mapped_luma(r.image, "shaded_reference");
-        }
+        first_truth(*v.reference, r.image, truth);
     }
     Pixels p;
     p.ao = gather(r.image.channel("AO"), truth.covered);
-    p.scored = scored(r.image, "shaded", false);
-    if (ssim) {
+    if (settings_.objective == "rmse_shaded") {
+        p.scored = gather_rgb(r.image, "shaded", truth.covered);
+    } else if (s.blur) {
+        p.scored = gather(r.image.channel("AO_blurred"), truth.covered);
+    }
+    if (settings_.objective == "ssim_shaded") {
         p.luma = tone_mapped_luma(r.image, "shaded");
     }
     return cache_.emplace(key, std::move(p)).first->second;
+}
+
+void MethodObjective::first_truth(const ImageChannels& reference, const ImageChannels& render,
+                                  ViewTruth& truth) const {
+    const std::vector<float>& mask = reference.channel("mask");
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+        if (mask[i] > 0) {
+            truth.covered.push_back(i);
+        }
+    }
+    truth.ao = gather(reference.channel("AO"), truth.covered);
+    if (settings_.objective == "rmse_shaded") {
+        truth.shaded = gather_rgb(render, "shaded_reference", truth.covered);
+    }
+    if (settings_.objective == "ssim_shaded") {
+        truth.luma = tone_mapped_luma(render, "shaded_reference");
+    }
 }
 
 std::vector<float> MethodObjective::calibrated_ao(const Params& searched, int view,
@@ -185,8 +185,9 @@ double MethodObjective::view_loss(const Params& searched, int view,
         return mean_squared(calibrated_ao(searched, view, calibration), truth.ao);
     }
     const Pixels& p = pixels(searched, view, calibration);
-    if (settings_.objective != "ssim_shaded") {
-        return mean_squared(p.scored, truth.scored);
+    if (settings_.objective != "ssim_shaded") { // rmse_shaded or rmse_ao_blurred
+        return mean_squared(p.scored,
+                            settings_.objective == "rmse_shaded" ? truth.shaded : truth.ao);
     }
     std::vector<float> map;
     metrics::ssim_mean(p.luma, truth.luma, settings_.width, settings_.height, &map);

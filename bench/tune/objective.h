@@ -71,17 +71,20 @@ class MethodObjective {
     int renders() const { return renders_; } // renders made so far (cache misses)
 
   private:
-    // A render's covered pixels: its AO, what the objective compares (the AO,
-    // blurred AO or shaded RGB), and for ssim_shaded the whole frame's
-    // tone-mapped luminance.
+    // A render's covered pixels: its AO; for rmse_shaded its shaded RGB and
+    // for rmse_ao_blurred its blurred AO (what the objective compares where
+    // it is not the AO); for ssim_shaded the whole frame's tone-mapped
+    // luminance.
     struct Pixels {
         std::vector<float> ao, scored, luma;
     };
     // What a view's renders are scored against, taken from its first render.
     struct ViewTruth {
         std::vector<std::size_t> covered;
-        std::vector<float> ao, scored, luma;
+        std::vector<float> ao, shaded, luma;
     };
+    void first_truth(const ImageChannels& reference, const ImageChannels& render,
+                     ViewTruth& truth) const;
     bool shaded() const;
     const Pixels& pixels(const Params& searched, int view, const Calibration& calibration);
     // The view's calibrated AO (on the CPU for rmse_ao, else the shader's).
