@@ -55,6 +55,14 @@ float layer_depth_at(sampler2D layer, vec2 window) {
     return texelFetch(layer, clamp(ivec2(floor(window)), ivec2(0), u_size - 1), 0).r;
 }
 
+// The slab of the texel at `window` whose first hit lies at depth z: down to
+// the back-face layer's back face where it holds one behind, else
+// `fallback` (a layered method's T R, for open geometry).
+float backface_slab(vec2 window, float z, float fallback) {
+    float back = layer_depth_at(u_back_depth, window);
+    return back > 0.0 ? back - z : fallback;
+}
+
 // Integer hash (xorshift-multiply rounds) and uniform [0, 1) values.
 uint mix_bits(uint x) {
     x ^= x >> 16;

@@ -55,11 +55,7 @@
 // the pass "layers"): a step is blocked between beta R and that back face;
 // T (thickness) serves where no back face lies behind. Each step reads two
 // texels, so N buys half of hemi-march's steps.
-float backface_slab(ivec2 texel, float z) {
-    float back = texelFetch(u_back_depth, texel, 0).r;
-    return back > 0.0 ? back - z : P_thickness * u_radius;
-}
-#define MARCH_SLAB(texel, z) backface_slab(texel, z)
+#define MARCH_SLAB(texel, z) backface_slab(vec2(texel) + 0.5, z, P_thickness * u_radius)
 #include "hemi_family.glsl"
 
 #include "hemi_march_body.glsl"

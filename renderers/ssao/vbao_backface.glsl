@@ -61,9 +61,5 @@
 // pass behind it and a thick one does not, with no guessed T; T (thickness)
 // serves where no back face lies behind (a single-sided wall, a floor). Each
 // step reads two texels, so N buys half of vbao's steps.
-float backface_slab(vec2 window, vec3 q) {
-    float back = layer_depth_at(u_back_depth, window);
-    return back > 0.0 ? back + q.z : P_thickness * u_radius;
-}
-#define BITMASK_SLAB(window, q) backface_slab(window, q)
+#define BITMASK_SLAB(window, q) backface_slab(window, -(q).z, P_thickness * u_radius)
 #include "bitmask_family.glsl"
