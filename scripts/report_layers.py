@@ -79,7 +79,8 @@ def section(rep, rows, layered_names, budget=32):
         return
     single = {r["method"] for r in rows if r["row_kind"] == "method"} - layered_names
     single = {m for m in single if not m.endswith("+tuned")}
-    oracles = {name: by_scene(oracle_rmse(rows, name))
+    on_views = oracle_rmse(rows, "onscreen")
+    oracles = {name: by_scene(on_views if name == "onscreen" else oracle_rmse(rows, name))
                for name in ("onscreen", "two-layer", "backface", "thick", "heightfield")}
     best_single = method_rmse(rows, single, budget)
     best_layered = method_rmse(rows, layered_names, budget)
@@ -97,8 +98,7 @@ def section(rep, rows, layered_names, budget=32):
         table.append([scene, f4(on), f4(oracles["two-layer"].get(scene)), f4(oracles["backface"].get(scene)),
                       f4(oracles["thick"].get(scene)), f4(oracles["heightfield"].get(scene)), f4(s), f4(l),
                       "" if gap is None else f"{gap:.2f}"])
-    keys = [k for k in best_layered if k in best_single and k in oracle_rmse(rows, "onscreen")]
-    on_views = oracle_rmse(rows, "onscreen")
+    keys = [k for k in best_layered if k in best_single and k in on_views]
     pooled_s = rms([best_single[k][0] for k in keys])
     pooled_l = rms([best_layered[k][0] for k in keys])
     pooled_on = rms([on_views[k] for k in keys])

@@ -140,22 +140,21 @@ def objective_rows(by_variant, samples):
     """At one N: each method's held-out and test RMSE under every variant."""
     names = sorted(by_variant)
     methods = sorted({m for v in names for m in by_variant[v].get(samples, {})})
+    figs = {v: {m: figures(t) for m, t in by_variant[v].get(samples, {}).items()} for v in names}
     ranks = {}
     for v in names:
-        tunings = by_variant[v].get(samples, {})
         for kind in ("folds_tuned", "test_tuned"):
-            order = sorted(tunings, key=lambda m: figures(tunings[m])[kind] or 9)
+            order = sorted(figs[v], key=lambda m: figs[v][m][kind] or 9)
             for i, m in enumerate(order):
                 ranks[(v, kind, m)] = i + 1
     rows = []
     for m in methods:
         row = [m]
         for v in names:
-            t = by_variant[v].get(samples, {}).get(m)
-            if t is None:
+            f = figs[v].get(m)
+            if f is None:
                 row.append("")
                 continue
-            f = figures(t)
             row.append(f"{f4(f['folds_tuned'])} ({ranks[(v, 'folds_tuned', m)]}) / "
                        f"{f4(f['test_tuned'])} ({ranks[(v, 'test_tuned', m)]})")
         rows.append(row)
