@@ -1,6 +1,6 @@
 // `ssaobench reproduce` runs the paper's experiments on the scenes it can
 // find (the built-ins always, the shared scenes' cards when their models are
-// present): one sweep of every method, one of mittring at 128 samples for
+// present): one sweep of every method and every oracle, one of mittring at 128 samples for
 // Table 2, the analysis (analyze.h) and scripts/report.py, which writes
 // DIR/report.md and DIR/report.html. `ssaobench analyze DIR` runs the
 // analysis alone.
@@ -114,6 +114,12 @@ SweepOptions reproduce_sweep(const ReproduceOptions& o) {
     }
     s.frames = o.quick ? 3 : 5;
     s.views = o.quick ? 1 : 8; // the full run: every view the cards have (at most 8)
+    // The full run has every oracle, so the report's error budget and its
+    // section on depth layers (report_layers.py) come from the same run as
+    // the leaderboard; the quick run keeps the sweep's three.
+    if (!o.quick) {
+        s.oracles = {"onscreen", "two-layer", "backface", "heightfield", "thick"};
+    }
     s.tuned = o.tuned;
     s.method_files = o.method_sources.files;
     s.method_dirs = o.method_sources.dirs;
