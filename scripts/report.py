@@ -2,7 +2,9 @@
 """The report of a sweep folder (ssaobench reproduce --out DIR, or a sweep
 followed by `ssaobench analyze DIR`): DIR/report.md and DIR/report.html,
 one self-contained folder (images are linked relative to DIR). Sections: the
-run's machine and timing mode; Table 1 (triangles and reference times);
+run's machine and timing mode; the teaser (scripts/report_teaser.py: one
+view's reference, the leading methods and their error maps, and the pooled
+speed against error); the verdicts and the leaderboard; Table 1 (triangles and reference times);
 per scene and view the paper's Fig. 5, 6 and 7 columns at the figures'
 sample count, Fig. 8 (every method's RMSE), speed against error with the
 Pareto front, and the bias/variance split (scripts/plot_sweep.py); a table
@@ -24,6 +26,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import plot_sweep  # noqa: E402
 import report_verdicts  # noqa: E402
 import report_layers  # noqa: E402
+import report_teaser  # noqa: E402
 import report_tuned  # noqa: E402
 import report_viewer  # noqa: E402
 from plot_sweep import is_base  # noqa: E402
@@ -85,6 +88,13 @@ class Report:
 
     def unfold(self):
         self.html.append("</details>")
+
+    def figure(self, caption, path):
+        """One picture across the page (the teaser); a click opens the file."""
+        self.md.append(f"![{caption}]({path})\n")
+        self.html.append(f"<figure><a href='{html.escape(path)}'><img src='{html.escape(path)}' "
+                         f"style='max-width:100%'></a><figcaption>{html.escape(caption)}</figcaption></figure>")
+        self.images.append(path)
 
     def image_row(self, cells):
         """cells: (caption, relative path); missing files are listed, not linked.
@@ -589,6 +599,9 @@ def main():
     os.makedirs(plots, exist_ok=True)
     rep = Report(args.dir)
     header(rep, rows[0])
+    teaser = report_teaser.teaser(args.dir, rows, plots)
+    if teaser:
+        rep.figure(teaser[1], "plots/" + teaser[0])
     refs = plot_sweep.rows_if_present(os.path.join(args.dir, "references.csv"))
     scene_names = {r["scene"]: r["paper_scene"] for r in refs}
     best_definition = report_verdicts.verdicts(rep, args.dir, rows, paper, scene_names, args.samples)

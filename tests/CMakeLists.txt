@@ -35,6 +35,12 @@ add_test(NAME Scripts.SceneManifestMatchesTheSharedScenes
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_scenes_script.py
                  --shared ${PROJECT_SOURCE_DIR}/../shared)
 set_tests_properties(Scripts.SceneManifestMatchesTheSharedScenes PROPERTIES SKIP_RETURN_CODE 77)
+# The report's teaser (scripts/report_teaser.py): what it pools, which methods
+# lead within a budget, and no picture without an analysis.
+add_test(NAME Scripts.TeaserPoolsScenesAndPicksTheLeadersWithinTheBudget
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_report_teaser.py)
+set_tests_properties(Scripts.TeaserPoolsScenesAndPicksTheLeadersWithinTheBudget
+                     PROPERTIES ENVIRONMENT MPLBACKEND=Agg)
 # docs/methods.md is generated from the method files' headers: it must be current.
 add_test(NAME Docs.MethodsPageIsCurrent
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/docs_methods.py

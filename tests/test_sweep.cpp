@@ -641,9 +641,10 @@ TEST(Sweep, ReproduceWritesAReportWhoseImagesExist) {
     for (const char* table : {"verdicts", "leaderboard", "table1", "table2", "significance"}) {
         EXPECT_NE(md.find(std::string("(tables/") + table + ".csv)"), std::string::npos) << table;
     }
-    // Two scenes: Fig. 5 (4), 6 (3), 7 (4), the three plots, Fig. 9 (5) and
-    // the error budget's chart.
-    EXPECT_EQ(links, 2u * (4 + 3 + 4 + 3 + 5 + 1));
+    // The teaser, then for two scenes: Fig. 5 (4), 6 (3), 7 (4), the three
+    // plots, Fig. 9 (5) and the error budget's chart.
+    EXPECT_NE(md.find("](plots/teaser.png)"), std::string::npos);
+    EXPECT_EQ(links, 1 + 2u * (4 + 3 + 4 + 3 + 5 + 1));
     std::ifstream html_in(dir / "rep" / "report.html");
     const std::string html((std::istreambuf_iterator<char>(html_in)), {});
     std::size_t images = 0;

@@ -55,8 +55,8 @@ std::string analysis_fingerprint(const std::filesystem::path& dir,
     for (const std::filesystem::path& file :
          {dir / "sweep.csv", dir / "references.csv", dir / "tuned.json", scripts / "report.py",
           scripts / "report_verdicts.py", scripts / "report_viewer.py", scripts / "report_tuned.py",
-          scripts / "report_layers.py", scripts / "plot_sweep.py", scripts / "viewer.html",
-          scripts / "paper_numbers.json"}) {
+          scripts / "report_layers.py", scripts / "report_teaser.py", scripts / "plot_sweep.py",
+          scripts / "viewer.html", scripts / "paper_numbers.json"}) {
         text += "|" + read_file_text(file);
     }
     return std::to_string(std::hash<std::string>{}(text));
