@@ -161,6 +161,13 @@ def save(fig, path):
     print(f"wrote {path}")
 
 
+def pass_ms(r):
+    """A row's SSAO pass time and, for a layered method, its layers' pass:
+    what the method costs beyond the G-buffer, so that a layered method's
+    extra geometry pass is not left out of a race against single-layer ones."""
+    return float(r["ssao_ms"]) + float(r.get("layers_ms") or 0)
+
+
 def pareto(points):
     """Points (time, rmse, label) not dominated by a faster and better one."""
     front, best = [], float("inf")
@@ -207,7 +214,7 @@ def speed_error(rows, scene, view, out_dir, oracles=()):
     styles = series_styles(labels)
     for method in labels:
         mine = sorted((r for r in rows if r["label"] == method), key=lambda r: int(r["samples"]))
-        t = [float(r["ssao_ms"]) for r in mine]
+        t = [pass_ms(r) for r in mine]
         e = [float(r["rmse_ao"]) for r in mine]
         lo = [max(0.0, v - float(r["rmse_ao_ci_low"])) for v, r in zip(e, mine)]
         hi = [max(0.0, float(r["rmse_ao_ci_high"]) - v) for v, r in zip(e, mine)]
@@ -227,7 +234,7 @@ def speed_error(rows, scene, view, out_dir, oracles=()):
     ax.xaxis.set_major_locator(ticker.LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
     ax.xaxis.set_major_formatter(ticker.FormatStrFormatter("%g"))
     ax.xaxis.set_minor_formatter(ticker.NullFormatter())
-    ax.set_xlabel(f"SSAO pass time, ms (median; {first['timing_mode'].split(' (')[0]})")
+    ax.set_xlabel(f"SSAO (+ layers) pass time, ms (median; {first['timing_mode'].split(' (')[0]})")
     ax.set_ylabel("RMSE of raw AO vs cosine-weighted reference")
     ax.set_title(f"{scene} view {view}, {first['width']}x{first['height']}\n{first['gl_renderer']}",
                  fontsize=9)

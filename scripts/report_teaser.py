@@ -39,8 +39,7 @@ def pooled_curves(root, rows):
     times = {}
     for r in methods:
         if r["scene"] in scenes:
-            ms = float(r["ssao_ms"]) + float(r.get("layers_ms") or 0)
-            times.setdefault((r["label"], r["samples"]), []).append(ms)
+            times.setdefault((r["label"], r["samples"]), []).append(plot_sweep.pass_ms(r))
     curves = {}
     for (label, samples), values in per.items():
         if len(values) == len(scenes) and (label, samples) in times:

@@ -226,7 +226,7 @@ def leaderboard(rep, root, rows):
     fetches = {(r["label"], r["samples"]): int(r["fetches"]) for r in methods}
     ms = {}
     for r in methods:
-        ms.setdefault((r["scene"], r["label"], r["samples"]), []).append(float(r["ssao_ms"]))
+        ms.setdefault((r["scene"], r["label"], r["samples"]), []).append(plot_sweep.pass_ms(r))
     scene_rmse = plot_sweep.label_rows([r for r in read_csv(root, "analysis", "scene_rmse.csv")
                                         if plot_sweep.is_base(r, single_frame=True)])
     scene_rmse = [r for r in scene_rmse if (r["label"], r["samples"]) in fetches]
@@ -261,7 +261,8 @@ def leaderboard(rep, root, rows):
              "(no interval). Methods only; the oracles are not candidates." +
              (f" Left out, swept for some methods only: {', '.join(left_out)}." if left_out else ""))
     rep.heading("Pareto front of SSAO time against error, per scene", 3)
-    rep.table(["scene", "front, fastest first: method@samples (SSAO ms, RMSE)"], fronts, csv_name="pareto")
+    rep.table(["scene", "front, fastest first: method@samples (SSAO + layers ms, RMSE)"], fronts,
+              csv_name="pareto")
 
 
 def budget_winner(here, fetches, budget, pooled, scenes):
