@@ -1,7 +1,8 @@
 // `ssaobench reproduce` runs the paper's experiments on the scenes it can
 // find (the built-ins always, the shared scenes' cards when their models are
 // present): one sweep of every method and every oracle, one of mittring at 128 samples for
-// Table 2, the analysis (analyze.h) and scripts/report.py, which writes
+// Table 2 and, for the full run, the second parameter sets and the erratum's
+// plane (run_full_extras); then the analysis (analyze.h) and scripts/report.py, which writes
 // DIR/report.md and DIR/report.html. `ssaobench analyze DIR` runs the
 // analysis alone.
 #include <cstdlib>
@@ -126,6 +127,32 @@ SweepOptions reproduce_sweep(const ReproduceOptions& o) {
     return s;
 }
 
+// The full run's second parameter sets: the bitmask methods with sectors
+// weighted by their projected cosine estimate the reference's cosine-weighted
+// AO (under constant thickness), where the source's uniform sectors do not.
+const std::vector<std::string> kSecondParameterSets = {
+    "vbao.weight=cos", "vbao-backface.weight=cos", "vbao-two-layer.weight=cos"};
+
+// The full run's extra sweeps into the same folder: the second parameter sets
+// at every sample count, and the reading notes' erratum (the printed MIS on
+// the unoccluded plane, 1024 samples over 8 seeds). The views' oracles are
+// the first sweep's, so only the plane's are new.
+void run_full_extras(SweepOptions s) {
+    s.tuned.clear();
+    s.methods.clear();
+    for (const std::string& set : kSecondParameterSets) {
+        s.methods.push_back(set.substr(0, set.find('.')));
+    }
+    s.params = kSecondParameterSets;
+    run_sweep(s);
+    s.scenes = {"plane"};
+    s.methods = {"mis-paper", "mis"};
+    s.params.clear();
+    s.samples = {1024};
+    s.seeds = 8;
+    run_sweep(s);
+}
+
 void run_reproduce(const ReproduceOptions& o) {
     SweepOptions s = reproduce_sweep(o);
     run_sweep(s);
@@ -134,6 +161,9 @@ void run_reproduce(const ReproduceOptions& o) {
     s.methods = {"mittring"};
     s.samples = {128};
     run_sweep(s);
+    if (!o.quick) {
+        run_full_extras(reproduce_sweep(o));
+    }
     const std::filesystem::path out(o.out);
     const std::filesystem::path stamp = out / "analysis" / "made_from.txt";
     const std::filesystem::path scripts = std::filesystem::path(SSAOBENCH_SOURCE_DIR) / "scripts";
