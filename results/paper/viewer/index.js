@@ -35,6 +35,21 @@ window.SSAO_VIEWS = [
   "file": "viewer/living-room-camera.js"
  },
  {
+  "id": "lost-empire-cavern-up",
+  "title": "lost-empire, view cavern-up",
+  "file": "viewer/lost-empire-cavern-up.js"
+ },
+ {
+  "id": "lost-empire-plaza-down",
+  "title": "lost-empire, view plaza-down",
+  "file": "viewer/lost-empire-plaza-down.js"
+ },
+ {
+  "id": "lost-empire-street",
+  "title": "lost-empire, view street",
+  "file": "viewer/lost-empire-street.js"
+ },
+ {
   "id": "lucy-front-three-quarter",
   "title": "lucy, view front-three-quarter",
   "file": "viewer/lucy-front-three-quarter.js"
@@ -45,9 +60,39 @@ window.SSAO_VIEWS = [
   "file": "viewer/lucy-upper-body.js"
  },
  {
+  "id": "mori-knob-from-above",
+  "title": "mori-knob, view from-above",
+  "file": "viewer/mori-knob-from-above.js"
+ },
+ {
+  "id": "mori-knob-front",
+  "title": "mori-knob, view front",
+  "file": "viewer/mori-knob-front.js"
+ },
+ {
+  "id": "mori-knob-low",
+  "title": "mori-knob, view low",
+  "file": "viewer/mori-knob-low.js"
+ },
+ {
   "id": "plane-0",
   "title": "plane, view 0",
   "file": "viewer/plane-0.js"
+ },
+ {
+  "id": "scrub-pine-from-above",
+  "title": "scrub-pine, view from-above",
+  "file": "viewer/scrub-pine-from-above.js"
+ },
+ {
+  "id": "scrub-pine-level",
+  "title": "scrub-pine, view level",
+  "file": "viewer/scrub-pine-level.js"
+ },
+ {
+  "id": "scrub-pine-under-canopy",
+  "title": "scrub-pine, view under-canopy",
+  "file": "viewer/scrub-pine-under-canopy.js"
  },
  {
   "id": "sibenik-altar-to-entrance",
@@ -68,5 +113,20 @@ window.SSAO_VIEWS = [
   "id": "sponza-dabrovic-atrium",
   "title": "sponza-dabrovic, view atrium",
   "file": "viewer/sponza-dabrovic-atrium.js"
+ },
+ {
+  "id": "sports-car-from-above",
+  "title": "sports-car, view from-above",
+  "file": "viewer/sports-car-from-above.js"
+ },
+ {
+  "id": "sports-car-side",
+  "title": "sports-car, view side",
+  "file": "viewer/sports-car-side.js"
+ },
+ {
+  "id": "sports-car-three-quarter",
+  "title": "sports-car, view three-quarter",
+  "file": "viewer/sports-car-three-quarter.js"
  }
 ];
