@@ -4,8 +4,8 @@ followed by `ssaobench analyze DIR`): DIR/report.md and DIR/report.html,
 one self-contained folder (images are linked relative to DIR). Sections: the
 run's machine and timing mode; the teaser (scripts/report_teaser.py: one
 view's reference, the leading methods and their error maps, and the pooled
-speed against error); the verdicts and the leaderboard; Table 1 (triangles and reference times);
-per scene and view the paper's Fig. 5, 6 and 7 columns at the figures'
+speed against error); the verdicts and the leaderboard; Table 1 (triangles
+and reference times); per scene and view the paper's Fig. 5, 6 and 7 columns at the figures'
 sample count, Fig. 8 (every method's RMSE), speed against error with the
 Pareto front, and the bias/variance split (scripts/plot_sweep.py); a table
 of RMSE with 95% intervals, bias and noise; Table 2 and Fig. 9 (mis at 16
