@@ -586,6 +586,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("dir", help="sweep folder holding sweep.csv (and analysis/ from ssaobench analyze)")
     parser.add_argument("--samples", type=int, default=24, help="the figures' sample count (the paper's 24)")
+    parser.add_argument("--teaser-view", help="the teaser's SCENE or SCENE:VIEW (default: Lost Empire's first "
+                        "view when swept, else the first scene's)")
     args = parser.parse_args()
     all_rows = plot_sweep.label_rows(plot_sweep.rows_of(os.path.join(args.dir, "sweep.csv")))
     plot_sweep.use_catalogue(args.dir)
@@ -599,7 +601,7 @@ def main():
     os.makedirs(plots, exist_ok=True)
     rep = Report(args.dir)
     header(rep, rows[0])
-    teaser = report_teaser.teaser(args.dir, rows, plots)
+    teaser = report_teaser.teaser(args.dir, rows, plots, view=args.teaser_view)
     if teaser:
         rep.figure(teaser[1], "plots/" + teaser[0])
     refs = plot_sweep.rows_if_present(os.path.join(args.dir, "references.csv"))

@@ -11,6 +11,12 @@ is better on at least 6 of 8 scenes; its frame at most 1.5 times vbao's at
 the same fetches."""
 
 
+# The smallest gap between the best single-layer method and onscreen for
+# which a scene's "gap closed" is given: well under it, the ratio is one
+# noise figure over another (dragon's gap of 0.001 gave -3.1).
+MIN_GAP = 0.005
+
+
 def rms(values):
     values = [v for v in values if v is not None]
     return (sum(v * v for v in values) / len(values)) ** 0.5 if values else None
@@ -89,11 +95,12 @@ def section(rep, rows, layered_names, budget=32):
     rep.text(f"Per scene, the RMSE (views pooled) of the oracles and of the best method at most {budget} fetches, "
              "single-layer and layered (a layered method's layer reads count as fetches). Oracles with a slab "
              "(two-layer, backface, thick) at their best swept T. 'gap closed': (single - layered) / "
-             "(single - onscreen).")
+             f"(single - onscreen), blank where that gap is under {MIN_GAP} (a ratio of two small numbers "
+             "says nothing).")
     table, better, closed_num, closed_den = [], 0, [], []
     for scene in sorted(s_layered):
         on, s, l = oracles["onscreen"].get(scene), s_single.get(scene), s_layered.get(scene)
-        gap = (s - l) / (s - on) if None not in (on, s, l) and s > on else None
+        gap = (s - l) / (s - on) if None not in (on, s, l) and s - on >= MIN_GAP else None
         better += 1 if s is not None and l is not None and l < s else 0
         table.append([scene, f4(on), f4(oracles["two-layer"].get(scene)), f4(oracles["backface"].get(scene)),
                       f4(oracles["thick"].get(scene)), f4(oracles["heightfield"].get(scene)), f4(s), f4(l),

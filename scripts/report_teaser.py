@@ -9,10 +9,11 @@ the reference, and the pooled speed against error of every method.
 - Time: the SSAO pass and, for a layered method, its layers' pass (a part
   of its frame that a single-layer method does not pay), averaged over the
   same scenes' views; the sweep's timing mode labels the axis.
-- The view: the first of TEASER_SCENES the sweep holds (Lost Empire is
-  CC BY 3.0, see scenes/manifest.json), else its first scene; the card's
-  first view."""
+- The view: report.py's --teaser-view SCENE[:VIEW], else the first of
+  TEASER_SCENES the sweep holds (Lost Empire is CC BY 3.0, see
+  scenes/manifest.json), else its first scene; the card's first view."""
 import os
+import sys
 
 import plot_sweep
 from report_verdicts import base_rows, read_csv
@@ -61,8 +62,16 @@ def leaders(curves, budget, count):
     return sorted(best.items(), key=lambda kv: kv[1][3])[:count]
 
 
-def teaser_view(rows, scenes):
-    """(scene, view): the card's first view of the preferred scene."""
+def teaser_view(rows, scenes, wanted=None):
+    """(scene, view): `wanted` ("SCENE" or "SCENE:VIEW", one of the pooled
+    scenes), else the card's first view of the preferred scene."""
+    if wanted:
+        scene, _, view = wanted.partition(":")
+        for r in rows:
+            if r["scene"] == scene and scene in scenes and (not view or r["view"] == view):
+                return r["scene"], r["view"]
+        sys.exit(f"report: --teaser-view {wanted}: no such view among the pooled scenes "
+                 f"({', '.join(scenes)}); give SCENE or SCENE:VIEW")
     present = [s for s in TEASER_SCENES if s in scenes] or scenes
     for r in rows:
         if r["scene"] == present[0]:
@@ -127,12 +136,13 @@ def draw_curves(ax, curves, chosen, first_row, scenes):
     ax.legend(fontsize=6.5, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
 
 
-def teaser(root, rows, out_dir, budget=32, count=3):
+def teaser(root, rows, out_dir, budget=32, count=3, view=None):
     """Writes out_dir/teaser.png; returns (file name, caption), or None when
-    the sweep has no analysis or no method within the budget."""
+    the sweep has no analysis or no method within the budget. `view`: as
+    teaser_view's `wanted`."""
     curves, scenes = pooled_curves(root, rows)
     chosen = leaders(curves, budget, count)
-    where = teaser_view(rows, scenes) if chosen else None
+    where = teaser_view(rows, scenes, view) if chosen else None
     if not where:
         return None
     panels = view_panels(root, rows, where[0], where[1], chosen)

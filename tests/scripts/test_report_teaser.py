@@ -7,7 +7,8 @@ written here with known figures:
   RMSE, and adds a layered method's layers pass to its time;
 - leaders takes the lowest pooled RMSE at most the budget's fetches, each
   method at its best sample count within it, lowest first;
-- teaser writes plots/teaser.png, or nothing without an analysis.
+- teaser writes plots/teaser.png, or nothing without an analysis;
+- --teaser-view picks a pooled scene's view, and names a bad value.
 
 Run: MPLBACKEND=Agg /usr/bin/python3 tests/scripts/test_report_teaser.py"""
 import csv
@@ -96,6 +97,16 @@ def main():
         out = report_teaser.teaser(root, rows, os.path.join(root, "plots"))
         if not out or not os.path.exists(os.path.join(root, "plots", out[0])):
             fail(f"teaser wrote nothing: {out}")
+        if report_teaser.teaser_view(rows, scenes, "s2") != ("s2", "v0"):
+            fail("--teaser-view s2 did not pick s2's view")
+        try:
+            taken = report_teaser.teaser_view(rows, scenes, "plane")  # not pooled: an error naming the value
+        except SystemExit as e:
+            taken = None
+            if "--teaser-view plane" not in str(e):
+                fail(f"--teaser-view plane: unclear error {e}")
+        if taken is not None:
+            fail(f"--teaser-view plane was taken: {taken}")
     with tempfile.TemporaryDirectory() as root:
         write_folder(root, with_analysis=False)
         rows = plot_sweep.label_rows(plot_sweep.rows_of(os.path.join(root, "sweep.csv")))
