@@ -16,38 +16,26 @@ import os
 import sys
 
 import plot_sweep
-from report_verdicts import base_rows, read_csv
+from report_verdicts import base_rows, pooled_over_scenes, race
 
 TEASER_SCENES = ("lost-empire", "sponza-dabrovic", "sibenik")
 ERROR_RANGE = 0.3  # the error maps' colour scale, in AO units
 
 
 def pooled_curves(root, rows):
-    """({label: [(samples, fetches, ms, pooled RMSE)]}, scenes pooled), from
-    the analysis's per-scene RMSE; empty before `ssaobench analyze`."""
-    methods = [r for r in base_rows(rows) if r.get("row_kind", "method") == "method"]
-    fetches = {(r["label"], r["samples"]): int(r["fetches"]) for r in methods}
-    scene_rmse = plot_sweep.label_rows([r for r in read_csv(root, "analysis", "scene_rmse.csv")
-                                        if plot_sweep.is_base(r, single_frame=True)])
-    scene_rmse = [r for r in scene_rmse if (r["label"], r["samples"]) in fetches]
-    labels = {r["label"] for r in scene_rmse}
-    scenes = sorted(sc for sc in {r["scene"] for r in scene_rmse}
-                    if {r["label"] for r in scene_rmse if r["scene"] == sc} == labels)
-    per = {}
-    for r in scene_rmse:
-        if r["scene"] in scenes:
-            per.setdefault((r["label"], r["samples"]), []).append(float(r["rmse_ao"]))
+    """({label: [(samples, fetches, ms, pooled RMSE)]}, scenes pooled), over
+    the leaderboard's race (report_verdicts.race); empty before `ssaobench
+    analyze`."""
+    methods, fetches, scene_rmse, scenes, _ = race(root, rows)
     times = {}
     for r in methods:
         if r["scene"] in scenes:
             times.setdefault((r["label"], r["samples"]), []).append(plot_sweep.pass_ms(r))
     curves = {}
-    for (label, samples), values in per.items():
-        if len(values) == len(scenes) and (label, samples) in times:
-            pooled = (sum(v * v for v in values) / len(values)) ** 0.5
+    for (label, samples), pooled in pooled_over_scenes(scene_rmse, scenes).items():
+        if (label, samples) in times:
             ms = times[(label, samples)]
-            curves.setdefault(label, []).append((int(samples), fetches[(label, samples)],
-                                                 sum(ms) / len(ms), pooled))
+            curves.setdefault(label, []).append((int(samples), fetches[(label, samples)], sum(ms) / len(ms), pooled))
     return {k: sorted(v) for k, v in curves.items()}, scenes
 
 

@@ -219,35 +219,52 @@ def pareto_words(points):
     return " -> ".join(front)
 
 
-def leaderboard(rep, root, rows):
-    """Per scene (views pooled) and over all scenes: the method with the
-    lowest RMSE within each fetch budget, its interval and margin."""
+def race(root, rows):
+    """What the leaderboard ranks: (the method rows, their fetches by (label,
+    samples), analysis/scene_rmse.csv's rows of those methods on the scenes
+    that hold every one of them, those scenes sorted, the scenes left out).
+    A scene swept for a few methods only (the erratum's plane) would be no
+    race. The scene rows are empty before `ssaobench analyze`."""
     methods = [r for r in base_rows(rows) if r.get("row_kind", "method") == "method"]
     fetches = {(r["label"], r["samples"]): int(r["fetches"]) for r in methods}
-    ms = {}
-    for r in methods:
-        ms.setdefault((r["scene"], r["label"], r["samples"]), []).append(plot_sweep.pass_ms(r))
     scene_rmse = plot_sweep.label_rows([r for r in read_csv(root, "analysis", "scene_rmse.csv")
                                         if plot_sweep.is_base(r, single_frame=True)])
     scene_rmse = [r for r in scene_rmse if (r["label"], r["samples"]) in fetches]
-    rep.heading("Leaderboard: the best method within each fetch budget")
-    if not scene_rmse:
-        rep.text("not in this sweep (run `ssaobench analyze DIR`).")
-        return
-    # A scene swept for a few methods only (the erratum's plane) would be no
-    # race: only scenes holding every method the sweep has take part.
     labels = {r["label"] for r in scene_rmse}
     every = {sc for sc in {r["scene"] for r in scene_rmse}
              if {r["label"] for r in scene_rmse if r["scene"] == sc} == labels}
     left_out = sorted({r["scene"] for r in scene_rmse} - every)
-    scene_rmse = [r for r in scene_rmse if r["scene"] in every]
+    return methods, fetches, [r for r in scene_rmse if r["scene"] in every], sorted(every), left_out
+
+
+def pooled_over_scenes(scene_rmse, scenes):
+    """{(label, samples): the root mean square of the scenes' RMSE}, for each
+    (label, samples) that every one of `scenes` holds."""
+    per = {}
+    for r in scene_rmse:
+        per.setdefault((r["label"], r["samples"]), {})[r["scene"]] = float(r["rmse_ao"])
+    return {key: math.sqrt(sum(x * x for x in by_scene.values()) / len(by_scene))
+            for key, by_scene in per.items() if len(by_scene) == len(scenes)}
+
+
+def leaderboard(rep, root, rows):
+    """Per scene (views pooled) and over all scenes: the method with the
+    lowest RMSE within each fetch budget, its interval and margin."""
+    methods, fetches, scene_rmse, scenes, left_out = race(root, rows)
+    ms = {}
+    for r in methods:
+        ms.setdefault((r["scene"], r["label"], r["samples"]), []).append(plot_sweep.pass_ms(r))
+    rep.heading("Leaderboard: the best method within each fetch budget")
+    if not scene_rmse:
+        rep.text("not in this sweep (run `ssaobench analyze DIR`).")
+        return
+    pooled = pooled_over_scenes(scene_rmse, scenes)
     table, fronts = [], []
-    scenes = sorted(every)
     for scene in scenes + ["all scenes"]:
         here = scene_rmse if scene == "all scenes" else [r for r in scene_rmse if r["scene"] == scene]
         cells = [scene]
         for budget in BUDGETS:
-            cells.append(budget_winner(here, fetches, budget, pooled=scene == "all scenes", scenes=scenes))
+            cells.append(budget_winner(here, fetches, budget, pooled if scene == "all scenes" else None))
         table.append(cells)
         if scene != "all scenes":
             points = [(sum(ms[(scene, r["label"], r["samples"])]) / len(ms[(scene, r["label"], r["samples"])]),
@@ -265,18 +282,14 @@ def leaderboard(rep, root, rows):
               csv_name="pareto")
 
 
-def budget_winner(here, fetches, budget, pooled, scenes):
+def budget_winner(here, fetches, budget, pooled):
+    """The cell of one budget: from `pooled` (pooled_over_scenes) for the
+    'all scenes' row, else from the scene's rows `here`, with intervals."""
     best = {}
-    if pooled:
-        per = {}
-        for r in here:
-            if fetches[(r["label"], r["samples"])] <= budget:
-                per.setdefault((r["label"], r["samples"]), {})[r["scene"]] = float(r["rmse_ao"])
-        for (label, samples), by_scene in per.items():
-            if len(by_scene) == len(scenes):
-                v = math.sqrt(sum(x * x for x in by_scene.values()) / len(by_scene))
-                if label not in best or v < best[label][0]:
-                    best[label] = (v, None, None, samples)
+    if pooled is not None:
+        for (label, samples), v in pooled.items():
+            if fetches[(label, samples)] <= budget and (label not in best or v < best[label][0]):
+                best[label] = (v, None, None, samples)
     else:
         for r in here:
             if fetches[(r["label"], r["samples"])] <= budget:
