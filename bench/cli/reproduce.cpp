@@ -154,15 +154,18 @@ void run_full_extras(SweepOptions s) {
 }
 
 void run_reproduce(const ReproduceOptions& o) {
-    SweepOptions s = reproduce_sweep(o);
-    run_sweep(s);
+    // The plan is made once: making it reads every card and names the
+    // skipped ones, which the later sweeps would repeat.
+    const SweepOptions plan = reproduce_sweep(o);
+    run_sweep(plan);
     // Table 2 and Fig. 9 compare mis at 16 samples with mittring at 128.
+    SweepOptions s = plan;
     s.tuned.clear();
     s.methods = {"mittring"};
     s.samples = {128};
     run_sweep(s);
     if (!o.quick) {
-        run_full_extras(reproduce_sweep(o));
+        run_full_extras(plan);
     }
     const std::filesystem::path out(o.out);
     const std::filesystem::path stamp = out / "analysis" / "made_from.txt";
